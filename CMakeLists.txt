@@ -1,0 +1,51 @@
+# wallpush: simulator and identification toolkit for multirotor aerial manipulators pushing
+# against walls. Modules: src/ (core library + program), sim2d/ (Box2D spring plant),
+# fit/ (Ceres identification), tests/, bench/. Dependencies run one way, towards src/.
+cmake_minimum_required(VERSION 3.25)
+project(wallpush VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WALLPUSH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WALLPUSH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(src)
+# Plant and identification modules (they depend on the core only).
+set(WALLPUSH_MODULES "sim2d;fit" CACHE STRING "Modules to build besides the core")
+foreach(module ${WALLPUSH_MODULES})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+add_subdirectory(src/app)
+
+if(WALLPUSH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WALLPUSH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# find_package(wallpush) for users who link their own controller.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/wallpushConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wallpushConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)
+install(EXPORT wallpushTargets NAMESPACE wallpush:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)

@@ -1,0 +1,33 @@
+# src/: the core library wallpush::core (vehicle, rigid model, controllers, LQR design,
+# scenarios, simulation loop, outputs). Depends on nothing else of wallpush.
+configure_file(wallpush/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/wallpush/version.hpp @ONLY)
+
+add_library(wallpush_core
+  wallpush/error.cpp
+  wallpush/vehicle.cpp
+  wallpush/rigid_plant.cpp
+  wallpush/mixer.cpp
+  wallpush/contact_controller.cpp
+  wallpush/baseline_controller.cpp
+  wallpush/lqr.cpp
+  wallpush/design.cpp
+  wallpush/schedule.cpp
+  wallpush/simulation.cpp
+  wallpush/yaml_reader.cpp
+  wallpush/scenario.cpp
+  wallpush/output.cpp
+  wallpush/run.cpp
+)
+add_library(wallpush::core ALIAS wallpush_core)
+set_target_properties(wallpush_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_include_directories(wallpush_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(wallpush_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_features(wallpush_core PUBLIC cxx_std_20)
+
+install(TARGETS wallpush_core EXPORT wallpushTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY wallpush/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wallpush FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/wallpush/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wallpush)

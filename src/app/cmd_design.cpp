@@ -1,0 +1,97 @@
+// app/cmd_design.cpp: `wallpush design [--vehicle FILE] [--force-range LO HI] [--json]`:
+// the contact-yaw LQR design of section 4.2/5.1 (A, B, Q, R, K, N, closed-loop poles).
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "wallpush/design.hpp"
+#include "wallpush/error.hpp"
+#include "wallpush/run.hpp"
+#include "wallpush/scenario.hpp"
+
+namespace wallpush::app {
+
+namespace {
+struct DesignOptions {
+  std::string vehicle;
+  std::vector<double> force_range{2.0, 15.0};
+  std::vector<double> q{1, 0, 1, 0}, r{1, 5};
+  bool json = false, report_matrices = false;
+};
+
+/// The report's printed, rounded matrices: eq. 17's A (eq. 20 has a misprint) and eq. 21's B.
+void report_matrices(DesignInputs* in) {
+  Eigen::Matrix4d A;
+  A << 0, 1, 0, 0, 0, 0, 19.1, 0, 0, 0, 0, 1, 0, 0, 0, 0;
+  Eigen::Matrix<double, 4, 2> B;
+  B << 0, 0, -1.15, 2.18, 0, 0, 35.7, 0;
+  in->A = A;
+  in->B = B;
+}
+
+int do_design(const DesignOptions& o) {
+  const VehicleParams v = o.vehicle.empty() ? VehicleParams{} : load_vehicle_file(o.vehicle);
+  DesignInputs in;
+  if (!(o.force_range[0] > 0 && o.force_range[1] >= o.force_range[0]))
+    throw InputError("", 0, "--force-range", "must be LO HI in N with 0 < LO <= HI");
+  in.force_lo = o.force_range[0];
+  in.force_hi = o.force_range[1];
+  for (double x : o.q)
+    if (!(x >= 0)) throw InputError("", 0, "--Q", "diagonal weights must be >= 0");
+  for (double x : o.r)
+    if (!(x > 0)) throw InputError("", 0, "--R", "diagonal weights must be > 0");
+  in.Q = Eigen::Vector4d(o.q[0], o.q[1], o.q[2], o.q[3]).asDiagonal();
+  in.R = Eigen::Vector2d(o.r[0], o.r[1]).asDiagonal();
+  if (o.report_matrices) report_matrices(&in);
+  const ContactYawDesign d = design_contact_yaw(v, in);
+  if (!d.ok()) throw InputError(o.vehicle, 0, "", "the contact-yaw LQR design failed: " + d.message);
+  if (o.json) {
+    nlohmann::json j;
+    j["theta_bar"] = d.theta_bar;
+    j["thrust"] = d.thrust;
+    j["A"] = matrix_json(d.A);
+    j["B"] = matrix_json(d.B);
+    j["Q"] = matrix_json(d.Q);
+    j["R"] = matrix_json(d.R);
+    j["K"] = matrix_json(d.K);
+    j["N"] = matrix_json(d.N);
+    j["closed_loop_poles"] = nlohmann::json::array();
+    for (int i = 0; i < d.closed_loop_poles.size(); ++i)
+      j["closed_loop_poles"].push_back({d.closed_loop_poles[i].real(), d.closed_loop_poles[i].imag()});
+    j["riccati_residual"] = d.riccati_residual;
+    j["model"] = d.model_source;
+    j["vehicle"] = v.name;
+    j["units"] = "theta_bar rad, thrust N; x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s], u = [tau_phi, tau_psi] N m";
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  const Eigen::IOFormat f(5, 0, "  ", "\n", "    [", "]");
+  std::cout << std::setprecision(6) << "contact-yaw LQR design (report section 4.2, 5.1); vehicle: " << v.name
+            << "; model: " << d.model_source << "\n"
+            << "theta_bar = " << d.theta_bar << " rad (eq. 12), T = " << d.thrust << " N (eq. 13)\n"
+            << "x = [Psi (rad), Psi' (rad/s), phi (rad), phi' (rad/s)], u = [tau_phi, tau_psi] (N m)\n"
+            << "A (eq. 17) =\n" << d.A.format(f) << "\nB (eq. 21) =\n" << d.B.format(f) << "\nQ =\n" << d.Q.format(f)
+            << "\nR =\n" << d.R.format(f) << "\nK (eq. 24) =\n" << d.K.format(f) << "\nN (eq. 25) =\n"
+            << d.N.format(f) << "\nclosed-loop poles (1/s):\n";
+  for (int i = 0; i < d.closed_loop_poles.size(); ++i)
+    std::cout << "    " << d.closed_loop_poles[i].real() << (d.closed_loop_poles[i].imag() < 0 ? " - " : " + ")
+              << std::abs(d.closed_loop_poles[i].imag()) << "i\n";
+  std::cout << "Riccati residual " << d.riccati_residual << "\n";
+  return 0;
+}
+}  // namespace
+
+void register_design(CLI::App& app, Commands& cmds) {
+  auto o = std::make_shared<DesignOptions>();
+  CLI::App* c = app.add_subcommand("design", "Design the contact-yaw LQR gains (eq. 17-25) and print A, B, Q, R, K, N and the closed-loop poles.");
+  c->add_option("--vehicle", o->vehicle, "Vehicle YAML file (default: the report's vehicle)")->check(CLI::ExistingFile);
+  c->add_option("--force-range", o->force_range, "LO HI: force range in N whose pitch extremes are averaged (eq. 12); default 2 15")->expected(2);
+  c->add_option("--Q", o->q, "Diagonal of Q for [Psi, Psi', phi, phi'] (default 1 0 1 0)")->expected(4);
+  c->add_option("--R", o->r, "Diagonal of R for [tau_phi, tau_psi] (default 1 5)")->expected(2);
+  c->add_flag("--report-matrices", o->report_matrices, "Use the report's printed, rounded A (eq. 17) and B (eq. 21) instead of deriving them");
+  c->add_flag("--json", o->json, "Print JSON (keys theta_bar, thrust, A, B, Q, R, K, N, closed_loop_poles)");
+  c->callback([o, &cmds] { cmds.action = [o] { return do_design(*o); }; });
+}
+
+}  // namespace wallpush::app

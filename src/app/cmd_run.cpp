@@ -1,0 +1,80 @@
+// app/cmd_run.cpp: `wallpush run SCENARIO.yaml [-o DIR] [--seed N] [--set key=value ...]`.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "plants.hpp"
+#include "wallpush/output.hpp"
+#include "wallpush/run.hpp"
+
+namespace wallpush::app {
+
+namespace {
+struct RunOptions {
+  std::string scenario, out;
+  std::vector<std::string> sets;
+  std::int64_t seed = -1;
+  bool no_plots = false, quiet = false;
+};
+
+int do_run(const RunOptions& o) {
+  std::vector<std::string> sets = o.sets;
+  if (o.seed >= 0) sets.push_back("seed=" + std::to_string(o.seed));
+  Scenario s = load_scenario(o.scenario, sets);
+  if (o.no_plots) s.output.plots = false;
+  const ContactYawDesign design = resolve_gains(s);
+  for (const auto& w : s.warnings) std::cerr << "wallpush: warning: " << w << "\n";
+  const std::filesystem::path target = o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
+  OutputDirectory dir(target);
+  CsvSink csv(dir.path() / "timeseries.csv");
+  std::vector<std::string> columns;
+  struct Tee : SampleSink {
+    CsvSink* csv;
+    std::vector<std::string>* names;
+    void columns(const std::vector<std::string>& n) override {
+      *names = n;
+      csv->columns(n);
+    }
+    void row(std::span<const double> v) override { csv->row(v); }
+  } tee;
+  tee.csv = &csv;
+  tee.names = &columns;
+  const RunSummary r = run_on_plant(s, s.output.rate > 0 ? &tee : nullptr);
+  csv.close();
+  nlohmann::json summary = summary_json(s, r, design, s.plant);
+  if (s.output.plots && s.output.rate > 0) {
+    auto plots = standard_plots(s);
+    for (auto& p : plant_plots(s)) plots.push_back(p);
+    const std::string why = draw_plots(dir.path(), "timeseries.csv", columns, plots);
+    if (!why.empty()) {
+      std::cerr << "wallpush: warning: " << why << "\n";
+      summary["warnings"].push_back(why);
+    }
+  }
+  write_json(dir.path() / "summary.json", summary);
+  dir.commit();
+  if (!o.quiet) {
+    std::cout << s.name << ": " << (r.stable ? "stable" : "DIVERGED") << ", " << r.steps << " steps in "
+              << r.wall_time_s << " s (" << (r.wall_time_s > 0 ? r.steps / r.wall_time_s : 0) << " steps/s)";
+    if (!r.stable) std::cout << " at t = " << *r.diverged_at << " s (" << r.divergence_reason << ")";
+    std::cout << "; max |contact_yaw| " << r.max_abs_contact_yaw << " rad, force " << r.force_mean << " N mean"
+              << "; saturated " << 100 * r.saturation_fraction << " %; wrote " << target.string() << "\n";
+  }
+  return 0;
+}
+}  // namespace
+
+void register_run(CLI::App& app, Commands& cmds) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* c = app.add_subcommand("run", "Simulate a scenario; writes timeseries.csv, summary.json and PNG plots to DIR.");
+  c->add_option("scenario", o->scenario, "Scenario YAML file (see README: Scenario reference)")->required();
+  c->add_option("-o,--out", o->out, "Output folder (default out/<scenario name>); replaced when the run completes");
+  c->add_option("--seed", o->seed, "Random seed of the disturbance (overrides the scenario's `seed`)")->check(CLI::NonNegativeNumber);
+  c->add_option("--set", o->sets, "Override a scenario key: --set controller.rate=25 (dotted path, YAML value); repeatable");
+  c->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  c->callback([o, &cmds] { cmds.action = [o] { return do_run(*o); }; });
+}
+
+}  // namespace wallpush::app

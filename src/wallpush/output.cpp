@@ -1,0 +1,164 @@
+// wallpush/output.cpp: atomic output directories, CSV, JSON and gnuplot plots.
+#include "wallpush/output.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "wallpush/error.hpp"
+
+namespace wallpush {
+
+namespace fs = std::filesystem;
+
+OutputDirectory::OutputDirectory(const fs::path& target) : target_(target) {
+  static std::atomic<int> counter{0};
+  std::error_code ec;
+  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec) throw InputError("", 0, "-o", "cannot create the folder '" + parent.string() + "': " + ec.message());
+  tmp_ = target_;
+  tmp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  fs::remove_all(tmp_, ec);
+  if (!fs::create_directory(tmp_, ec) || ec)
+    throw InputError("", 0, "-o", "cannot create the output folder '" + tmp_.string() + "': " + ec.message());
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(tmp_, ec);
+  }
+}
+
+void OutputDirectory::commit() {
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(target_, ec)) {
+    old = target_;
+    old += ".old-" + std::to_string(::getpid());
+    fs::remove_all(old, ec);
+    fs::rename(target_, old, ec);
+    if (ec) throw std::runtime_error("cannot replace '" + target_.string() + "': " + ec.message());
+  }
+  fs::rename(tmp_, target_, ec);
+  if (ec) throw std::runtime_error("cannot rename '" + tmp_.string() + "' to '" + target_.string() + "': " + ec.message());
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
+void append_number(std::string& out, double v) {
+  char b[32];
+  if (v == 0) v = 0;  // no "-0"
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  out.append(b, r.ptr);
+}
+
+CsvSink::CsvSink(const fs::path& file) : file_(file) {
+  f_ = std::fopen(file.c_str(), "wb");
+  if (!f_) throw std::runtime_error("cannot write '" + file.string() + "'");
+  buf_.reserve(1 << 16);
+}
+
+CsvSink::~CsvSink() {
+  if (f_) std::fclose(f_);
+}
+
+void CsvSink::flush() {
+  if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) failed_ = true;
+  buf_.clear();
+}
+
+void CsvSink::columns(const std::vector<std::string>& names) {
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i) buf_ += ',';
+    buf_ += names[i];
+  }
+  buf_ += '\n';
+}
+
+void CsvSink::row(std::span<const double> v) {
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) buf_ += ',';
+    append_number(buf_, v[i]);
+  }
+  buf_ += '\n';
+  if (buf_.size() > (1 << 16) - 1024) flush();
+}
+
+void CsvSink::close() {
+  if (!f_) return;
+  flush();
+  if (std::fclose(f_) != 0) failed_ = true;
+  f_ = nullptr;
+  if (failed_) throw std::runtime_error("writing '" + file_.string() + "' failed (disk full?)");
+}
+
+void write_json(const fs::path& file, const nlohmann::json& j) {
+  std::ofstream o(file, std::ios::binary);
+  o << j.dump(2) << '\n';
+  o.close();
+  if (!o) throw std::runtime_error("writing '" + file.string() + "' failed (disk full?)");
+}
+
+namespace {
+std::string quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+}  // namespace
+
+std::string draw_plots(const fs::path& dir, const std::string& csv, const std::vector<std::string>& columns,
+                       const std::vector<PlotSpec>& plots) {
+  const auto col = [&](const std::string& name) -> int {
+    for (size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i) + 1;
+    return 0;
+  };
+  const fs::path script = dir / "plots.gp";
+  {
+    std::ofstream g(script);
+    g << "# gnuplot script written by wallpush: re-run with `gnuplot plots.gp` in this folder\n";
+    g << "set datafile separator ','\nset terminal pngcairo size 1000,600 enhanced font 'sans,11'\n";
+    g << "set grid\nset key outside right top\n";
+    for (const auto& p : plots) {
+      g << "set output " << quote(p.file) << "\n";
+      g << "set title " << quote(p.title) << "\nset xlabel " << quote(p.xlabel) << "\nset ylabel " << quote(p.ylabel)
+        << "\n";
+      if (col(p.shade_column)) g << "set y2range [0:1]\nunset y2tics\n";
+      g << "plot ";
+      bool first = true;
+      if (const int k = col(p.shade_column), x = col(p.xcolumn); k && x) {
+        g << quote(csv) << " using " << x << ":($" << k << " == 0 ? 1 : 0) skip 1 axes x1y2 with fillsteps"
+          << " fs solid 0.25 noborder lc rgb '#d95f02' title " << quote(p.shade_title);
+        first = false;
+      }
+      for (const auto& [c, legend] : p.series) {
+        const int k = col(c), x = col(p.xcolumn);
+        if (!k || !x) continue;
+        g << (first ? "" : ", ") << quote(csv) << " using " << x << ":" << k << " skip 1 with " << p.style
+          << " title " << quote(legend);
+        first = false;
+      }
+      if (first) g << "0 notitle";
+      g << "\nunset output\n";
+      if (col(p.shade_column)) g << "set y2range [*:*]\n";
+    }
+  }
+  const std::string cmd = "cd " + quote(dir.string()) + " && gnuplot plots.gp > plots.log 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) return "gnuplot failed or is not installed (see plots.log); no plots were drawn";
+  std::error_code ec;
+  fs::remove(dir / "plots.log", ec);
+  return "";
+}
+
+}  // namespace wallpush

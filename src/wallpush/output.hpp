@@ -1,0 +1,81 @@
+// wallpush/output.hpp: writing a run's results: an output directory that appears only when
+// complete (written under a temporary name, renamed at the end), the time series as CSV with
+// shortest round-trip number formatting (byte-identical for identical runs), summary.json,
+// and PNG plots drawn by gnuplot.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "wallpush/simulation.hpp"
+
+namespace wallpush {
+
+/// A directory written under a temporary sibling name and renamed onto `target` by commit().
+/// Destroyed without commit(), it removes the temporary directory. An existing target is
+/// replaced only at commit time.
+class OutputDirectory {
+ public:
+  /// Creates `<target>.tmp-<pid>-<n>`; throws InputError (key "-o") when that fails.
+  explicit OutputDirectory(const std::filesystem::path& target);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+  /// Where to write files now.
+  const std::filesystem::path& path() const { return tmp_; }
+  const std::filesystem::path& target() const { return target_; }
+  /// Renames the temporary directory onto the target; throws std::runtime_error on failure.
+  void commit();
+
+ private:
+  std::filesystem::path target_, tmp_;
+  bool committed_ = false;
+};
+
+/// Appends "v" in the shortest form that reads back to the same double.
+void append_number(std::string& out, double v);
+
+/// A SampleSink that writes CSV (header row, then one row per sample).
+class CsvSink : public SampleSink {
+ public:
+  explicit CsvSink(const std::filesystem::path& file);
+  ~CsvSink() override;
+  void columns(const std::vector<std::string>& names) override;
+  void row(std::span<const double> values) override;
+  /// Flushes and closes; throws std::runtime_error when the write failed (e.g. disk full).
+  void close();
+
+ private:
+  std::filesystem::path file_;
+  std::FILE* f_ = nullptr;
+  std::string buf_;
+  bool failed_ = false;
+  void flush();
+};
+
+/// Writes JSON with two-space indentation and a final newline; throws on failure.
+void write_json(const std::filesystem::path& file, const nlohmann::json& j);
+
+/// One plot of some columns of a CSV against its first column.
+struct PlotSpec {
+  std::string file;      ///< PNG name in the output directory
+  std::string title;
+  std::string ylabel;    ///< with unit, e.g. "angle (rad)"
+  std::vector<std::pair<std::string, std::string>> series;  ///< (column, legend title)
+  std::string xlabel = "time t (s)";
+  std::string xcolumn = "t";
+  std::string style = "lines";
+  std::string shade_column;  ///< if set: intervals where this column is 0 are shaded (e.g. "stick")
+  std::string shade_title;   ///< legend of the shading
+};
+
+/// Draws the plots with gnuplot from `csv` (in `dir`). Returns "" on success, otherwise why
+/// not (gnuplot missing or failed): plots are a convenience, their absence a warning.
+std::string draw_plots(const std::filesystem::path& dir, const std::string& csv, const std::vector<std::string>& columns,
+                       const std::vector<PlotSpec>& plots);
+
+}  // namespace wallpush

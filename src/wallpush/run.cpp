@@ -1,0 +1,86 @@
+// wallpush/run.cpp: controller factory, rigid run, summary JSON and standard plots.
+#include "wallpush/run.hpp"
+
+#include "wallpush/baseline_controller.hpp"
+#include "wallpush/contact_controller.hpp"
+#include "wallpush/rigid_plant.hpp"
+
+namespace wallpush {
+
+std::unique_ptr<Controller> make_controller(const Scenario& s) {
+  const auto& c = s.controller;
+  const double period = 1.0 / c.rate;
+  if (c.type == "baseline") return std::make_unique<BaselineController>(c.model, c.baseline, period);
+  if (c.type == "contact-rate")
+    return std::make_unique<ContactRateController>(c.model, c.gains, period, 1.0 / c.inner_rate, c.rate_loop);
+  return std::make_unique<ContactController>(c.model, c.gains, period);
+}
+
+RunSummary run_rigid(const Scenario& s, SampleSink* sink, Controller* controller) {
+  const RigidPlant plant(s.vehicle, s.integrator);
+  return run_scenario(s, plant, s.initial, sink, controller);
+}
+
+nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int i = 0; i < M.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int k = 0; k < M.cols(); ++k) row.push_back(M(i, k));
+    j.push_back(row);
+  }
+  return j;
+}
+
+nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const ContactYawDesign& d,
+                            const std::string& plant_name) {
+  using nlohmann::json;
+  const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  json j;
+  j["scenario"] = s.name;
+  j["plant"] = plant_name;
+  j["controller"] = s.controller.type;
+  j["stable"] = r.stable;
+  j["diverged_at"] = opt(r.diverged_at);
+  j["divergence_reason"] = r.stable ? json(nullptr) : json(r.divergence_reason);
+  j["max_abs_contact_yaw"] = r.max_abs_contact_yaw;
+  j["max_abs_roll"] = r.max_abs_roll;
+  j["max_abs_contact_pitch"] = r.max_abs_contact_pitch;
+  j["settling_time_contact_yaw"] = opt(r.settling_time_contact_yaw);
+  j["contact_force"] = {{"mean", r.force_mean}, {"min", r.force_min}, {"max", r.force_max}};
+  j["saturation_fraction"] = r.saturation_fraction;
+  j["steps"] = r.steps;
+  j["simulated_time_s"] = r.simulated_time;
+  j["wall_time_s"] = r.wall_time_s;
+  j["steps_per_second"] = r.wall_time_s > 0 ? static_cast<double>(r.steps) / r.wall_time_s : 0.0;
+  j["seed"] = s.seed;
+  for (const auto& [k, v] : r.plant_metrics) j[k] = v;
+  j["design"] = {{"theta_bar", d.theta_bar}, {"thrust", d.thrust}, {"K", matrix_json(d.K)}, {"N", matrix_json(d.N)},
+                 {"model", d.model_source}};
+  j["units"] = "SI: s, rad, rad/s, N, N m; *_fraction in [0, 1]";
+  j["warnings"] = s.warnings;
+  return j;
+}
+
+std::vector<PlotSpec> standard_plots(const Scenario& s) {
+  std::vector<PlotSpec> p;
+  p.push_back({"angles.png", s.name + ": contact yaw, roll and contact pitch (figs. 10, 11)", "angle (rad)",
+               {{"contact_yaw", "contact yaw {/Symbol Y}"},
+                {"setpoint_contact_yaw", "contact yaw setpoint"},
+                {"roll", "roll {/Symbol f}"},
+                {"contact_pitch", "contact pitch {/Symbol Q}"}}});
+  p.push_back({"pitch.png", s.name + ": pitch (figs. 11, 17)", "angle (rad)", {{"pitch", "pitch {/Symbol q}"}}});
+  p.push_back({"contact_pitch.png", s.name + ": contact pitch (fig. 12)", "angle (rad)",
+               {{"contact_pitch", "contact pitch {/Symbol Q}"}}});
+  p.push_back({"force.png", s.name + ": force on the wall (fig. 18)", "force (N)",
+               {{"force_normal", "normal (x, into the wall)"},
+                {"force_lateral", "lateral (y)"},
+                {"force_vertical", "vertical (z)"},
+                {"setpoint_force", "force setpoint"}}});
+  p.push_back({"commands.png", s.name + ": delivered torques", "torque (N m)",
+               {{"torque_roll", "{/Symbol t}_{/Symbol f}"},
+                {"torque_pitch", "{/Symbol t}_{/Symbol q}"},
+                {"torque_yaw", "{/Symbol t}_{/Symbol y}"}}});
+  return p;
+}
+
+}  // namespace wallpush

@@ -1,0 +1,51 @@
+// wallpush/run.hpp: one scenario run, from a validated Scenario to its summary: builds the
+// controller, mixer and seeded disturbance, and runs the loop on the plant it is given
+// (the program picks the plant: rigid here, spring2d from sim2d/).
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "wallpush/controller.hpp"
+#include "wallpush/output.hpp"
+#include "wallpush/scenario.hpp"
+#include "wallpush/simulation.hpp"
+
+namespace wallpush {
+
+/// The scenario's controller (gains must be resolved first, see resolve_gains).
+std::unique_ptr<Controller> make_controller(const Scenario& s);
+
+/// The random engine of a run: mt19937_64 seeded with the scenario's seed.
+inline std::mt19937_64 run_engine(std::uint64_t seed) { return std::mt19937_64(seed); }
+
+/// Runs the scenario on `plant` from state x0. Optional controller override (a user's own).
+template <Plant P>
+RunSummary run_scenario(const Scenario& s, const P& plant, typename P::State x0, SampleSink* sink,
+                        Controller* controller = nullptr) {
+  std::unique_ptr<Controller> own;
+  if (!controller) {
+    own = make_controller(s);
+    controller = own.get();
+  }
+  const Mixer mixer(s.vehicle, s.saturation);
+  DisturbanceSource dist(s.disturbance.sigma);
+  auto rng = run_engine(s.seed);
+  return simulate(plant, std::move(x0), *controller, mixer, s.setpoints, dist, rng, s.loop(), sink);
+}
+
+/// Runs on the rigid plant.
+RunSummary run_rigid(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
+
+/// summary.json of a run (the design used, the metrics, timing).
+nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const ContactYawDesign& d,
+                            const std::string& plant_name);
+
+/// The report-style plots (figs. 10-12, 17, 18) drawn for every run.
+std::vector<PlotSpec> standard_plots(const Scenario& s);
+
+/// Matrix as nested JSON arrays (rows).
+nlohmann::json matrix_json(const Eigen::MatrixXd& M);
+
+}  // namespace wallpush

@@ -1,0 +1,243 @@
+// wallpush/simulation.hpp: the loop that composes a plant, a controller and the actuators.
+//
+// Per plant step k (t_k = k h):
+//   every n_c = period/h steps: y = measure(x), sp = setpoints(t_k), u_cmd = controller(t_k, y, sp),
+//                              u = mixer.deliver(u_cmd)   (zero-order hold until the next update)
+//   w = disturbance sample;  x <- plant.step(x, u, w, h)
+//   divergence check: non-finite state, or |Psi|, |Theta|, |phi| > divergence_angle, or
+//                     |theta| > pi/2  ->  stop, stable = false, diverged_at = t (a result, not an error)
+//   every n_o steps a row goes to the sink (state, delivered command, wall force, setpoints,
+//   plant-specific columns).
+// A Plant is any type with
+//   State step(const State&, const Command&, const AngularDisturbance&, double h) const;
+//   Measurement measure(const State&) const;   WallForce wall_force(const State&, const Command&) const;
+//   static bool finite(const State&);   MonitoredAngles angles(const State&) const;
+//   kExtraColumns;   void extra_values(const State&, std::span<double>) const;
+//   optionally  struct Metrics { void observe(const Plant&, const State&, double t, double h);
+//                                void write(std::vector<std::pair<std::string,double>>&) const; };
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wallpush/controller.hpp"
+#include "wallpush/disturbance.hpp"
+#include "wallpush/mixer.hpp"
+#include "wallpush/schedule.hpp"
+#include "wallpush/types.hpp"
+
+namespace wallpush {
+
+/// The plant interface: a pure step and what can be observed of a state.
+template <class P>
+concept Plant = requires(const P& p, const typename P::State& x, const Command& u, const AngularDisturbance& w,
+                         double h, std::span<double> out) {
+  { p.step(x, u, w, h) } -> std::convertible_to<typename P::State>;
+  { p.measure(x) } -> std::convertible_to<Measurement>;
+  { p.wall_force(x, u) } -> std::convertible_to<WallForce>;
+  { P::finite(x) } -> std::convertible_to<bool>;
+  { p.angles(x) } -> std::convertible_to<MonitoredAngles>;
+  { P::kExtraColumns.size() } -> std::convertible_to<std::size_t>;
+  p.extra_values(x, out);
+};
+
+/// Schedules of the setpoints, s -> SI value.
+struct SetpointSchedules {
+  Schedule force{2.0};        ///< N
+  Schedule contact_yaw{0.0};  ///< rad
+  Schedule altitude{0.0};     ///< m
+  Schedule lateral{0.0};      ///< m
+  Setpoints at(double t) const { return {force(t), contact_yaw(t), altitude(t), lateral(t)}; }
+};
+
+/// Timing and stopping rules of one run.
+struct LoopConfig {
+  double duration = 10.0;           ///< s
+  double time_step = 1e-3;          ///< plant step h, s
+  double output_period = 0.01;      ///< s between rows; 0 = no rows
+  double divergence_angle = 1.0;    ///< rad: |Psi|, |Theta| or |phi| beyond it ends the run
+};
+
+/// Receives the time-series rows of a run.
+class SampleSink {
+ public:
+  virtual ~SampleSink() = default;
+  /// Called once before the first row with the column names.
+  virtual void columns(const std::vector<std::string>& names) = 0;
+  /// One row, in the order of columns().
+  virtual void row(std::span<const double> values) = 0;
+};
+
+/// Scalar results of a run (summary.json).
+struct RunSummary {
+  bool stable = true;
+  std::optional<double> diverged_at;  ///< s
+  std::string divergence_reason;      ///< which quantity left its bound
+  double max_abs_contact_yaw = 0, max_abs_roll = 0, max_abs_contact_pitch = 0;  ///< rad
+  std::optional<double> settling_time_contact_yaw;  ///< s after the last setpoint change (2 % band)
+  /// Wall normal force, N, sampled at every controller update (and the final state).
+  double force_mean = 0, force_min = 0, force_max = 0;
+  std::int64_t force_samples = 0;
+  double saturation_fraction = 0;  ///< share of controller updates with a clipped motor
+  std::int64_t steps = 0, controller_updates = 0, saturated_updates = 0;
+  double simulated_time = 0;  ///< s
+  double wall_time_s = 0;     ///< s
+  std::vector<std::pair<std::string, double>> plant_metrics;  ///< plant-specific (e.g. slip)
+};
+
+/// Metrics accumulator of plant P: P::Metrics when the plant defines one, else nothing.
+template <class P>
+struct PlantMetricsOf {
+  struct None {
+    void observe(const P&, const typename P::State&, double, double) {}
+    void write(std::vector<std::pair<std::string, double>>&) const {}
+  };
+  using type = None;
+};
+template <class P>
+  requires requires { typename P::Metrics; }
+struct PlantMetricsOf<P> {
+  using type = typename P::Metrics;
+};
+
+/// Names of the common time-series columns (before the plant's own).
+std::vector<std::string> common_columns();
+
+/// Runs one simulation. The controller is reset first. Throws std::invalid_argument when the
+/// periods are not whole multiples of the time step (the scenario parser checks this first).
+template <Plant P, class Engine>
+RunSummary simulate(const P& plant, typename P::State x, Controller& controller, const Mixer& mixer,
+                    const SetpointSchedules& sp, DisturbanceSource& disturbance, Engine& rng,
+                    const LoopConfig& cfg, SampleSink* sink = nullptr) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double h = cfg.time_step;
+  const auto ratio = [h](double period) -> std::int64_t {
+    const double n = period / h;
+    const auto k = static_cast<std::int64_t>(std::llround(n));
+    if (k < 1 || std::abs(n - static_cast<double>(k)) > 1e-6 * n)
+      throw std::invalid_argument("period " + std::to_string(period) + " s is not a whole multiple of the time step");
+    return k;
+  };
+  const std::int64_t n_ctrl = ratio(controller.period());
+  const std::int64_t n_out = cfg.output_period > 0 ? ratio(cfg.output_period) : 0;
+  const auto n_steps = static_cast<std::int64_t>(std::llround(cfg.duration / h));
+
+  constexpr std::size_t n_extra = P::kExtraColumns.size();
+  std::vector<double> row;
+  if (sink) {
+    auto names = common_columns();
+    for (const char* c : P::kExtraColumns) names.emplace_back(c);
+    sink->columns(names);
+    row.resize(names.size());
+  }
+  typename PlantMetricsOf<P>::type metrics{};
+
+  RunSummary s;
+  controller.reset();
+  Command u{};
+  Setpoints now{};
+  bool saturated = false;
+  double force_sum = 0;
+  s.force_min = std::numeric_limits<double>::infinity();
+  s.force_max = -std::numeric_limits<double>::infinity();
+  // Settling: after the last contact-yaw setpoint change, the last time outside the 2 % band.
+  const double t_change = sp.contact_yaw.last_change_time();
+  const auto [yaw_before, yaw_after] = sp.contact_yaw.last_change();
+  const double band = 0.02 * std::abs(yaw_after - yaw_before);
+  const bool track_settling = band > 0;
+  double last_outside = t_change;
+
+  const auto emit = [&](double t, const typename P::State& xs, const WallForce& f) {
+    const Measurement y = plant.measure(xs);
+    std::size_t i = 0;
+    row[i++] = t;
+    for (double v : {y.contact_yaw, y.contact_yaw_rate, y.contact_pitch, y.contact_pitch_rate, y.roll, y.roll_rate,
+                     y.pitch, y.pitch_rate, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, f.normal, f.lateral,
+                     f.vertical})
+      row[i++] = v;
+    const Setpoints spt = sp.at(t);
+    row[i++] = spt.force;
+    row[i++] = spt.contact_yaw;
+    row[i++] = saturated ? 1.0 : 0.0;
+    if constexpr (n_extra > 0) plant.extra_values(xs, std::span<double>(row.data() + i, n_extra));
+    sink->row(row);
+  };
+
+  const auto add_force = [&](const WallForce& f) {
+    force_sum += f.normal;
+    ++s.force_samples;
+    s.force_min = std::min(s.force_min, f.normal);
+    s.force_max = std::max(s.force_max, f.normal);
+  };
+  std::int64_t k = 0;
+  for (; k < n_steps; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const bool update = k % n_ctrl == 0, record = sink && n_out && k % n_out == 0;
+    if (update) {
+      now = sp.at(t);
+      const Command cmd = controller.update(t, plant.measure(x), now);
+      u = mixer.deliver(cmd, &saturated);
+      ++s.controller_updates;
+      s.saturated_updates += saturated ? 1 : 0;
+    }
+    if (update || record) {
+      const WallForce f = plant.wall_force(x, u);
+      if (update) add_force(f);
+      if (record) emit(t, x, f);
+    }
+    const AngularDisturbance w = disturbance.sample(rng);
+    x = plant.step(x, u, w, h);
+    const double t1 = static_cast<double>(k + 1) * h;
+    metrics.observe(plant, x, t1, h);
+
+    const MonitoredAngles a = plant.angles(x);
+    const double a_yaw = std::abs(a.contact_yaw), a_roll = std::abs(a.roll), a_cp = std::abs(a.contact_pitch);
+    s.max_abs_contact_yaw = std::max(s.max_abs_contact_yaw, a_yaw);
+    s.max_abs_roll = std::max(s.max_abs_roll, a_roll);
+    s.max_abs_contact_pitch = std::max(s.max_abs_contact_pitch, a_cp);
+    if (track_settling && t1 >= t_change && std::abs(a.contact_yaw - yaw_after) > band) last_outside = t1;
+    const char* reason = nullptr;
+    if (!P::finite(x)) reason = "non-finite state";
+    else if (a_yaw > cfg.divergence_angle) reason = "contact_yaw";
+    else if (a_cp > cfg.divergence_angle) reason = "contact_pitch";
+    else if (a_roll > cfg.divergence_angle) reason = "roll";
+    else if (std::abs(a.pitch) > std::numbers::pi / 2) reason = "pitch";
+    if (reason) {
+      s.stable = false;
+      s.diverged_at = t1;
+      s.divergence_reason = reason;
+      ++k;
+      break;
+    }
+  }
+  s.steps = k;
+  s.simulated_time = static_cast<double>(k) * h;
+  if (s.stable) {
+    const WallForce f = plant.wall_force(x, u);
+    add_force(f);
+    if (sink && n_out && k % n_out == 0) emit(s.simulated_time, x, f);
+  }
+  s.force_mean = s.force_samples > 0 ? force_sum / static_cast<double>(s.force_samples) : 0.0;
+  if (s.force_samples == 0) s.force_min = s.force_max = 0;
+  s.saturation_fraction =
+      s.controller_updates ? static_cast<double>(s.saturated_updates) / static_cast<double>(s.controller_updates) : 0;
+  if (track_settling && s.stable && s.simulated_time > t_change) {
+    // Settled only if the band was held for the last part of the run.
+    if (last_outside < s.simulated_time) s.settling_time_contact_yaw = last_outside - t_change;
+  }
+  metrics.write(s.plant_metrics);
+  s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+}  // namespace wallpush

@@ -48,6 +48,7 @@ nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const Contac
   j["settling_time_contact_yaw"] = opt(r.settling_time_contact_yaw);
   j["contact_force"] = {{"mean", r.force_mean}, {"min", r.force_min}, {"max", r.force_max}};
   j["saturation_fraction"] = r.saturation_fraction;
+  j["first_saturation_at"] = opt(r.first_saturation_at);
   j["steps"] = r.steps;
   j["simulated_time_s"] = r.simulated_time;
   j["wall_time_s"] = r.wall_time_s;

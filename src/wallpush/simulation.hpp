@@ -89,6 +89,7 @@ struct RunSummary {
   double force_mean = 0, force_min = 0, force_max = 0;
   std::int64_t force_samples = 0;
   double saturation_fraction = 0;  ///< share of controller updates with a clipped motor
+  std::optional<double> first_saturation_at;  ///< s: first controller update with a clipped motor
   std::int64_t steps = 0, controller_updates = 0, saturated_updates = 0;
   double simulated_time = 0;  ///< s
   double wall_time_s = 0;     ///< s
@@ -188,7 +189,10 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
       const Command cmd = controller.update(t, plant.measure(x), now);
       u = mixer.deliver(cmd, &saturated);
       ++s.controller_updates;
-      s.saturated_updates += saturated ? 1 : 0;
+      if (saturated) {
+        ++s.saturated_updates;
+        if (!s.first_saturation_at) s.first_saturation_at = t;
+      }
     }
     if (update || record) {
       const WallForce f = plant.wall_force(x, u);

@@ -63,25 +63,32 @@ nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const Contac
 }
 
 std::vector<PlotSpec> standard_plots(const Scenario& s) {
-  std::vector<PlotSpec> p;
-  p.push_back({"angles.png", s.name + ": contact yaw, roll and contact pitch (figs. 10, 11)", "angle (rad)",
+  const auto plot = [&](std::string file, std::string title, std::string ylabel,
+                        std::vector<std::pair<std::string, std::string>> series) {
+    PlotSpec p;
+    p.file = std::move(file);
+    p.title = s.name + ": " + std::move(title);
+    p.ylabel = std::move(ylabel);
+    p.series = std::move(series);
+    return p;
+  };
+  return {plot("angles.png", "contact yaw, roll and contact pitch (figs. 10, 11)", "angle (rad)",
                {{"contact_yaw", "contact yaw {/Symbol Y}"},
                 {"setpoint_contact_yaw", "contact yaw setpoint"},
                 {"roll", "roll {/Symbol f}"},
-                {"contact_pitch", "contact pitch {/Symbol Q}"}}});
-  p.push_back({"pitch.png", s.name + ": pitch (figs. 11, 17)", "angle (rad)", {{"pitch", "pitch {/Symbol q}"}}});
-  p.push_back({"contact_pitch.png", s.name + ": contact pitch (fig. 12)", "angle (rad)",
-               {{"contact_pitch", "contact pitch {/Symbol Q}"}}});
-  p.push_back({"force.png", s.name + ": force on the wall (fig. 18)", "force (N)",
+                {"contact_pitch", "contact pitch {/Symbol Q}"}}),
+          plot("pitch.png", "pitch (figs. 11, 17)", "angle (rad)", {{"pitch", "pitch {/Symbol q}"}}),
+          plot("contact_pitch.png", "contact pitch (fig. 12)", "angle (rad)",
+               {{"contact_pitch", "contact pitch {/Symbol Q}"}}),
+          plot("force.png", "force on the wall (fig. 18)", "force (N)",
                {{"force_normal", "normal (x, into the wall)"},
                 {"force_lateral", "lateral (y)"},
                 {"force_vertical", "vertical (z)"},
-                {"setpoint_force", "force setpoint"}}});
-  p.push_back({"commands.png", s.name + ": delivered torques", "torque (N m)",
+                {"setpoint_force", "force setpoint"}}),
+          plot("commands.png", "delivered torques", "torque (N m)",
                {{"torque_roll", "{/Symbol t}_{/Symbol f}"},
                 {"torque_pitch", "{/Symbol t}_{/Symbol q}"},
-                {"torque_yaw", "{/Symbol t}_{/Symbol y}"}}});
-  return p;
+                {"torque_yaw", "{/Symbol t}_{/Symbol y}"}})};
 }
 
 }  // namespace wallpush

@@ -42,6 +42,9 @@ nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const Contac
   j["stable"] = r.stable;
   j["diverged_at"] = opt(r.diverged_at);
   j["divergence_reason"] = r.stable ? json(nullptr) : json(r.divergence_reason);
+  j["failure"] = r.failure ? json{{"quantity", r.failure->quantity}, {"time", r.failure->time}, {"source", r.failure->source}}
+                           : json(nullptr);
+  j["interrupted"] = r.interrupted;
   j["max_abs_contact_yaw"] = r.max_abs_contact_yaw;
   j["max_abs_roll"] = r.max_abs_roll;
   j["max_abs_contact_pitch"] = r.max_abs_contact_pitch;

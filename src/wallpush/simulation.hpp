@@ -17,7 +17,9 @@
 //                                void write(std::vector<std::pair<std::string,double>>&) const; };
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
@@ -66,6 +68,14 @@ struct LoopConfig {
   double time_step = 1e-3;          ///< plant step h, s
   double output_period = 0.01;      ///< s between rows; 0 = no rows
   double divergence_angle = 1.0;    ///< rad: |Psi|, |Theta| or |phi| beyond it ends the run
+  const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by a signal handler) to end the run early
+};
+
+/// A numerical fault or exception that ended a run: which quantity, when, and where.
+struct RunFailure {
+  std::string quantity;  ///< e.g. "roll_rate", "controller output torque_yaw", "exception: ..."
+  double time = 0;       ///< s
+  std::string source;    ///< "plant rigid", "controller contact", ...
 };
 
 /// Receives the time-series rows of a run.
@@ -83,6 +93,8 @@ struct RunSummary {
   bool stable = true;
   std::optional<double> diverged_at;  ///< s
   std::string divergence_reason;      ///< which quantity left its bound
+  std::optional<RunFailure> failure;  ///< a non-finite value or an exception stopped the run
+  bool interrupted = false;           ///< LoopConfig::stop was set
   double max_abs_contact_yaw = 0, max_abs_roll = 0, max_abs_contact_pitch = 0;  ///< rad
   std::optional<double> settling_time_contact_yaw;  ///< s after the last setpoint change (2 % band)
   /// Wall normal force, N, sampled at every controller update (and the final state).
@@ -110,6 +122,19 @@ template <class P>
 struct PlantMetricsOf<P> {
   using type = typename P::Metrics;
 };
+
+/// The plant's name for messages ("plant" when it has no static name()).
+template <class P>
+std::string plant_label() {
+  if constexpr (requires { P::name(); }) return "plant " + std::string(P::name());
+  else return "plant";
+}
+
+/// The first non-finite quantity of a measurement ("" when all are finite).
+std::string first_non_finite(const Measurement& y);
+/// The first non-finite field of a command or wall force ("" when all are finite).
+std::string first_non_finite(const Command& u);
+std::string first_non_finite(const WallForce& f);
 
 /// Names of the common time-series columns (before the plant's own).
 std::vector<std::string> common_columns();
@@ -184,9 +209,32 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   for (; k < n_steps; ++k) {
     const double t = static_cast<double>(k) * h;
     const bool update = k % n_ctrl == 0, record = sink && n_out && k % n_out == 0;
+    const auto fail = [&](std::string quantity, double when, std::string source) {
+      s.failure = RunFailure{std::move(quantity), when, std::move(source)};
+      s.stable = false;
+      s.diverged_at = when;
+      s.divergence_reason = "failure";
+    };
+    if (cfg.stop && (k & 1023) == 0 && cfg.stop->load(std::memory_order_relaxed)) {
+      s.interrupted = true;
+      break;
+    }
     if (update) {
       now = sp.at(t);
-      const Command cmd = controller.update(t, plant.measure(x), now);
+      Command cmd;
+      try {
+        cmd = controller.update(t, plant.measure(x), now);
+      } catch (const std::exception& e) {
+        fail(std::string("exception: ") + e.what(), t, "controller " + controller.name());
+        break;
+      } catch (...) {
+        fail("exception of unknown type", t, "controller " + controller.name());
+        break;
+      }
+      if (const std::string bad = first_non_finite(cmd); !bad.empty()) {
+        fail("controller output " + bad, t, "controller " + controller.name());
+        break;
+      }
       u = mixer.deliver(cmd, &saturated);
       ++s.controller_updates;
       if (saturated) {
@@ -196,6 +244,10 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     }
     if (update || record) {
       const WallForce f = plant.wall_force(x, u);
+      if (const std::string bad = first_non_finite(f); !bad.empty()) {
+        fail(bad, t, plant_label<P>());
+        break;
+      }
       if (update) add_force(f);
       if (record) emit(t, x, f);
     }
@@ -210,9 +262,14 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     s.max_abs_roll = std::max(s.max_abs_roll, a_roll);
     s.max_abs_contact_pitch = std::max(s.max_abs_contact_pitch, a_cp);
     if (track_settling && t1 >= t_change && std::abs(a.contact_yaw - yaw_after) > band) last_outside = t1;
+    if (!P::finite(x)) {
+      const std::string bad = first_non_finite(plant.measure(x));
+      fail(bad.empty() ? "state" : bad, t1, plant_label<P>());
+      ++k;
+      break;
+    }
     const char* reason = nullptr;
-    if (!P::finite(x)) reason = "non-finite state";
-    else if (a_yaw > cfg.divergence_angle) reason = "contact_yaw";
+    if (a_yaw > cfg.divergence_angle) reason = "contact_yaw";
     else if (a_cp > cfg.divergence_angle) reason = "contact_pitch";
     else if (a_roll > cfg.divergence_angle) reason = "roll";
     else if (std::abs(a.pitch) > std::numbers::pi / 2) reason = "pitch";
@@ -226,9 +283,9 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   }
   s.steps = k;
   s.simulated_time = static_cast<double>(k) * h;
-  if (s.stable) {
+  if (s.stable && !s.interrupted) {
     const WallForce f = plant.wall_force(x, u);
-    add_force(f);
+    if (first_non_finite(f).empty()) add_force(f);
     if (sink && n_out && k % n_out == 0) emit(s.simulated_time, x, f);
   }
   s.force_mean = s.force_samples > 0 ? force_sum / static_cast<double>(s.force_samples) : 0.0;

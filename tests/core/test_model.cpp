@@ -180,3 +180,19 @@ TEST(Mixer, SaturationClipsAndIsReported) {
   EXPECT_FALSE(sat);
   EXPECT_EQ(id.thrust, 40.0);
 }
+
+#include "wallpush/scenario.hpp"
+
+TEST(Vehicle, ShippedVehicleFileEqualsTheBuiltIn) {
+  const VehicleParams f = load_vehicle_file(std::string(WALLPUSH_SCENARIOS) + "/vehicles/report-quadrotor.yaml");
+  const VehicleParams b;
+  EXPECT_EQ(f.mass, b.mass);
+  EXPECT_EQ(f.arm_mass, b.arm_mass);
+  EXPECT_EQ(f.arm_length, b.arm_length);
+  EXPECT_EQ(f.contact_distance, b.contact_distance);
+  EXPECT_EQ(f.max_motor_thrust, b.max_motor_thrust);
+  EXPECT_EQ(f.yaw_moment_coefficient, b.yaw_moment_coefficient);
+  EXPECT_EQ(f.end_effector_mass, b.end_effector_mass);
+  EXPECT_FALSE(f.inertia.roll.has_value());
+  EXPECT_FALSE(f.friction.has_value());
+}

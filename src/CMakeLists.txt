@@ -17,6 +17,7 @@ add_library(wallpush_core
   wallpush/scenario.cpp
   wallpush/output.cpp
   wallpush/run.cpp
+  wallpush/interrupt.cpp
 )
 add_library(wallpush::core ALIAS wallpush_core)
 set_target_properties(wallpush_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

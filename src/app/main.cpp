@@ -7,10 +7,27 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include <csignal>
+
 #include "wallpush/error.hpp"
+#include "wallpush/interrupt.hpp"
 #include "wallpush/version.hpp"
 
+namespace {
+/// SIGINT/SIGTERM: ask the running command to stop (it cleans up and exits 128 + signal); a
+/// second signal ends the process at once.
+extern "C" void on_signal(int sig) {
+  if (wallpush::interrupt_requested().exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+  wallpush::interrupt_signal() = sig;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   CLI::App app{"wallpush " WALLPUSH_VERSION
                ": simulator and identification toolkit for multirotors pushing against walls.\n"
                "Units are SI throughout: s, m, kg, N, N m, rad, rad/s."};
@@ -31,7 +48,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return cmds.run();
+    const int rc = cmds.run();
+    if (wallpush::interrupt_requested()) {
+      std::cerr << "wallpush: interrupted: nothing half-written was left behind\n";
+      return 128 + wallpush::interrupt_signal().load();
+    }
+    return rc;
+  } catch (const wallpush::Interrupted&) {
+    std::cerr << "wallpush: interrupted: nothing half-written was left behind\n";
+    return 128 + wallpush::interrupt_signal().load();
   } catch (const wallpush::InputError& e) {
     std::cerr << "wallpush: error: " << e.what() << "\n";
     return 2;

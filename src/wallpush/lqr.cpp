@@ -8,8 +8,11 @@
 //              X = Re(U21 U11^{-1})  (solved, not inverted), symmetrised.
 // Newton-Kleinman: K_k = R^{-1} B^T X_k, A_k = A - B K_k, X_{k+1} solves the Lyapunov equation
 //              A_k^T X + X A_k + Q + K_k^T R K_k = 0 (Bartels-Stewart on the complex Schur form
-//              of A_k); a step is kept only if it lowers the residual (at most 3 steps).
-// Residual:    ||A^T X + X A - X G X + Q||_F / max(1, ||Q||_F).
+//              of A_k), computed as X_{k+1} = X_k + D with A_k^T D + D A_k + CARE(X_k) = 0
+//              (the same step); kept only if it lowers the residual (at most 3 steps).
+// Residual:    ||A^T X + X A - X G X + Q||_F / (||Q||_F + 2 ||A||_F ||X||_F + ||X||_F^2 ||G||_F),
+//              the backward error: the CARE residual relative to the size of the terms that
+//              cancel (scale-free; rounding level is ~1e-16 whatever the scaling of the problem).
 // Checks:      PBH stabilisability rank [A - l I, B] = n and detectability
 //              rank [A - l I; Q^{1/2}] = n for eigenvalues l of A with Re(l) >= -1e-9;
 //              Hamiltonian eigenvalues with |Re| <= 1e-10 ||H||_F mean no stabilising solution.
@@ -297,9 +300,6 @@ RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& 
   // right-hand side at the size of the residual instead of the size of X.
   MatrixXd Res = care_residual_matrix(A, G, Q, X);
   double residual = Res.norm() / std::max(1.0, Q.norm());
-#ifdef WALLPUSH_LQR_DEBUG
-  std::fprintf(stderr, "schur residual %.3g\n", residual);
-#endif
   for (int step = 0; step < kMaxNewtonSteps; ++step) {
     const MatrixXd Kk = rllt.solve(B.transpose() * X);
     const MatrixXd Ak = A - B * Kk;
@@ -308,9 +308,6 @@ RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& 
     const MatrixXd Xn = X + D;
     const MatrixXd Resn = care_residual_matrix(A, G, Q, Xn);
     const double rn = Resn.norm() / std::max(1.0, Q.norm());
-#ifdef WALLPUSH_LQR_DEBUG
-    std::fprintf(stderr, "newton %d residual %.3g\n", step, rn);
-#endif
     if (!(rn < residual)) break;
     X = Xn;
     Res = Resn;
@@ -337,7 +334,7 @@ RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& 
   r.X = X;
   r.K = K;
   r.closed_loop_poles = poles;
-  r.residual = residual;
+  r.residual = Res.norm() / (Q.norm() + 2.0 * A.norm() * X.norm() + X.squaredNorm() * G.norm());
   return r;
 }
 

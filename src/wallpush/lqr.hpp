@@ -29,7 +29,8 @@ struct RiccatiResult {
   Eigen::MatrixXd X;                 ///< stabilising solution (n x n), empty on failure
   Eigen::MatrixXd K;                 ///< LQR gain R^{-1} B^T X (m x n), empty on failure
   Eigen::VectorXcd closed_loop_poles;///< eigenvalues of A - B K, sorted by real part then imag
-  double residual = 0.0;             ///< ||CARE(X)||_F / max(1, ||Q||_F)
+  /// Backward error ||CARE(X)||_F / (||Q||_F + 2 ||A||_F ||X||_F + ||X||_F^2 ||B R^-1 B^T||_F).
+  double residual = 0.0;
   std::string message;               ///< empty when ok
   bool ok() const { return status == RiccatiStatus::ok; }
 };

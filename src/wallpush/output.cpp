@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "wallpush/error.hpp"
+#include "wallpush/interrupt.hpp"
 
 namespace wallpush {
 
@@ -36,6 +37,7 @@ OutputDirectory::~OutputDirectory() {
 }
 
 void OutputDirectory::commit() {
+  if (interrupt_requested()) throw Interrupted();
   std::error_code ec;
   fs::path old;
   if (fs::exists(target_, ec)) {

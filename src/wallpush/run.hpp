@@ -8,6 +8,7 @@
 #include <random>
 
 #include "wallpush/controller.hpp"
+#include "wallpush/interrupt.hpp"
 #include "wallpush/output.hpp"
 #include "wallpush/scenario.hpp"
 #include "wallpush/simulation.hpp"
@@ -21,6 +22,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s);
 inline std::mt19937_64 run_engine(std::uint64_t seed) { return std::mt19937_64(seed); }
 
 /// Runs the scenario on `plant` from state x0. Optional controller override (a user's own).
+/// Polls interrupt_requested(): an interrupted run returns with `interrupted` set.
 template <Plant P>
 RunSummary run_scenario(const Scenario& s, const P& plant, typename P::State x0, SampleSink* sink,
                         Controller* controller = nullptr) {
@@ -32,7 +34,9 @@ RunSummary run_scenario(const Scenario& s, const P& plant, typename P::State x0,
   const Mixer mixer(s.vehicle, s.saturation);
   DisturbanceSource dist(s.disturbance.sigma);
   auto rng = run_engine(s.seed);
-  return simulate(plant, std::move(x0), *controller, mixer, s.setpoints, dist, rng, s.loop(), sink);
+  LoopConfig cfg = s.loop();
+  cfg.stop = &interrupt_requested();
+  return simulate(plant, std::move(x0), *controller, mixer, s.setpoints, dist, rng, cfg, sink);
 }
 
 /// Runs on the rigid plant.

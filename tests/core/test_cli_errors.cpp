@@ -115,3 +115,19 @@ TEST(CliErrors, BadCommandLine) {
   EXPECT_EQ(d.code, 2);
   EXPECT_NE(d.err.find("--force-range"), std::string::npos) << d.err;
 }
+
+TEST(CliErrors, SigtermMidRunLeavesNoOutputAndSaysSo) {
+  const auto dir = scratch("term");
+  write_file(dir / "long.yaml", "duration: 100000\noutput:\n  rate: 10\n  plots: false\n");
+  const auto out = dir / "out";
+  // timeout sends SIGTERM after 0.5 s; --preserve-status returns the program's own exit code.
+  const std::string cmd = "timeout --preserve-status -s TERM 0.5 '" + std::string(WALLPUSH_EXE) + "' run '" +
+                          (dir / "long.yaml").string() + "' -o '" + out.string() + "' 2> '" + (dir / "err").string() + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + 15);
+  EXPECT_NE(read_file(dir / "err").find("interrupted"), std::string::npos) << read_file(dir / "err");
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find("out."), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}

@@ -58,15 +58,12 @@ void expect_consistent(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, 
   // K = R^{-1} B^T X
   EXPECT_LE((R * r.K - B.transpose() * r.X).norm(),
             1e-10 * std::max(1.0, (B.transpose() * r.X).norm()));
-  // reported residual matches an independent computation
-  // reported residual matches an independent computation, up to the rounding noise of
-  // evaluating it (eps times the size of the terms that cancel)
+  // reported residual (the backward error) matches an independent computation, up to the
+  // rounding noise of evaluating it
   const MatrixXd G = B * R.inverse() * B.transpose();
-  const double noise = 1e3 * std::numeric_limits<double>::epsilon() *
-                       (2 * A.norm() * r.X.norm() + r.X.squaredNorm() * G.norm() + Q.norm()) /
-                       std::max(1.0, Q.norm());
-  const double res = raw_residual(A, B, Q, R, r.X) / std::max(1.0, Q.norm());
-  EXPECT_NEAR(r.residual, res, 1e-3 * res + noise);
+  const double scale = 2 * A.norm() * r.X.norm() + r.X.squaredNorm() * G.norm() + Q.norm();
+  const double res = raw_residual(A, B, Q, R, r.X) / scale;
+  EXPECT_NEAR(r.residual, res, 1e-3 * res + 1e3 * std::numeric_limits<double>::epsilon());
   // poles sorted, all Re < 0, equal to the spectrum of A - B K
   for (Eigen::Index i = 0; i < n; ++i) {
     EXPECT_LT(r.closed_loop_poles(i).real(), 0.0);
@@ -160,13 +157,12 @@ TEST(Lqr, StablePlantZeroQGivesZeroGain) {
 
 // 3. Random stabilisable systems, including repeated eigenvalues and stiff ones.
 //
-// Accuracy is checked two ways. (a) Scale-free: the backward error ||CARE(X)||_F / scale with
-// scale = 2 ||A|| ||X|| + ||X||^2 ||G|| + ||Q|| (the size of the terms that cancel) must be at
-// rounding level, < 1e-14, for every draw. (b) The solver's own residual (normalised only by
-// max(1, ||Q||)) must be < 1e-9 whenever double precision can reach that, i.e. whenever the
-// rounding floor eps * scale / max(1, ||Q||) is below 1e-10. Badly scaled or weakly
-// controllable draws (||X|| ~ 1e4..1e6) have a floor above 1e-9: no double-precision X can
-// meet (b) there, so they are held to (a) only.
+// The reported residual is the backward error ||CARE(X)||_F / scale with
+// scale = 2 ||A|| ||X|| + ||X||^2 ||G|| + ||Q|| (the size of the terms that cancel): it must be
+// below 1e-9 for every draw (and is at rounding level, < 1e-14, in fact). Also recorded: the
+// absolute residual normalised by max(1, ||Q||), which double precision cannot bring below 1e-9
+// for badly scaled draws (||X|| ~ 1e4..1e7: the rounding floor eps * scale is above it); it is
+// held to 1e-9 where that floor is below 1e-10.
 TEST(Lqr, RandomSystems) {
   std::mt19937 rng(20240611u);
   std::normal_distribution<double> N01(0.0, 1.0);
@@ -237,19 +233,21 @@ TEST(Lqr, RandomSystems) {
     const MatrixXd G = B * R.inverse() * B.transpose();
     const double scale = 2 * A.norm() * r.X.norm() + r.X.squaredNorm() * G.norm() + Q.norm();
     const double backward = raw_residual(A, B, Q, R, r.X) / scale;
+    EXPECT_LT(r.residual, 1e-9) << "||X|| = " << r.X.norm();
     EXPECT_LT(backward, 1e-14) << "||X|| = " << r.X.norm();
     worst_backward = std::max(worst_backward, backward);
+    const double absolute = raw_residual(A, B, Q, R, r.X) / std::max(1.0, Q.norm());
     const double floor = eps * scale / std::max(1.0, Q.norm());
     if (floor < 1e-10) {
-      EXPECT_LT(r.residual, 1e-9) << "||X|| = " << r.X.norm();
-      worst_well_scaled = std::max(worst_well_scaled, r.residual);
+      EXPECT_LT(absolute, 1e-9) << "||X|| = " << r.X.norm();
+      worst_well_scaled = std::max(worst_well_scaled, absolute);
       ++held_to_1e9;
     }
     worst = std::max(worst, r.residual);
     ++tested;
   }
   std::printf("[   info   ] random systems: %d solved, %d skipped, %d open-loop unstable; "
-              "residual < 1e-9 required for %d: worst %.3g; worst overall %.3g; "
+              "absolute residual < 1e-9 required for %d: worst %.3g; worst reported residual %.3g; "
               "worst backward error %.3g\n",
               tested, skipped, unstable_plants, held_to_1e9, worst_well_scaled, worst,
               worst_backward);

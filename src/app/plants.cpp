@@ -17,7 +17,8 @@ RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* control
   if (s.plant == "spring2d") {
     // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
     if (!controller && s.spring2d.wall_slide.enabled) {
-      sim2d::WallSlideController slide(make_controller(s), s.vehicle.contact_distance, s.spring2d.wall_slide);
+      sim2d::WallSlideController slide(make_controller(s), s.vehicle.contact_distance, s.spring2d.wall_slide,
+                                       s.spring2d.friction_static);
       return sim2d::run_spring2d(s, sink, &slide);
     }
     return sim2d::run_spring2d(s, sink, controller);

@@ -69,8 +69,8 @@ struct PlotSpec {
   std::string xlabel = "time t (s)";
   std::string xcolumn = "t";
   std::string style = "lines";
-  std::string shade_column;  ///< if set: intervals where this column is 0 are shaded (e.g. "stick")
-  std::string shade_title;   ///< legend of the shading
+  std::string shade_column{};  ///< if set: intervals where this column is 0 are shaded (e.g. "stick")
+  std::string shade_title{};   ///< legend of the shading
 };
 
 /// Draws the plots with gnuplot from `csv` (in `dir`). Returns "" on success, otherwise why

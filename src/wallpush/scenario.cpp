@@ -343,17 +343,17 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
     sp.stiffness = m.positive("stiffness", sp.stiffness);
     sp.damping = m.number("damping", sp.damping, 0, kInf);
     sp.bending_stiffness = m.number("bending_stiffness", sp.bending_stiffness, 0, kInf);
-    const double k_max = spring2d_max_stiffness(s.vehicle.end_effector_mass, h);
+    const double k_max = spring2d_max_stiffness(s.vehicle.mass, h);
     if (sp.stiffness > k_max)
-      m.fail("stiffness", "k = " + num(sp.stiffness) + " N/m is above the stable limit k_max = 4 m_ee / h^2 = " +
-                              num(k_max) + " N/m for end_effector_mass " + num(s.vehicle.end_effector_mass) +
-                              " kg at time_step " + num(h) + " s");
+      m.fail("stiffness", "k = " + num(sp.stiffness) + " N/m is above the limit k_max = min(4 m / h^2, 1 N / 2^-23 m) = " +
+                              num(k_max) + " N/m that a time_step of " + num(h) + " s integrates stably (vehicle mass " +
+                              num(s.vehicle.mass) + " kg)");
     m.finish();
   } else r.node("spring");
-  if (spring && sp.stiffness > spring2d_max_stiffness(s.vehicle.end_effector_mass, h))
-    r.fail("time_step", "the default spring stiffness " + num(sp.stiffness) + " N/m is above the stable limit " +
-                            num(spring2d_max_stiffness(s.vehicle.end_effector_mass, h)) +
-                            " N/m (4 m_ee / h^2): give a smaller time_step or spring.stiffness");
+  if (spring && sp.stiffness > spring2d_max_stiffness(s.vehicle.mass, h))
+    r.fail("time_step", "the default spring stiffness " + num(sp.stiffness) + " N/m is above the limit " +
+                            num(spring2d_max_stiffness(s.vehicle.mass, h)) +
+                            " N/m (min(4 m / h^2, 1 N / 2^-23 m)): give a smaller time_step or spring.stiffness");
   if (spring && sp.bending_stiffness > 0 && sp.bending_stiffness < s.setpoints.force.max() * s.vehicle.contact_distance)
     s.warnings.push_back("spring.bending_stiffness " + num(sp.bending_stiffness) + " N m/rad is below N L = " +
                          num(s.setpoints.force.max() * s.vehicle.contact_distance) +
@@ -383,9 +383,14 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
     const MapReader w = r.map("wall_slide");
     auto& g = sp.wall_slide;
     g.enabled = true;
+    g.release_below = w.number("release_below", g.release_below, 0, 10);
     g.kp = w.number("kp", g.kp, 0, kInf);
     g.kd = w.number("kd", g.kd, 0, kInf);
-    g.max_ratio = w.number("max_ratio", g.max_ratio, 0, 10);
+    g.max_roll = w.number("max_roll", g.max_roll, 0, 0.5);
+    g.roll_kp = w.number("roll_kp", g.roll_kp, 0, kInf);
+    g.roll_kd = w.number("roll_kd", g.roll_kd, 0, kInf);
+    g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
+    g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
     w.finish();
   } else r.node("wall_slide");
   r.finish();

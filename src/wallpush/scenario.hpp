@@ -36,25 +36,37 @@ struct ControllerConfig {
 };
 
 /// `wall_slide:` (plant: spring2d): the wall-slide controller wrapped around the contact
-/// controller (sim2d/wallpush/sim2d/wall_slide_controller.hpp).
+/// controller (sim2d/wallpush/sim2d/wall_slide_controller.hpp). Released brake = mu_s(t) of the
+/// scenario's friction schedule below `release_below` (the controller plans the brake).
 struct WallSlideConfig {
-  bool enabled = false;    ///< true when the scenario has a `wall_slide:` block
-  double kp = 20.0;        ///< tan(Psi_sp) per m of lateral tip error, 1/m
-  double kd = 6.0;         ///< tan(Psi_sp) per m/s of tip velocity, s/m
-  double max_ratio = 0.3;  ///< largest |tan(Psi_sp)|: lateral/normal force ratio it may ask for
+  bool enabled = false;       ///< true when the scenario has a `wall_slide:` block
+  double release_below = 0.3; ///< mu_s under which the brake counts as released (slide mode)
+  double kp = 1.5;            ///< roll setpoint per m of lateral tip error, rad/m
+  double kd = 1.0;            ///< roll setpoint per m/s of tip velocity, rad s/m
+  double max_roll = 0.03;     ///< largest |roll setpoint| while sliding, rad
+  double roll_kp = 3.0;       ///< roll PD while sliding, N m/rad
+  double roll_kd = 0.4;       ///< N m s/rad
+  double yaw_kp = 6.0;        ///< contact-yaw hold while sliding, N m/rad (> N r: see the header)
+  double yaw_kd = 0.8;        ///< N m s/rad
 };
 
-/// Largest axial arm stiffness (N/m) the spring plant accepts at step h (s) for an end-effector
-/// of mass m_ee (kg): the arm's free axial mode (omega^2 = k / m_ee, the vehicle being 42 times
-/// heavier) must satisfy omega h <= 2, k_max = 4 m_ee / h^2 (1.32e5 N/m for 33 g at 1 ms).
-/// Beyond it Box2D's soft wheel-joint spring is over-damped to a stiff constraint whose
-/// Gauss-Seidel coupling with the contact no longer converges in the iterations used, and the
-/// explicit reading of l - r loses float digits. See sim2d/README.md.
-inline double spring2d_max_stiffness(double end_effector_mass, double h) { return 4.0 * end_effector_mass / (h * h); }
+/// Largest axial arm stiffness (N/m) the spring plant integrates at step h (s) with a vehicle
+/// of mass m (kg): the smaller of
+///   4 m / h^2     the arm's mode against the wall (omega^2 = k / m) resolved by the step,
+///                 omega h <= 2 (5.6e6 N/m for 1.4 kg at 1 ms); beyond it Box2D's implicit soft
+///                 spring no longer integrates the mode (numerical damping omega h / 2 > 1)
+///   1 N / 2^-23 m one float step of Box2D's positions near 1 m (1.19e-7 m) must stay below the
+///                 deflection of 1 N (8.4e6 N/m); beyond it l - r and the force are float noise.
+/// Measured (1.4 kg, 33 g, 1 ms, 7 N): the normal force within 1e-5 relative up to 2e6 N/m,
+/// 0.5 % off at 1e7, 2 % at 1e8. See sim2d/README.md.
+inline double spring2d_max_stiffness(double vehicle_mass, double h) {
+  const double resolved = 4.0 * vehicle_mass / (h * h), float_resolution = 1.0 / 0x1p-23;
+  return resolved < float_resolution ? resolved : float_resolution;
+}
 
 /// Spring/Box2D plant parameters (`plant: spring2d`); plain data here, used by sim2d/.
 struct Spring2dConfig {
-  double stiffness = 2.0e4;       ///< axial arm stiffness k, N/m (eq. 34)
+  double stiffness = 1.0e5;       ///< axial arm stiffness k, N/m (eq. 34): 0.15 mm at 15 N
   double damping = 60.0;          ///< axial damping, N s/m
   double bending_stiffness = 0;   ///< optional yaw stiffness of the arm about the wrist, N m/rad (0 = rigid in yaw)
   Schedule friction_static{0.8};  ///< mu_s(t)

@@ -1,0 +1,143 @@
+// wallpush/sim2d/spring_plant.hpp: the spring centre-of-mass/end-effector plant of report
+// section 10.2, completed, on Box2D 2.4.1 (see sim2d/README.md for the solver choices).
+//
+// Axes: the wall frame W of types.hpp in the horizontal plane: Box2D x = W x = wall normal
+// INTO the wall (the wall is the half plane x > 0), Box2D y = W y = lateral. Psi is measured
+// from +x towards +y. The origin is the end-effector's rest point on the wall.
+//
+// Bodies: the vehicle (mass m, yaw inertia I_psi about its centre of mass, no fixture) and the
+// end-effector (mass m_ee, a circle of radius R, fixed rotation so it slides instead of rolling).
+// The vehicle carries the vehicle's whole mass m (the rigid model's I_Psi = I_psi + m r^2 is
+// then reproduced exactly when the contact sticks); the end-effector adds m_ee at the tip.
+//
+//   eq. 29 (horizontal part), at the centre of mass, psi = body yaw:
+//     F_UAV = Rz(psi) [S_theta C_phi T, -S_phi T]^T
+//   eq. 3, third row, a torque on the vehicle's yaw:
+//     tau_z = -S_theta tau_phi + C_theta S_phi tau_theta + C_theta C_phi tau_psi
+//   eqs. 30-31:  m a_com = F_UAV - F_spring + F_gust,   m_ee a_ee = F_wall + F_spring
+//   eqs. 32-35:  d = p_ee - p_com,  l = |d|,  f_spring = k (l - r) + c l',  F_spring = f_spring d/l
+//     (Box2D wheel joint: the arm is a line fixed in the vehicle frame, rigid in yaw relative to
+//      the vehicle; its axial soft spring is k, c with rest length r. With bending_stiffness
+//      k_b > 0 the line is replaced by a distance spring and a torsional spring k_b on the arm
+//      angle beta = atan2(d) - psi: torque +k_b beta on the vehicle, force k_b beta / l on the
+//      end-effector perpendicular to d.)
+//   eq. 36:      Psi = atan2(d_y, d_x)        (the report's arctan(d[1]/d[2]) in these axes)
+//   eqs. 37-38:  F_wall = [-N, F_f]: N >= 0 from the contact; the friction on the end-effector
+//                F_f opposes its sliding velocity v_y:  F_f = -mu_k N sign(v_y) while sliding,
+//                |F_f| <= mu_s N while stuck. (The report's m = -1 for Psi >= 0: a compressed
+//                arm at Psi > 0 pushes the end-effector to +y, friction acts towards -y.)
+//                The force ON the wall (WallForce, timeseries force_normal/_lateral) is -F_wall.
+//   Stick/slip: stuck -> sliding when the friction impulse is saturated at mu_s N h and
+//                |v_y| >= stick_velocity; sliding -> stuck when |v_y| < stick_velocity. The flag
+//                set after step i selects mu_s or mu_k for step i+1 (PreSolve SetFriction).
+//   Gust (the contact-yaw disturbance w_Psi, as in the rigid plant an external load on the
+//                vehicle that the wall does not feel directly): the force and torque that turn
+//                the vehicle about the contact point at w_Psi with no reaction there,
+//                F_gust = -m r w_Psi e_y' at the centre of mass, tau_gust = I_psi w_Psi,
+//                e_y' = (-S_Psi, C_Psi); (m r^2 + I_psi) w_Psi = I_Psi w_Psi as in eq. 8.
+//   Roll, pitch and contact pitch evolve as in the rigid plant (rigid_model.hpp eqs. 15, 18 and
+//   the pitch equation), with the same integrator; the wall's vertical force is the rigid one.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wallpush/rigid_plant.hpp"
+#include "wallpush/scenario.hpp"
+#include "wallpush/types.hpp"
+#include "wallpush/vehicle.hpp"
+
+namespace wallpush::sim2d {
+
+struct Box2dWorld;  // the Box2D world of a run (spring_plant.cpp)
+
+/// Radius of the end-effector's circle, m (its size does not enter the model: it is rigid in
+/// rotation and its centre is the contact point's position).
+inline constexpr double kEndEffectorRadius = 0.01;
+
+/// One state of the spring plant: plain doubles (copied out of Box2D after every step) plus a
+/// handle to the Box2D world that produced it, which the next step continues.
+struct SpringState {
+  /// [Psi, Psi', Theta, Theta', phi, phi', theta, theta']: Psi and Psi' from the geometry
+  /// (eq. 36), the rest integrated as in the rigid plant. rad, rad/s.
+  RigidState rigid = RigidState::Zero();
+  double t = 0;                                ///< s
+  std::int64_t steps = 0;                      ///< steps taken since the initial state
+  double com_x = 0, com_y = 0, yaw = 0;        ///< vehicle centre of mass (m) and body yaw psi (rad)
+  double com_vx = 0, com_vy = 0, yaw_rate = 0; ///< m/s, rad/s
+  double ee_x = 0, ee_y = 0;                   ///< end-effector (contact point), m
+  double ee_vx = 0, ee_vy = 0;                 ///< m/s; ee_vy is the slip velocity along the wall
+  bool stick = true;                           ///< contact state that selects mu for the next step
+  bool touching = true;                        ///< Box2D reported the contact in the last step
+  /// Force on the wall from the last step's contact impulses / h, N (W frame).
+  double force_normal = 0, force_lateral = 0;
+  /// The world that produced this state and the revision at which it did. A step continues the
+  /// world when this state is its latest; any other state gets a fresh world built from its
+  /// values (cold warm start), so stepping a state is deterministic and never disturbs another.
+  std::shared_ptr<Box2dWorld> world;
+  std::uint64_t revision = 0;
+};
+
+/// The spring plant (satisfies wallpush::Plant).
+class SpringPlant {
+ public:
+  using State = SpringState;
+  static constexpr std::array<const char*, 8> kExtraColumns{
+      "ee_x", "ee_y", "ee_slip_velocity", "stick", "spring_extension", "force_ratio", "mu_static", "mu_kinetic"};
+
+  /// The scenario parser checks the stiffness against spring2d_max_stiffness for its step.
+  SpringPlant(const VehicleParams& vehicle, const Spring2dConfig& config, Integrator integrator);
+
+  static constexpr std::string_view name() { return "spring2d"; }
+
+  /// The state at rest in contact: end-effector at the origin, the vehicle at the arm's rest
+  /// length r along contact yaw x0[Psi], turning about the contact point at x0[Psi'].
+  State initial_state(const RigidState& x0) const;
+
+  State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const;
+  Measurement measure(const State& x) const;
+  /// Box2D's contact force (the state's); before the first step the quasi-static balance
+  /// (the horizontal thrust), the vertical component from the rigid model.
+  WallForce wall_force(const State& x, const Command& u) const;
+  MonitoredAngles angles(const State& x) const {
+    return {x.rigid[kContactYaw], x.rigid[kContactPitch], x.rigid[kRoll], x.rigid[kPitch]};
+  }
+  static bool finite(const State& x);
+  void extra_values(const State& x, std::span<double> out) const;
+
+  /// Arm length l - r, m (negative when compressed).
+  double spring_extension(const State& x) const;
+
+  const Spring2dConfig& config() const { return cfg_; }
+  const VehicleParams& vehicle() const { return vehicle_; }
+
+  /// Slip statistics for summary.json.
+  struct Metrics {
+    void observe(const SpringPlant& p, const State& x, double t, double h);
+    void write(std::vector<std::pair<std::string, double>>& out) const;
+    double slip_events = 0, max_slip_distance = 0, time_slipping = 0;
+    bool slipping = false;
+    double slip_start_y = 0;
+  };
+
+ private:
+  friend struct Box2dWorld;
+  std::shared_ptr<Box2dWorld> build_world(const State& x) const;
+
+  VehicleParams vehicle_;
+  Spring2dConfig cfg_;
+  RigidPlant rigid_;
+  double vehicle_mass_, ee_mass_, yaw_inertia_, r_;
+};
+
+/// Runs a scenario on the spring plant (the scenario's initial angles, its controller unless
+/// one is given).
+RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
+
+}  // namespace wallpush::sim2d

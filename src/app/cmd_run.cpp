@@ -6,6 +6,8 @@
 #include "commands.hpp"
 #include "plants.hpp"
 #include "wallpush/output.hpp"
+#include "wallpush/fit/lab_log_writer.hpp"
+#include "wallpush/interrupt.hpp"
 #include "wallpush/run.hpp"
 
 namespace wallpush::app {
@@ -13,7 +15,7 @@ namespace wallpush::app {
 namespace {
 struct RunOptions {
   std::string scenario, out;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, lab_log;
   std::int64_t seed = -1;
   bool no_plots = false, quiet = false;
 };
@@ -40,8 +42,11 @@ int do_run(const RunOptions& o) {
   } tee;
   tee.csv = &csv;
   tee.names = &columns;
-  const RunSummary r = run_on_plant(s, s.output.rate > 0 ? &tee : nullptr);
+  fit::LabLogSink lab(o.lab_log, s.seed, s.output.rate > 0 ? &tee : nullptr);
+  const RunSummary r = run_on_plant(s, lab.wrap());
+  if (r.interrupted) throw Interrupted();  // nothing is published; the temporary folder goes
   csv.close();
+  lab.commit();
   nlohmann::json summary = summary_json(s, r, design, s.plant);
   if (s.output.plots && s.output.rate > 0) {
     auto plots = standard_plots(s);
@@ -58,6 +63,7 @@ int do_run(const RunOptions& o) {
     std::cout << s.name << ": " << (r.stable ? "stable" : "DIVERGED") << ", " << r.steps << " steps in "
               << r.wall_time_s << " s (" << (r.wall_time_s > 0 ? r.steps / r.wall_time_s : 0) << " steps/s)";
     if (!r.stable) std::cout << " at t = " << *r.diverged_at << " s (" << r.divergence_reason << ")";
+    if (r.failure) std::cout << " [failure: " << r.failure->quantity << " from " << r.failure->source << "]";
     std::cout << "; max |contact_yaw| " << r.max_abs_contact_yaw << " rad, force " << r.force_mean << " N mean"
               << "; saturated " << 100 * r.saturation_fraction << " %; wrote " << target.string() << "\n";
   }
@@ -72,6 +78,7 @@ void register_run(CLI::App& app, Commands& cmds) {
   c->add_option("-o,--out", o->out, "Output folder (default out/<scenario name>); replaced when the run completes");
   c->add_option("--seed", o->seed, "Random seed of the disturbance (overrides the scenario's `seed`)")->check(CLI::NonNegativeNumber);
   c->add_option("--set", o->sets, "Override a scenario key: --set controller.rate=25 (dotted path, YAML value); repeatable");
+  c->add_option("--lab-log", o->lab_log, "Also write a synthetic lab log: FILE.csv (canonical) or FILE.yaml (three streams + mapping), optional sensor-model YAML (noise in N, rad, rad/s; rates in Hz; clock offsets in s)")->expected(1, 2);
   c->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
   c->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   c->callback([o, &cmds] { cmds.action = [o] { return do_run(*o); }; });

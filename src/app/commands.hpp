@@ -17,5 +17,6 @@ void register_commands(CLI::App& app, Commands& cmds);
 void register_run(CLI::App& app, Commands& cmds);
 void register_design(CLI::App& app, Commands& cmds);
 void register_fit(CLI::App& app, Commands& cmds);
+void register_sweep(CLI::App& app, Commands& cmds);
 
 }  // namespace wallpush::app

@@ -1,0 +1,21 @@
+# fit/: identification of the rigid model's inertias and the wall friction from lab logs
+# (wallpush::fit). Depends on the core only; Ceres for the least squares, libcsv for CSV.
+find_package(Ceres REQUIRED)
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)
+
+add_library(wallpush_fit
+  wallpush/fit/csv_reader.cpp
+  wallpush/fit/log.cpp
+  wallpush/fit/streams.cpp
+  wallpush/fit/lab_log_writer.cpp
+  wallpush/fit/parameters.cpp
+  wallpush/fit/inertia_fit.cpp
+  wallpush/fit/friction_fit.cpp
+  wallpush/fit/fit_report.cpp
+)
+add_library(wallpush::fit ALIAS wallpush_fit)
+set_target_properties(wallpush_fit PROPERTIES EXPORT_NAME fit POSITION_INDEPENDENT_CODE ON)
+target_include_directories(wallpush_fit PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  PRIVATE ${CSV_INCLUDE_DIR})
+target_link_libraries(wallpush_fit PUBLIC wallpush::core Ceres::ceres PRIVATE ${CSV_LIBRARY})

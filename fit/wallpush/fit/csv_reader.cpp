@@ -1,0 +1,117 @@
+// wallpush/fit/csv_reader.cpp: libcsv-driven record reading with line numbers.
+#include "wallpush/fit/csv_reader.hpp"
+
+#include <csv.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "wallpush/error.hpp"
+
+namespace wallpush::fit {
+
+namespace {
+
+/// State shared with libcsv's callbacks: the cells of the record being assembled.
+struct RecordBuilder {
+  std::string buffer;                      // cell contents, back to back
+  std::vector<std::size_t> ends;           // end offset of each cell in buffer
+  std::vector<std::string_view> views;
+  int line = 0;                            // physical line being fed
+  int record_line = 0;                     // line the current record started on
+  bool stop = false;
+  const std::function<bool(std::span<const std::string_view>, int)>* sink = nullptr;
+
+  void cell(const char* s, std::size_t n) {
+    if (ends.empty()) record_line = line;
+    if (n) buffer.append(s, n);
+    ends.push_back(buffer.size());
+  }
+  void end_record() {
+    if (stop) return clear();
+    views.clear();
+    std::size_t begin = 0;
+    for (std::size_t e : ends) {
+      views.emplace_back(buffer.data() + begin, e - begin);
+      begin = e;
+    }
+    if (!(*sink)(views, record_line)) stop = true;
+    clear();
+  }
+  void clear() {
+    buffer.clear();
+    ends.clear();
+  }
+};
+
+void on_cell(void* s, std::size_t n, void* data) {
+  static_cast<RecordBuilder*>(data)->cell(static_cast<const char*>(s), s ? n : 0);
+}
+void on_record_end(int, void* data) { static_cast<RecordBuilder*>(data)->end_record(); }
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+}  // namespace
+
+void read_csv_records(const std::string& path,
+                      const std::function<bool(std::span<const std::string_view>, int)>& on_record) {
+  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
+  if (!f) throw InputError(path, 0, "", std::string("cannot open the file: ") + std::strerror(errno));
+  csv_parser p;
+  if (csv_init(&p, CSV_APPEND_NULL) != 0) throw std::bad_alloc();
+  struct ParserFree {
+    csv_parser* p;
+    ~ParserFree() { csv_free(p); }
+  } guard{&p};
+  RecordBuilder rb;
+  rb.sink = &on_record;
+  // Feed one physical line at a time so every record knows its line number; libcsv keeps
+  // quoted fields that span lines intact across calls.
+  std::vector<char> chunk(1 << 20);
+  std::string carry;
+  rb.line = 1;
+  std::size_t got = 0;
+  while (!rb.stop && (got = std::fread(chunk.data(), 1, chunk.size(), f.get())) > 0) {
+    const char* s = chunk.data();
+    const char* end = s + got;
+    while (s < end && !rb.stop) {
+      const char* nl = static_cast<const char*>(std::memchr(s, '\n', static_cast<std::size_t>(end - s)));
+      const char* stop = nl ? nl + 1 : end;
+      if (csv_parse(&p, s, static_cast<std::size_t>(stop - s), on_cell, on_record_end, &rb) !=
+          static_cast<std::size_t>(stop - s))
+        throw InputError(path, rb.line, "", std::string("not valid CSV: ") + csv_strerror(csv_error(&p)));
+      if (nl) ++rb.line;
+      s = stop;
+    }
+  }
+  if (!rb.stop) csv_fini(&p, on_cell, on_record_end, &rb);
+}
+
+std::string_view trim_cell(std::string_view c) {
+  while (!c.empty() && (c.front() == ' ' || c.front() == '\t' || c.front() == '\r')) c.remove_prefix(1);
+  while (!c.empty() && (c.back() == ' ' || c.back() == '\t' || c.back() == '\r' || c.back() == '\0')) c.remove_suffix(1);
+  if (c.size() >= 2 && c.front() == '"' && c.back() == '"') c = c.substr(1, c.size() - 2);
+  return c;
+}
+
+bool parse_cell(std::string_view cell, double* value) {
+  cell = trim_cell(cell);
+  if (cell.empty()) {
+    *value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  if (cell.front() == '+') cell.remove_prefix(1);
+  const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), *value);
+  if (r.ec == std::errc::result_out_of_range) return false;
+  return r.ec == std::errc() && r.ptr == cell.data() + cell.size();
+}
+
+}  // namespace wallpush::fit

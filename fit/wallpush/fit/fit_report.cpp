@@ -1,0 +1,149 @@
+// wallpush/fit/fit_report.cpp: fit.json, plots and the identified vehicle file.
+#include "wallpush/fit/fit_report.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "wallpush/output.hpp"
+
+namespace wallpush::fit {
+
+namespace fs = std::filesystem;
+
+Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+                        const InertiaFitOptions& io, const FrictionFitOptions& fo) {
+  Identification id;
+  id.inertia = fit_inertias(log, vehicle, params, io);
+  id.friction = fit_friction(log, params, fo);
+  id.params = id.inertia.params;
+  id.params[kMuStatic] = id.friction.mu_static;
+  id.params[kMuKinetic] = id.friction.mu_kinetic;
+  id.warnings = log.warnings;
+  for (const auto* w : {&id.inertia.warnings, &id.friction.warnings}) id.warnings.insert(id.warnings.end(), w->begin(), w->end());
+  for (int p = 0; p < kParamCount; ++p)
+    if (!id.params[static_cast<std::size_t>(p)].identifiable && !id.params[static_cast<std::size_t>(p)].fixed)
+      id.warnings.push_back(std::string(param_name(p)) + ": " + id.params[static_cast<std::size_t>(p)].note);
+  return id;
+}
+
+namespace {
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+}  // namespace
+
+nlohmann::json fit_json(const Identification& id, const Log& log) {
+  nlohmann::json j;
+  for (int p = 0; p < kParamCount; ++p) {
+    const ParamEstimate& e = id.params[static_cast<std::size_t>(p)];
+    j["parameters"][std::string(param_name(p))] = {
+        {"value", number(e.value)},         {"std", number(e.fixed ? 0.0 : e.std)},
+        {"ci95", {number(e.lo), number(e.hi)}}, {"identifiable", e.identifiable || e.fixed},
+        {"fixed", e.fixed},                 {"lower_bound", e.lower_bound},
+        {"unit", std::string(param_unit(p))}, {"note", e.note}};
+  }
+  for (const auto& [k, v] : id.inertia.residual_rms) j["residual_rms"][k] = v;  // rad/s^2 (angles), N (force)
+  if (id.friction.sliding_samples > 0) j["residual_rms"]["friction_lateral"] = id.friction.residual_rms;  // N
+  j["samples"] = log.size();
+  j["samples_used"] = id.inertia.samples;
+  j["segments"] = log.segments.size();
+  j["slip_events"] = id.friction.slip_events;
+  j["sliding_samples"] = id.friction.sliding_samples;
+  j["converged"] = id.inertia.converged;
+  j["solver"] = id.inertia.solver_message;
+  j["rank"] = id.inertia.diagnostics.rank;
+  j["free_parameters"] = id.inertia.diagnostics.free_parameters;
+  j["singular_values"] = id.inertia.diagnostics.singular_values;
+  j["flat_directions"] = id.inertia.diagnostics.flat_directions;
+  j["correlated_pairs"] = id.inertia.diagnostics.correlated_pairs;
+  j["ignored_columns"] = log.ignored;
+  j["warnings"] = id.warnings;
+  j["source"] = log.source;
+  return j;
+}
+
+void write_fit_outputs(const fs::path& dir, Identification& id, const Log& log, const VehicleParams& vehicle,
+                       const InertiaFitOptions& io, bool plots) {
+  std::array<double, kParamCount> values{};
+  for (int p = 0; p < kParamCount; ++p) values[static_cast<std::size_t>(p)] = id.params[static_cast<std::size_t>(p)].value;
+  const AccelerationTrace tr = acceleration_trace(log, vehicle, values, io, 20000);
+  {
+    CsvSink csv(dir / "accelerations.csv");
+    csv.columns(tr.names);
+    for (const auto& r : tr.rows) csv.row(r);
+    csv.close();
+  }
+  const std::vector<std::string> fcols{"slip_velocity", "ratio_measured", "ratio_fitted"};
+  if (!id.friction.curve.empty()) {
+    CsvSink csv(dir / "friction.csv");
+    csv.columns(fcols);
+    for (const auto& r : id.friction.curve) csv.row(r);
+    csv.close();
+  }
+  if (plots) {
+    std::vector<PlotSpec> ps;
+    const char* axes[4] = {"contact_yaw", "contact_pitch", "roll", "pitch"};
+    const char* eq[4] = {"eq. 8", "eq. 18", "eq. 15", "pitch"};
+    for (int a = 0; a < 4; ++a) {
+      PlotSpec p;
+      p.file = std::string("acc_") + axes[a] + ".png";
+      p.title = std::string("Measured and predicted ") + axes[a] + " acceleration (" + eq[a] + ")";
+      p.ylabel = "angular acceleration (rad/s^2)";
+      p.series = {{std::string(axes[a]) + "_acc_measured", "measured (smoothed)"},
+                  {std::string(axes[a]) + "_acc_predicted", "model, fitted inertia"}};
+      ps.push_back(p);
+    }
+    std::string why = draw_plots(dir, "accelerations.csv", tr.names, ps);
+    if (why.empty() && !id.friction.curve.empty()) {
+      PlotSpec p;
+      p.file = "friction.png";
+      p.title = "Force ratio against slip velocity, with the fitted kinetic friction";
+      p.xlabel = "slip velocity (m/s)";
+      p.xcolumn = "slip_velocity";
+      p.ylabel = "F_lat / F_n (1)";
+      p.style = "points pointsize 0.3";
+      p.series = {{"ratio_measured", "measured"}, {"ratio_fitted", "mu_k tanh(v / v_s)"}};
+      why = draw_plots(dir, "friction.csv", fcols, {p});
+    }
+    if (!why.empty()) id.warnings.push_back(why);
+  }
+  write_json(dir / "fit.json", fit_json(id, log));
+}
+
+std::string vehicle_yaml(const VehicleParams& v, const Identification& id) {
+  std::ostringstream o;
+  o.precision(8);
+  const Inertias I = inertias(v);
+  const auto value = [&](int p, double fallback, bool* identified) {
+    const ParamEstimate& e = id.params[static_cast<std::size_t>(p)];
+    *identified = e.estimated && e.identifiable && std::isfinite(e.value);
+    return *identified ? e.value : fallback;
+  };
+  bool ok = false;
+  o << "# Vehicle written by `wallpush fit` from " << "the identified parameters (fit.json).\n";
+  o << "name: " << v.name << "-identified\n";
+  o << "mass: " << v.mass << "                 # kg (from the vehicle file, not fitted)\n";
+  o << "arm_mass: " << v.arm_mass << "             # kg\n";
+  o << "arm_length: " << v.arm_length << "           # m\n";
+  o << "contact_distance: " << v.contact_distance << "     # m (not fitted)\n";
+  o << "max_motor_thrust: " << v.max_motor_thrust << "     # N\n";
+  o << "yaw_moment_coefficient: " << v.yaw_moment_coefficient << "   # m\n";
+  o << "end_effector_mass: " << v.end_effector_mass << "    # kg\n";
+  o << "inertia:                  # kg m^2\n";
+  const std::pair<const char*, std::pair<int, double>> rows[] = {
+      {"roll", {kInertiaRoll, I.roll}},
+      {"pitch", {kInertiaPitch, I.pitch}},
+      {"contact_yaw", {kInertiaContactYaw, I.contact_yaw}},
+      {"contact_pitch", {kInertiaContactPitch, I.contact_pitch}}};
+  for (const auto& [key, pi] : rows) {
+    const double x = value(pi.first, pi.second, &ok);
+    o << "  " << key << ": " << x << (ok ? "   # identified" : "   # not identified: vehicle's value") << "\n";
+  }
+  o << "  yaw: " << I.yaw << "   # not fitted\n";
+  bool ks = false, kk = false;
+  const double ms = value(kMuStatic, 0, &ks), mk = value(kMuKinetic, 0, &kk);
+  if (ks && kk && mk <= ms) o << "friction:\n  static: " << ms << "   # mu_s (identified)\n  kinetic: " << mk << "   # mu_k (identified)\n";
+  else o << "# friction: not written (mu_static and mu_kinetic were not both identified)\n";
+  return o.str();
+}
+
+}  // namespace wallpush::fit

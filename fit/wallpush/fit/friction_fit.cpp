@@ -1,0 +1,254 @@
+// wallpush/fit/friction_fit.cpp: break-away and sliding friction (formula block in the header).
+#include "wallpush/fit/friction_fit.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace wallpush::fit {
+
+namespace {
+
+/// Sliding friction residual of one sample (header, mu_kinetic).
+struct SlidingCost {
+  double fl, fn, v, vs, c;
+  const double* inv_sigma;
+  template <class T>
+  bool operator()(const T* mu, T* r) const {
+    using std::tanh;
+    r[0] = (fl - c * mu[0] * fn * tanh(T(v / vs))) * *inv_sigma;
+    return true;
+  }
+};
+
+std::vector<double> median_filter(const std::vector<double>& x, const Segment& s, int half) {
+  std::vector<double> out(x.size(), 0.0), w;
+  for (std::size_t k = s.begin; k < s.end; ++k) {
+    const std::size_t a = k >= s.begin + static_cast<std::size_t>(half) ? k - static_cast<std::size_t>(half) : s.begin;
+    const std::size_t b = std::min(s.end, k + static_cast<std::size_t>(half) + 1);
+    w.assign(x.begin() + static_cast<std::ptrdiff_t>(a), x.begin() + static_cast<std::ptrdiff_t>(b));
+    auto mid = w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2);
+    std::nth_element(w.begin(), mid, w.end());
+    out[k] = *mid;
+  }
+  return out;
+}
+
+/// The ratio at break-away (peak sample k): a least-squares line through the stick samples
+/// [k - n, k) (spikes, more than 5 robust sigma off the median-filtered ratio, left out),
+/// evaluated half a sample before k.
+double breakaway_ratio(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t k, std::size_t n,
+                       double* timing) {
+  std::vector<double> dev;
+  for (std::size_t j = k - n; j < k; ++j) dev.push_back(std::abs(ratio[j] - rmed[j]));
+  auto mid = dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2);
+  std::nth_element(dev.begin(), mid, dev.end());
+  const double limit = 5 * 1.4826 * std::max(*mid, 1e-12);
+  double s0 = 0, s1 = 0, s2 = 0, sy = 0, sxy = 0;
+  for (std::size_t j = k - n; j < k; ++j) {
+    if (std::abs(ratio[j] - rmed[j]) > limit) continue;
+    const double x = static_cast<double>(j) - static_cast<double>(k);
+    s0 += 1, s1 += x, s2 += x * x, sy += ratio[j], sxy += x * ratio[j];
+  }
+  const double det = s0 * s2 - s1 * s1;
+  if (s0 < 3 || det <= 0) return rmed[k - 1];
+  const double b = (s0 * sxy - s1 * sy) / det, a = (sy - b * s1) / s0;
+  *timing = std::abs(b) * 5;  // the peak is located to within the median filter's half-width
+  return a + b * -0.5;
+}
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+FrictionFitResult fit_friction(const Log& log, const FitParameters& params, const FrictionFitOptions& opt) {
+  FrictionFitResult out;
+  out.mu_static.fixed = params[kMuStatic].fixed;
+  out.mu_kinetic.fixed = params[kMuKinetic].fixed;
+  const auto& fn = log.at("force_normal");
+  const auto& fl = log.at("force_lateral");
+  const std::vector<double>* vp = log.find("ee_slip_velocity");
+  // Spike-robust ratio.
+  std::vector<double> ratio(log.size(), 0.0);
+  for (std::size_t k = 0; k < log.size(); ++k) ratio[k] = fn[k] > opt.min_normal ? std::abs(fl[k]) / fn[k] : 0.0;
+  std::vector<double> rmed(log.size(), 0.0);
+  for (const auto& s : log.segments) {
+    const auto m = median_filter(ratio, s, 5);
+    std::copy(m.begin() + static_cast<std::ptrdiff_t>(s.begin), m.begin() + static_cast<std::ptrdiff_t>(s.end),
+              rmed.begin() + static_cast<std::ptrdiff_t>(s.begin));
+  }
+  double max_ratio = 0;
+  for (const auto& s : log.segments)
+    for (std::size_t k = s.begin; k < s.end; ++k)
+      if (!vp || std::abs((*vp)[k]) <= opt.slip_threshold) max_ratio = std::max(max_ratio, rmed[k]);
+
+  const auto fixed_or = [&](ParamEstimate& e, int p) {
+    if (!params[p].fixed) return false;
+    e.value = e.lo = e.hi = params[p].initial;
+    e.note = "fixed";
+    return true;
+  };
+  const auto lower_bound = [&](const std::string& why) {
+    if (fixed_or(out.mu_static, kMuStatic)) return;
+    out.mu_static.value = out.mu_static.lo = max_ratio;
+    out.mu_static.hi = std::numeric_limits<double>::infinity();
+    out.mu_static.identifiable = false;
+    out.mu_static.lower_bound = true;
+    out.mu_static.estimated = true;
+    out.mu_static.note = why + ": mu_static >= " + fmt(max_ratio) + " (the largest |F_lat|/F_n the wall held)";
+  };
+  const auto kinetic_unknown = [&](const std::string& why) {
+    if (fixed_or(out.mu_kinetic, kMuKinetic)) return;
+    out.mu_kinetic.value = out.mu_kinetic.lo = out.mu_kinetic.hi = std::numeric_limits<double>::quiet_NaN();
+    out.mu_kinetic.identifiable = false;
+    out.mu_kinetic.note = why + ": mu_kinetic is not identifiable";
+  };
+  if (!vp) {
+    lower_bound("no ee_slip_velocity column");
+    kinetic_unknown("no ee_slip_velocity column");
+    return out;
+  }
+  const auto& v = *vp;
+  // Break-away events and sliding samples.
+  const auto h = log.period();
+  const auto before = static_cast<std::size_t>(std::max(1.0, std::round(opt.breakaway_window / h)));
+  std::vector<double> peaks;
+  double timing_sum = 0;  // systematic uncertainty of the break-away ratios (peak timing)
+  std::vector<std::size_t> sliding;
+  for (const auto& s : log.segments) {
+    std::size_t stick_run = 0;
+    for (std::size_t k = s.begin; k < s.end; ++k) {
+      const bool slide = std::abs(v[k]) > opt.slip_threshold && fn[k] > opt.min_normal;
+      if (slide) {
+        sliding.push_back(k);
+        if (stick_run >= 20) {
+          // The slide is detected late (the speed grows from zero): the break-away is the peak
+          // of the (median-filtered) ratio within the window before detection.
+          std::size_t peak = k - 1;
+          for (std::size_t j = k - std::min(before, stick_run); j < k; ++j)
+            if (rmed[j] > rmed[peak]) peak = j;
+          const std::size_t n = std::min(before, peak - (k - stick_run));
+          double timing = 0;
+          if (n >= 5) peaks.push_back(breakaway_ratio(ratio, rmed, peak, n, &timing));
+          timing_sum += timing;
+        }
+        stick_run = 0;
+      } else {
+        ++stick_run;
+      }
+    }
+  }
+  out.slip_events = peaks.size();
+  out.sliding_samples = sliding.size();
+  if (peaks.empty()) lower_bound("no slip event in the log");
+  else if (!fixed_or(out.mu_static, kMuStatic)) {
+    double mean = 0, var = 0;
+    for (double p : peaks) mean += p;
+    mean /= static_cast<double>(peaks.size());
+    for (double p : peaks) var += (p - mean) * (p - mean);
+    const double n = static_cast<double>(peaks.size());
+    double sd = peaks.size() > 1 ? std::sqrt(var / (n - 1) / n) : 0.0;
+    // One event: the ratio's own noise near the peak sets the uncertainty.
+    if (peaks.size() < 3) {
+      double s2 = 0;
+      std::size_t c = 0;
+      for (std::size_t k = 1; k < log.size(); ++k)
+        if (fn[k] > opt.min_normal && std::abs(v[k]) <= opt.slip_threshold) s2 += std::pow(ratio[k] - rmed[k], 2), ++c;
+      sd = std::max(sd, c ? std::sqrt(s2 / static_cast<double>(c)) : 0.0);
+    }
+    sd = std::hypot(sd, timing_sum / n);
+    auto& e = out.mu_static;
+    e.value = mean;
+    e.std = sd;
+    e.lo = mean - 1.96 * sd;
+    e.hi = mean + 1.96 * sd;
+    e.estimated = true;
+    e.note = "peak |F_lat|/F_n at " + std::to_string(peaks.size()) + " break-away event(s)";
+  }
+  if (sliding.size() < 20) {
+    kinetic_unknown(sliding.empty() ? "no sliding samples" : "fewer than 20 sliding samples");
+    return out;
+  }
+  if (fixed_or(out.mu_kinetic, kMuKinetic)) return out;
+  double sflv = 0;
+  for (std::size_t k : sliding) sflv += fl[k] * v[k];
+  out.sign = sflv >= 0 ? 1.0 : -1.0;
+  double mu = params[kMuKinetic].initial, inv_sigma = 1.0;
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  // Huber first, then a redescending Cauchy loss in sigma units: 20 N spikes get no weight.
+  ceres::LossFunctionWrapper loss(new ceres::HuberLoss(opt.huber), ceres::TAKE_OWNERSHIP);
+  const std::size_t stride = std::max<std::size_t>(1, sliding.size() / 20000);
+  std::vector<ceres::CostFunction*> costs;
+  for (std::size_t i = 0; i < sliding.size(); i += stride) {
+    const std::size_t k = sliding[i];
+    auto* cf = new ceres::AutoDiffCostFunction<SlidingCost, 1, 1>(
+        new SlidingCost{fl[k], fn[k], v[k], opt.sign_smoothing, out.sign, &inv_sigma});
+    problem.AddResidualBlock(cf, &loss, &mu);
+    costs.push_back(cf);
+  }
+  problem.SetParameterLowerBound(&mu, 0, 0.0);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.logging_type = ceres::SILENT;
+  so.num_threads = opt.threads;
+  ceres::Solver::Summary sum;
+  const auto residual_scale = [&] {
+    std::vector<double> r;
+    const double* p[1] = {&mu};
+    for (auto* cf : costs) {
+      double x = 0;
+      cf->Evaluate(p, &x, nullptr);
+      r.push_back(std::abs(x) / inv_sigma);
+    }
+    auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
+    std::nth_element(r.begin(), mid, r.end());
+    double ss = 0;
+    for (double x : r) ss += x * x;
+    out.residual_rms = std::sqrt(ss / static_cast<double>(r.size()));
+    return std::max(1.4826 * *mid, 1e-9);
+  };
+  ceres::Solve(so, &problem, &sum);
+  inv_sigma = 1.0 / residual_scale();  // whiten with the robust residual scale, then refine
+  loss.Reset(new ceres::CauchyLoss(3.0), ceres::TAKE_OWNERSHIP);
+  ceres::Solve(so, &problem, &sum);
+  residual_scale();
+  auto& e = out.mu_kinetic;
+  e.value = mu;
+  e.estimated = true;
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;
+  co.min_reciprocal_condition_number = 1e-14;
+  ceres::Covariance cov(co);
+  std::vector<std::pair<const double*, const double*>> pairs{{&mu, &mu}};
+  double var = 0;
+  if (cov.Compute(pairs, &problem) && cov.GetCovarianceBlock(&mu, &mu, &var)) {
+    e.std = std::sqrt(std::max(0.0, var));
+  } else {
+    out.warnings.push_back("the covariance of mu_kinetic could not be computed");
+  }
+  e.lo = mu - 1.96 * e.std;
+  e.hi = mu + 1.96 * e.std;
+  e.note = "Huber fit over " + std::to_string(sliding.size()) + " sliding samples, sign smoothed by tanh(v/" +
+           fmt(opt.sign_smoothing) + " m/s)";
+  if (!(e.std <= 0.2 * mu)) {
+    e.identifiable = false;
+    e.note = "too few or too noisy sliding samples: std is " + fmt(100 * e.std / std::max(mu, 1e-12)) + " % of the value";
+  }
+  for (std::size_t i = 0; i < sliding.size(); i += std::max<std::size_t>(1, sliding.size() / 2000)) {
+    const std::size_t k = sliding[i];
+    out.curve.push_back({v[k], fl[k] / fn[k], out.sign * mu * std::tanh(v[k] / opt.sign_smoothing)});
+  }
+  return out;
+}
+
+}  // namespace wallpush::fit

@@ -1,0 +1,591 @@
+// wallpush/fit/inertia_fit.cpp: the instrumental-variable (GMM) fit of the rigid model's
+// inertias on Ceres (see the formula block in inertia_fit.hpp).
+#include "wallpush/fit/inertia_fit.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "wallpush/rigid_model.hpp"
+
+namespace wallpush::fit {
+
+namespace {
+
+constexpr int kAxes = 4;  // contact_yaw, contact_pitch, roll, pitch (RigidAccelerations order)
+constexpr std::array<const char*, kAxes> kAxisNames{"contact_yaw", "contact_pitch", "roll", "pitch"};
+constexpr std::array<const char*, kAxes> kEquationNames{"eq8_contact_yaw", "eq18_contact_pitch", "eq15_roll",
+                                                        "pitch"};
+/// The inertia parameter of each axis.
+constexpr std::array<int, kAxes> kAxisInertia{kInertiaContactYaw, kInertiaContactPitch, kInertiaRoll, kInertiaPitch};
+/// The Ceres parameter blocks, in this order: the four inertias then the four scales.
+constexpr std::array<int, 8> kBlocks{kInertiaRoll,  kInertiaPitch,    kInertiaContactYaw, kInertiaContactPitch,
+                                     kThrustScale, kTorqueRollScale, kTorquePitchScale,  kTorqueYawScale};
+
+/// The log's columns as flat arrays (rates derived when not logged).
+struct Series {
+  std::vector<double> t, cyaw, cyaw_rate, cpitch, cpitch_rate, roll, pitch, thrust, tr, tp, ty, fn;
+  double mass = 0, r = 0, g = kGravity;
+  const std::vector<double>& angle(int a) const {
+    return a == 0 ? cyaw : a == 1 ? cpitch : a == 2 ? roll : pitch;
+  }
+};
+
+/// Central-difference rate of x inside each segment, rad/s.
+std::vector<double> derivative(const std::vector<double>& t, const std::vector<double>& x, const std::vector<Segment>& segs) {
+  std::vector<double> d(x.size(), 0.0);
+  for (const auto& s : segs)
+    for (std::size_t k = s.begin; k < s.end; ++k) {
+      const std::size_t a = k > s.begin ? k - 1 : k, b = k + 1 < s.end ? k + 1 : k;
+      if (b > a) d[k] = (x[b] - x[a]) / (t[b] - t[a]);
+    }
+  return d;
+}
+
+Series make_series(const Log& log, const VehicleParams& v) {
+  Series s;
+  s.t = log.t;
+  s.cyaw = log.at("contact_yaw");
+  s.cpitch = log.at("contact_pitch");
+  s.roll = log.at("roll");
+  s.pitch = log.at("pitch");
+  s.thrust = log.at("thrust");
+  s.tr = log.at("torque_roll");
+  s.tp = log.at("torque_pitch");
+  s.ty = log.at("torque_yaw");
+  s.fn = log.at("force_normal");
+  s.cyaw_rate = log.has("contact_yaw_rate") ? log.at("contact_yaw_rate") : derivative(s.t, s.cyaw, log.segments);
+  s.cpitch_rate = log.has("contact_pitch_rate") ? log.at("contact_pitch_rate") : derivative(s.t, s.cpitch, log.segments);
+  s.mass = v.mass;
+  s.r = v.contact_distance;
+  return s;
+}
+
+/// The model's accelerations at sample k for the current parameters (eqs. 8, 15, 18, pitch).
+template <class T>
+RigidAccelerations<T> model_at(const Series& s, std::size_t k, const T* const* p) {
+  const RigidCoefficients<T> c{T(s.mass), T(s.r), T(s.g), *p[0], *p[1], *p[2], *p[3]};
+  return rigid_accelerations(T(s.roll[k]), T(s.pitch[k]), T(s.cpitch[k]), *p[4] * s.thrust[k], *p[5] * s.tr[k],
+                             *p[6] * s.tp[k], *p[7] * s.ty[k], c);
+}
+
+/// The force equation at one sample (see the header), N / sigma_F.
+struct ForceCost {
+  const Series* s;
+  std::size_t k;
+  const double* inv_sigma;
+
+  template <class T>
+  bool operator()(const T* i_roll, const T* i_pitch, const T* i_cyaw, const T* i_cpitch, const T* s_thrust,
+                  const T* s_roll, const T* s_pitch, const T* s_yaw, T* res) const {
+    const T* p[8] = {i_roll, i_pitch, i_cyaw, i_cpitch, s_thrust, s_roll, s_pitch, s_yaw};
+    const RigidAccelerations<T> a = model_at(*s, k, p);
+    const RigidCoefficients<T> c{T(s->mass), T(s->r), T(s->g), *i_roll, *i_pitch, *i_cyaw, *i_cpitch};
+    T f[3];
+    rigid_wall_force(T(s->cyaw[k]), T(s->cyaw_rate[k]), a.contact_yaw, T(s->cpitch[k]), T(s->cpitch_rate[k]),
+                     a.contact_pitch, T(s->roll[k]), T(s->pitch[k]), *s_thrust * s->thrust[k], c, f);
+    res[0] = (s->fn[k] - f[0]) * *inv_sigma;
+    return true;
+  }
+};
+
+using ForceFunction = ceres::AutoDiffCostFunction<ForceCost, 1, 1, 1, 1, 1, 1, 1, 1, 1>;
+
+std::string fmt(double v, int prec = 3) {
+  std::ostringstream o;
+  o.precision(prec);
+  o << v;
+  return o.str();
+}
+
+double robust_sigma(std::vector<double> r) {
+  if (r.empty()) return 1.0;
+  for (double& x : r) x = std::abs(x);
+  auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
+  std::nth_element(r.begin(), mid, r.end());
+  return std::max(1.4826 * *mid, 1e-9);
+}
+
+/// The pair of filters of the formula block: a raised-cosine kernel c_j (j = -m..m, sum 1)
+/// for the right-hand sides, F[g]_k = sum_j c_j (g_{k+j-1} + g_{k+j}) / 2, and the matching
+/// second-difference filter for the angles, D2[y]_k = sum_j c_j (y_{k+j+1} - 2 y_{k+j} + y_{k+j-1}) / h^2.
+/// For accelerations held over each sample interval, (y_{i+1} - 2 y_i + y_{i-1}) / h^2 =
+/// (a_{i-1} + a_i) / 2 exactly, so D2[y] = F[y''] with no smoothing error.
+struct Kernel {
+  int m = 0;
+  std::vector<double> c, w;  // c: j = -m..m; w = c * [1, -2, 1] / h^2: j = -m-1..m+1
+  Kernel(int half, double h) : m(half) {
+    double sum = 0;
+    for (int j = -m; j <= m; ++j) {
+      c.push_back(1.0 + std::cos(std::numbers::pi * j / (m + 1)));
+      sum += c.back();
+    }
+    for (double& v : c) v /= sum;
+    w.assign(c.size() + 2, 0.0);
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      w[j] += c[j] / (h * h);
+      w[j + 1] -= 2 * c[j] / (h * h);
+      w[j + 2] += c[j] / (h * h);
+    }
+  }
+  /// Samples needed on each side of k.
+  std::size_t reach() const { return static_cast<std::size_t>(m) + 1; }
+  double smooth(const std::vector<double>& x, std::size_t k) const {
+    const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
+    double acc = 0;
+    for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * 0.5 * (p[j] + p[j + 1]);
+    return acc;
+  }
+  double second(const std::vector<double>& x, std::size_t k) const {
+    const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
+    double acc = 0;
+    for (std::size_t j = 0; j < w.size(); ++j) acc += w[j] * p[j];
+    return acc;
+  }
+};
+
+/// The right-hand sides g_a = G_a0 + sum_j s_j G_aj of every axis at every sample, from the Jet
+/// derivatives of rigid_accelerations with unit inertias (exact: g is linear in the scales).
+struct Basis {
+  std::array<std::array<std::vector<double>, 5>, kAxes> G;  // [axis][0 = constant, 1..4 = scale j]
+  std::array<std::array<bool, 5>, kAxes> nonzero{};
+};
+
+Basis make_basis(const Series& s, const std::array<double, 4>& s0) {
+  using J4 = ceres::Jet<double, 4>;
+  Basis b;
+  const std::size_t n = s.t.size();
+  for (auto& ax : b.G)
+    for (auto& v : ax) v.resize(n);
+  const J4 one(1.0);
+  J4 sc[4];
+  for (int j = 0; j < 4; ++j) sc[j] = J4(s0[static_cast<std::size_t>(j)], j);
+  const J4* p[8] = {&one, &one, &one, &one, &sc[0], &sc[1], &sc[2], &sc[3]};
+  for (std::size_t k = 0; k < n; ++k) {
+    const RigidAccelerations<J4> acc = model_at<J4>(s, k, p);
+    const J4* av[kAxes] = {&acc.contact_yaw, &acc.contact_pitch, &acc.roll, &acc.pitch};
+    for (std::size_t a = 0; a < kAxes; ++a) {
+      double c = av[a]->a;
+      for (int j = 0; j < 4; ++j) {
+        const double d = av[a]->v[j];
+        b.G[a][static_cast<std::size_t>(j) + 1][k] = d;
+        c -= s0[static_cast<std::size_t>(j)] * d;
+        if (d != 0) b.nonzero[a][static_cast<std::size_t>(j) + 1] = true;
+      }
+      b.G[a][0][k] = c;
+      if (c != 0) b.nonzero[a][0] = true;
+    }
+  }
+  return b;
+}
+
+/// Filtered signals at the evaluation points: D2[y_a], F[G_ai] at k, and the instruments'
+/// F[G_ai] at k - L.
+struct Filtered {
+  std::vector<std::size_t> k;                                   // evaluation samples
+  std::vector<std::size_t> block;                               // block index of each point
+  std::array<std::vector<double>, kAxes> acc;                   // D2[y_a](k), rad/s^2
+  std::array<std::array<std::vector<double>, 5>, kAxes> G, Z;   // F[G_ai](k), F[G_ai](k - L)
+  std::size_t blocks = 0;
+};
+
+Filtered filter_log(const Log& log, const Series& s, const Basis& b, const InertiaFitOptions& opt, bool instruments) {
+  const double h = log.period();
+  const int m = std::max(2, static_cast<int>(std::lround(opt.smoothing / h)));
+  const Kernel sg(m, h);
+  const std::size_t L = instruments ? 2 * sg.reach() + 1 : 0;
+  const auto per_block = static_cast<std::size_t>(std::max(1.0, std::round(opt.block / h)));
+  const auto dec = static_cast<std::size_t>(std::max(1, opt.decimation));
+  Filtered f;
+  for (const auto& seg : log.segments) {
+    if (seg.size() < 2 * sg.reach() + L + 1) continue;
+    const std::size_t first = seg.begin + sg.reach() + L, last = seg.end - sg.reach();
+    std::size_t block_start = first;
+    for (std::size_t k = first; k < last; k += dec) {
+      if (k - block_start >= per_block || f.blocks == 0) {
+        ++f.blocks;
+        block_start = k;
+      }
+      f.k.push_back(k);
+      f.block.push_back(f.blocks - 1);
+      for (std::size_t a = 0; a < kAxes; ++a) {
+        f.acc[a].push_back(sg.second(s.angle(static_cast<int>(a)), k));
+        for (std::size_t i = 0; i < 5; ++i) {
+          if (!b.nonzero[a][i]) {
+            f.G[a][i].push_back(0);
+            f.Z[a][i].push_back(0);
+            continue;
+          }
+          f.G[a][i].push_back(sg.smooth(b.G[a][i], k));
+          f.Z[a][i].push_back(instruments ? sg.smooth(b.G[a][i], k - L) : 0.0);
+        }
+      }
+    }
+  }
+  return f;
+}
+
+/// One moment condition: sum over points of z (I_a D2[y_a] - F[G_a0] - sum_j s_j F[G_aj]),
+/// kept as its sufficient statistics (the moment is linear in the parameters).
+struct Moment {
+  std::size_t axis = 0;
+  double A = 0, B0 = 0;
+  std::array<double, 4> B{};
+  template <class T>
+  T value(const T* const* p) const {
+    T v = *p[kAxisInertia[axis] == kInertiaRoll ? 0 : kAxisInertia[axis] == kInertiaPitch ? 1
+                                                        : kAxisInertia[axis] == kInertiaContactYaw ? 2 : 3] * A - B0;
+    for (int j = 0; j < 4; ++j) v -= *p[4 + j] * B[static_cast<std::size_t>(j)];
+    return v;
+  }
+};
+
+/// The whitened GMM residual U mbar(theta) (see the header).
+struct GmmCost {
+  std::vector<Moment> moments;
+  Eigen::MatrixXd U;
+  template <class T>
+  bool operator()(const T* i_roll, const T* i_pitch, const T* i_cyaw, const T* i_cpitch, const T* s_thrust,
+                  const T* s_roll, const T* s_pitch, const T* s_yaw, T* res) const {
+    const T* p[8] = {i_roll, i_pitch, i_cyaw, i_cpitch, s_thrust, s_roll, s_pitch, s_yaw};
+    std::vector<T> m(moments.size());
+    for (std::size_t i = 0; i < moments.size(); ++i) m[i] = moments[i].value(p);
+    for (Eigen::Index r = 0; r < U.rows(); ++r) {
+      T acc(0.0);
+      for (Eigen::Index c = 0; c < U.cols(); ++c) acc += U(r, c) * m[static_cast<std::size_t>(c)];
+      res[r] = acc;
+    }
+    return true;
+  }
+};
+using GmmFunction = ceres::AutoDiffCostFunction<GmmCost, ceres::DYNAMIC, 1, 1, 1, 1, 1, 1, 1, 1>;
+
+}  // namespace
+
+InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+                              const InertiaFitOptions& opt) {
+  InertiaFitResult out;
+  const Series s = make_series(log, vehicle);
+  std::array<double, 8> x{};
+  for (std::size_t j = 0; j < kBlocks.size(); ++j) x[j] = params[kBlocks[j]].initial;
+  const std::array<double, 4> s0{x[4], x[5], x[6], x[7]};
+  const Basis basis = make_basis(s, s0);
+  const Filtered f = filter_log(log, s, basis, opt, true);
+  out.blocks = f.blocks;
+  out.samples = f.k.size() * static_cast<std::size_t>(std::max(1, opt.decimation));
+  if (f.k.size() < 20 || f.blocks < 3) {
+    out.warnings.push_back("the log's gap-free segments are too short for the filter and instruments: nothing fitted");
+    for (std::size_t j = 0; j < kBlocks.size(); ++j) {
+      auto& e = out.params[static_cast<std::size_t>(kBlocks[j])];
+      e.value = e.lo = e.hi = x[j];
+      e.fixed = params[kBlocks[j]].fixed;
+      e.identifiable = e.fixed;
+      e.note = e.fixed ? "fixed" : "not fitted: log too short";
+    }
+    return out;
+  }
+
+  // Moments: per axis, instruments z = F[g_a(s0)](k-L) and F[G_aj](k-L) for each free scale j.
+  std::vector<Moment> moments;
+  std::vector<std::vector<double>> zs;  // instrument values at the points, per moment
+  for (std::size_t a = 0; a < kAxes; ++a) {
+    const bool inertia_free = !params[kAxisInertia[a]].fixed;
+    std::vector<int> free_scales;
+    for (int j = 0; j < 4; ++j)
+      if (!params[kThrustScale + j].fixed && basis.nonzero[a][static_cast<std::size_t>(j) + 1]) free_scales.push_back(j);
+    if (!inertia_free && free_scales.empty()) continue;
+    std::vector<double> z0(f.k.size());
+    for (std::size_t i = 0; i < f.k.size(); ++i) {
+      double g = f.Z[a][0][i];
+      for (int j = 0; j < 4; ++j) g += s0[static_cast<std::size_t>(j)] * f.Z[a][static_cast<std::size_t>(j) + 1][i];
+      z0[i] = g;
+    }
+    zs.push_back(std::move(z0));
+    moments.push_back({a});
+    for (int j : free_scales) {
+      if (!inertia_free && j == free_scales.front()) {
+        // The first scale's instrument replaces z0 when the inertia is fixed.
+        zs.back() = f.Z[a][static_cast<std::size_t>(j) + 1];
+        continue;
+      }
+      zs.push_back(f.Z[a][static_cast<std::size_t>(j) + 1]);
+      moments.push_back({a});
+    }
+  }
+  // Sufficient statistics per block (for S) and in total.
+  const std::size_t q = moments.size(), nb = f.blocks;
+  std::vector<std::vector<Moment>> per_block(nb, moments);
+  for (std::size_t i = 0; i < q; ++i) {
+    const std::size_t a = moments[i].axis;
+    for (std::size_t p = 0; p < f.k.size(); ++p) {
+      Moment& mb = per_block[f.block[p]][i];
+      const double z = zs[i][p];
+      mb.A += z * f.acc[a][p];
+      mb.B0 += z * f.G[a][0][p];
+      for (std::size_t j = 0; j < 4; ++j) mb.B[j] += z * f.G[a][j + 1][p];
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      moments[i].A += per_block[b][i].A;
+      moments[i].B0 += per_block[b][i].B0;
+      for (std::size_t j = 0; j < 4; ++j) moments[i].B[j] += per_block[b][i].B[j];
+    }
+  }
+  // S (centred block covariance of the moments) at parameters x, and its whitening U.
+  const auto whitening = [&](const std::array<double, 8>& at) {
+    const double* p[8];
+    for (std::size_t j = 0; j < 8; ++j) p[j] = &at[j];
+    Eigen::MatrixXd mb(static_cast<Eigen::Index>(nb), static_cast<Eigen::Index>(q));
+    for (std::size_t b = 0; b < nb; ++b)
+      for (std::size_t i = 0; i < q; ++i) mb(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(i)) = per_block[b][i].value(p);
+    const Eigen::RowVectorXd mean = mb.colwise().mean();
+    const Eigen::MatrixXd c = mb.rowwise() - mean;
+    Eigen::MatrixXd S = c.transpose() * c * (static_cast<double>(nb) / std::max(1.0, static_cast<double>(nb) - 1.0));
+    S += 1e-12 * S.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(q));
+    // U^T U = S^-1:  S = L L^T  ->  U = L^-1.
+    const Eigen::LLT<Eigen::MatrixXd> llt(S);
+    return Eigen::MatrixXd(llt.matrixL().solve(Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(q))));
+  };
+
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  ceres::HuberLoss huber(opt.huber);
+  std::vector<double*> ptrs;
+  for (auto& v : x) ptrs.push_back(&v);
+  GmmCost* gmm = nullptr;
+  if (q > 0) {
+    gmm = new GmmCost{moments, whitening(x)};
+    problem.AddResidualBlock(new GmmFunction(gmm, static_cast<int>(q)), nullptr, ptrs);
+  }
+  const bool use_force = !params[kThrustScale].fixed;
+  double inv_sigma_f = 10;  // 1/(0.1 N) until the first step
+  std::vector<ceres::CostFunction*> force_blocks;
+  std::vector<std::size_t> force_k;
+  if (use_force) {
+    std::size_t total = 0;
+    for (const auto& seg : log.segments) total += seg.size();
+    const std::size_t stride = std::max<std::size_t>(1, total / 20000);
+    for (const auto& seg : log.segments)
+      for (std::size_t k = seg.begin; k < seg.end; k += stride) {
+        auto* cf = new ForceFunction(new ForceCost{&s, k, &inv_sigma_f});
+        problem.AddResidualBlock(cf, &huber, ptrs);
+        force_blocks.push_back(cf);
+        force_k.push_back(k);
+      }
+  }
+  std::vector<int> free_idx;
+  for (std::size_t j = 0; j < kBlocks.size(); ++j) {
+    const int p = kBlocks[j];
+    if (params[p].fixed) problem.SetParameterBlockConstant(ptrs[j]);
+    else {
+      problem.SetParameterLowerBound(ptrs[j], 0, 1e-3 * x[j]);
+      free_idx.push_back(static_cast<int>(j));
+    }
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = opt.max_iterations;
+  so.num_threads = opt.threads;
+  so.function_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-12;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  const auto force_residuals = [&] {
+    std::vector<double> r;
+    const double* pp[8];
+    for (std::size_t j = 0; j < 8; ++j) pp[j] = ptrs[j];
+    for (auto* cf : force_blocks) {
+      double v = 0;
+      cf->Evaluate(pp, &v, nullptr);
+      r.push_back(v / inv_sigma_f);
+    }
+    return r;
+  };
+  if (!free_idx.empty()) {
+    ceres::Solve(so, &problem, &summary);  // step 1
+    out.iterations = static_cast<int>(summary.iterations.size());
+    if (gmm) gmm->U = whitening(x);        // step 2: S at the step-1 estimate
+    if (use_force) inv_sigma_f = 1.0 / robust_sigma(force_residuals());
+    ceres::Solve(so, &problem, &summary);
+    out.iterations += static_cast<int>(summary.iterations.size());
+    out.converged = summary.termination_type == ceres::CONVERGENCE;
+    out.solver_message = summary.BriefReport();
+  } else {
+    out.converged = true;
+    out.solver_message = "all parameters fixed";
+  }
+
+  // Residual RMS per equation: D2[y_a] - F[g_a]/I_a at the points (rad/s^2), force in N.
+  for (std::size_t a = 0; a < kAxes; ++a) {
+    const std::size_t ib = static_cast<std::size_t>(
+        std::find(kBlocks.begin(), kBlocks.end(), kAxisInertia[a]) - kBlocks.begin());
+    double ss = 0;
+    for (std::size_t p = 0; p < f.k.size(); ++p) {
+      double g = f.G[a][0][p];
+      for (std::size_t j = 0; j < 4; ++j) g += x[4 + j] * f.G[a][j + 1][p];
+      const double e = f.acc[a][p] - g / x[ib];
+      ss += e * e;
+    }
+    out.residual_rms[kEquationNames[a]] = std::sqrt(ss / static_cast<double>(f.k.size()));
+  }
+  if (use_force) {
+    double ss = 0;
+    const auto r = force_residuals();
+    for (double v : r) ss += v * v;
+    out.residual_rms["force_normal"] = std::sqrt(ss / std::max<std::size_t>(1, r.size()));
+  }
+  for (std::size_t j = 0; j < kBlocks.size(); ++j) {
+    ParamEstimate& e = out.params[static_cast<std::size_t>(kBlocks[j])];
+    e.value = e.lo = e.hi = x[j];
+    e.fixed = params[kBlocks[j]].fixed;
+    e.estimated = !e.fixed;
+    if (e.fixed) e.note = "fixed";
+  }
+  const int nf = static_cast<int>(free_idx.size());
+  out.diagnostics.free_parameters = nf;
+  if (nf == 0) return out;
+
+  std::vector<double*> fb;
+  for (int j : free_idx) fb.push_back(ptrs[static_cast<std::size_t>(j)]);
+  // Covariance: Ceres' rank-revealing (J^T J)^+ (the GMM covariance, residuals being whitened).
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(nf, nf);
+  {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;  // drop directions whose eigenvalue ratio is below the tolerance
+    co.min_reciprocal_condition_number = 1e-14;
+    co.num_threads = opt.threads;
+    ceres::Covariance cov(co);
+    std::vector<const double*> cfb(fb.begin(), fb.end());
+    std::vector<std::pair<const double*, const double*>> pairs;
+    for (std::size_t a = 0; a < cfb.size(); ++a)
+      for (std::size_t b = a; b < cfb.size(); ++b) pairs.emplace_back(cfb[a], cfb[b]);
+    if (cov.Compute(pairs, &problem)) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Cm(nf, nf);
+      cov.GetCovarianceMatrix(cfb, Cm.data());
+      V = Cm;
+    } else {
+      out.warnings.push_back("Ceres could not compute the covariance; standard deviations are unknown");
+    }
+  }
+  // Rank and flat directions of J^T J with normalised columns.
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nf, nf);
+  {
+    ceres::Problem::EvaluateOptions eo;
+    eo.parameter_blocks = fb;
+    ceres::CRSMatrix J;
+    problem.Evaluate(eo, nullptr, nullptr, nullptr, &J);
+    Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(J.num_rows, J.num_cols);
+    for (int r = 0; r < J.num_rows; ++r)
+      for (int i = J.rows[static_cast<std::size_t>(r)]; i < J.rows[static_cast<std::size_t>(r) + 1]; ++i)
+        Jd(r, J.cols[static_cast<std::size_t>(i)]) = J.values[static_cast<std::size_t>(i)];
+    H = Jd.transpose() * Jd;
+  }
+  const double hmax = std::max(H.diagonal().maxCoeff(), 1e-300);
+  std::vector<bool> flat(static_cast<std::size_t>(nf), false);
+  for (int i = 0; i < nf; ++i)
+    if (H(i, i) <= 1e-20 * hmax) flat[static_cast<std::size_t>(i)] = true;
+  const Eigen::VectorXd d = H.diagonal().cwiseMax(1e-20 * hmax).cwiseSqrt();
+  const Eigen::MatrixXd Hn = d.asDiagonal().inverse() * H * d.asDiagonal().inverse();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Hn, Eigen::ComputeFullU);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const auto name_of = [&](int i) {
+    return std::string(param_name(kBlocks[static_cast<std::size_t>(free_idx[static_cast<std::size_t>(i)])]));
+  };
+  for (int i = 0; i < nf; ++i) {
+    out.diagnostics.singular_values.push_back(sv[i]);
+    if (sv[i] > 1e-10 * std::max(sv[0], 1e-300)) {
+      ++out.diagnostics.rank;
+      continue;
+    }
+    std::string dir;
+    const Eigen::VectorXd u = svd.matrixU().col(i);
+    for (int j = 0; j < nf; ++j) {
+      if (std::abs(u[j]) < 0.1) continue;
+      flat[static_cast<std::size_t>(j)] = true;
+      dir += (dir.empty() ? (u[j] < 0 ? "-" : "") : (u[j] < 0 ? " - " : " + ")) + fmt(std::abs(u[j]), 2) + " " + name_of(j);
+    }
+    out.diagnostics.flat_directions.push_back(dir);
+  }
+  for (int a = 0; a < nf; ++a) {
+    const int pa = kBlocks[static_cast<std::size_t>(free_idx[static_cast<std::size_t>(a)])];
+    ParamEstimate& e = out.params[static_cast<std::size_t>(pa)];
+    e.std = std::sqrt(std::max(0.0, V(a, a)));
+    e.lo = e.value - 1.96 * e.std;
+    e.hi = e.value + 1.96 * e.std;
+    for (int b = 0; b < nf; ++b) {
+      if (b == a || V(a, a) <= 0 || V(b, b) <= 0) continue;
+      const double rho = V(a, b) / std::sqrt(V(a, a) * V(b, b));
+      const int pb = kBlocks[static_cast<std::size_t>(free_idx[static_cast<std::size_t>(b)])];
+      if (std::abs(rho) <= 0.95) continue;
+      if (b > a) out.diagnostics.correlated_pairs.push_back(name_of(a) + " ~ " + name_of(b) + ": " + fmt(rho, 3));
+      if (pb >= kThrustScale || pa >= kThrustScale) {
+        e.identifiable = false;
+        e.note = "trades off against " + name_of(b) + " (correlation " + fmt(rho, 3) + "): fix one of them";
+      }
+    }
+    if (flat[static_cast<std::size_t>(a)]) {
+      e.identifiable = false;
+      e.note = "lies in a flat direction of the Jacobian: the log does not determine it";
+    } else if (e.identifiable && !(e.std <= opt.excitation_limit * std::abs(e.value))) {
+      e.identifiable = false;
+      std::string axis = "its command";
+      for (std::size_t k = 0; k < kAxes; ++k)
+        if (kAxisInertia[k] == pa) axis = std::string("the ") + kAxisNames[k] + " axis";
+      e.note = "too little excitation of " + axis + ": std is " + fmt(100 * e.std / std::abs(e.value), 3) + " % of the value";
+    }
+    if (e.identifiable && e.note.empty())
+      e.note = "instrumental-variable GMM, " + std::to_string(f.blocks) + " blocks of " + fmt(opt.block) + " s";
+  }
+  return out;
+}
+
+std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& vehicle, const InertiaFitOptions& opt) {
+  const Series s = make_series(log, vehicle);
+  const Basis basis = make_basis(s, {1, 1, 1, 1});
+  const Filtered f = filter_log(log, s, basis, opt, false);
+  std::array<double, kAxes> num{}, den{};
+  for (std::size_t a = 0; a < kAxes; ++a)
+    for (std::size_t p = 0; p < f.k.size(); ++p) {
+      double g = 0;
+      for (std::size_t i = 0; i < 5; ++i) g += f.G[a][i][p];
+      num[a] += g * g;
+      den[a] += g * f.acc[a][p];
+    }
+  return {num[2] / den[2], num[3] / den[3], num[0] / den[0], num[1] / den[1]};
+}
+
+AccelerationTrace acceleration_trace(const Log& log, const VehicleParams& vehicle,
+                                     const std::array<double, kParamCount>& values, const InertiaFitOptions& opt,
+                                     std::size_t max_rows) {
+  const Series s = make_series(log, vehicle);
+  const std::array<double, 4> sc{values[kThrustScale], values[kTorqueRollScale], values[kTorquePitchScale],
+                                 values[kTorqueYawScale]};
+  const Basis basis = make_basis(s, sc);
+  const Filtered f = filter_log(log, s, basis, opt, false);
+  AccelerationTrace tr;
+  tr.names = {"t"};
+  for (const char* a : kAxisNames) {
+    tr.names.push_back(std::string(a) + "_acc_measured");
+    tr.names.push_back(std::string(a) + "_acc_predicted");
+  }
+  const std::size_t stride = std::max<std::size_t>(1, f.k.size() / std::max<std::size_t>(1, max_rows));
+  for (std::size_t p = 0; p < f.k.size(); p += stride) {
+    std::vector<double> row{s.t[f.k[p]]};
+    for (std::size_t a = 0; a < kAxes; ++a) {
+      double g = f.G[a][0][p];
+      for (std::size_t j = 0; j < 4; ++j) g += sc[j] * f.G[a][j + 1][p];
+      row.push_back(f.acc[a][p]);
+      row.push_back(g / values[static_cast<std::size_t>(kAxisInertia[a])]);
+    }
+    tr.rows.push_back(std::move(row));
+  }
+  return tr;
+}
+
+}  // namespace wallpush::fit

@@ -1,0 +1,109 @@
+// wallpush/fit/inertia_fit.hpp: the inertias (and optional command scale factors) of the
+// report's rigid model from a closed-loop lab log: an instrumental-variable (GMM) fit on
+// Ceres, the model evaluated with automatic differentiation.
+//
+// Model (rigid_model.hpp, the simulator's own equations, evaluated on ceres::Jet):
+//   eq. 8 :  I_Psi   Psi''   = -S_theta tau_phi + C_theta S_phi tau_theta + C_theta C_phi tau_psi + S_phi T r
+//   eq. 15:  I_phi   phi''   = tau_phi
+//   pitch :  I_theta theta'' = tau_theta
+//   eq. 18:  I_Theta Theta'' = r C_Theta (C_phi C_theta T - m g)
+// with T = s_T T_log, tau_i = s_i tau_i,log (scale factors, 1 when the log is in N and N m).
+// Write each as I_a y_a'' = g_a(s), g_a the right-hand side (linear in the scales s: the Jet
+// derivatives of rigid_accelerations with unit inertias give g_a = G_a0 + sum_j s_j G_aj exactly).
+//
+// Residual of axis a at sample k (F: a raised-cosine smoother of half-width m, D2 the second
+// difference smoothed by the same kernel, so that D2[y] = F[y''] exactly for accelerations held
+// over each sample; both non-causal over k-m-1..k+m+1):
+//   e_a(k) = I_a D2[y_a](k) - F[g_a(s)](k)
+// Plain least squares on e (filtering both sides) is biased in closed loop: F[g] contains the
+// commands of k..k+m, which react to the disturbance that is also inside D2[y] (tests/fit shows
+// the bias). Instruments that are predetermined w.r.t. that window are uncorrelated with it:
+//   z_a(k) = [F[g_a(s0)](k - L), F[G_aj](k - L) for each free scale j],  L = 2m + 5
+// (they end before sample k-m-1). Moment conditions and GMM objective:
+//   mbar = sum_k z_a(k) e_a(k)   (stacked over axes),   min  mbar^T S^-1 mbar
+// S = sum_b (m_b - mean)(m_b - mean)^T over blocks b of `block` seconds (HAC: e is correlated
+// over the filter width): two steps, S from the first step's estimate. The Ceres residual is
+// U mbar with U^T U = S^-1, so Ceres' covariance (J^T J)^+ is the GMM covariance
+// (D^T S^-1 D)^-1. It is computed rank-revealing (DENSE_SVD with a null-space tolerance).
+//
+// Force equation (only when thrust_scale is free): per sample,
+//   r_k = (F_n,meas - F_n,model) / sigma_F,  F_n,model = rigid_wall_force(...)[x] with the
+//   model's accelerations, under a Huber loss (sensor spikes).
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "wallpush/fit/log.hpp"
+#include "wallpush/fit/parameters.hpp"
+#include "wallpush/vehicle.hpp"
+
+namespace wallpush::fit {
+
+/// One parameter's result.
+struct ParamEstimate {
+  double value = 0;          ///< estimate (or the fixed value), SI
+  double std = 0;            ///< standard deviation (0 when fixed or unknown)
+  double lo = 0, hi = 0;     ///< 95 % interval
+  bool fixed = false;        ///< not fitted
+  bool estimated = false;    ///< the fit produced it
+  bool identifiable = true;  ///< the log determines it
+  bool lower_bound = false;  ///< only a lower bound is known (mu_static without slip)
+  std::string note;          ///< why not identifiable, or how it was obtained
+};
+
+/// Rank and conditioning of the fit's Jacobian (free parameters, normalised columns).
+struct FitDiagnostics {
+  int free_parameters = 0;
+  int rank = 0;
+  std::vector<double> singular_values;               ///< normalised, largest first
+  std::vector<std::string> flat_directions;          ///< "0.71 inertia_roll - 0.71 torque_roll_scale"
+  std::vector<std::string> correlated_pairs;         ///< "a ~ b: 0.99"
+};
+
+/// Options of the inertia fit.
+struct InertiaFitOptions {
+  double smoothing = 0.05;         ///< s, half-width m of the smoothing kernel
+  double block = 1.0;              ///< s, block length of the moment covariance S
+  int decimation = 10;             ///< use every n-th sample for the moments
+  double excitation_limit = 0.10;  ///< relative std above which a parameter is not identifiable
+  double huber = 1.345;            ///< Huber threshold of the force residual, in sigma_F
+  int max_iterations = 50;
+  int threads = 2;
+};
+
+/// Everything the inertia fit returns.
+struct InertiaFitResult {
+  std::array<ParamEstimate, kParamCount> params{};  ///< inertias and scales filled
+  std::map<std::string, double> residual_rms;       ///< per equation, in rad (angles) or N
+  bool converged = false;
+  std::string solver_message;
+  int iterations = 0;
+  std::size_t samples = 0, blocks = 0;
+  FitDiagnostics diagnostics;
+  std::vector<std::string> warnings;
+};
+
+/// Fits the inertias (and free scales) to the log.
+InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+                              const InertiaFitOptions& options = {});
+
+/// The plain equation-error estimate, for comparison (biased in closed loop): the same
+/// filtered signals as the fit, least squares per axis without instruments:
+///   I_a = sum F[g_a]^2 / sum F[g_a] D2[y_a].   Returns I_phi, I_theta, I_Psi, I_Theta.
+std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& vehicle,
+                                         const InertiaFitOptions& options = {});
+
+/// Columns for the acceleration plot: t, then measured (smoothed) and predicted (with the
+/// given inertias and scales) accelerations of contact_yaw, contact_pitch, roll, pitch, rad/s^2.
+struct AccelerationTrace {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+};
+AccelerationTrace acceleration_trace(const Log& log, const VehicleParams& vehicle,
+                                     const std::array<double, kParamCount>& values,
+                                     const InertiaFitOptions& options, std::size_t max_rows);
+
+}  // namespace wallpush::fit

@@ -1,0 +1,83 @@
+// app/cmd_fit.cpp: `wallpush fit [LOG.csv] [--map MAP.yaml] [-o DIR] [--vehicle FILE]
+// [--params FILE] [--fix name=value] [--free name] [--write-vehicle FILE]`: identifies the
+// inertias (and optional command scales) and the wall friction from a lab log.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "wallpush/error.hpp"
+#include "wallpush/fit/fit_report.hpp"
+#include "wallpush/fit/streams.hpp"
+#include "wallpush/output.hpp"
+#include "wallpush/scenario.hpp"
+
+namespace wallpush::app {
+
+namespace {
+struct FitOptions {
+  std::string log, map, out = "out/fit", vehicle, params, write_vehicle;
+  std::vector<std::string> fix, free;
+  double smoothing = 0.05, slip_threshold = 0.01;
+  bool no_plots = false, quiet = false;
+};
+
+int do_fit(const FitOptions& o) {
+  if (o.log.empty() == o.map.empty())
+    throw InputError("", 0, "LOG", "give either a canonical log file or --map MAP.yaml (not both)");
+  const VehicleParams vehicle = o.vehicle.empty() ? VehicleParams{} : load_vehicle_file(o.vehicle);
+  fit::FitParameters params = fit::default_parameters(vehicle);
+  if (!o.params.empty()) fit::apply_parameter_file(o.params, &params);
+  fit::apply_parameter_options(o.fix, o.free, &params);
+  const fit::Log log = fit::load_log(o.log, o.map);
+  fit::InertiaFitOptions io;
+  io.smoothing = o.smoothing;
+  fit::FrictionFitOptions fo;
+  fo.slip_threshold = o.slip_threshold;
+  OutputDirectory dir(o.out);
+  fit::Identification id = fit::identify(log, vehicle, params, io, fo);
+  fit::write_fit_outputs(dir.path(), id, log, vehicle, io, !o.no_plots);
+  std::filesystem::path vtmp;
+  if (!o.write_vehicle.empty()) {
+    vtmp = o.write_vehicle + ".tmp";
+    std::ofstream(vtmp) << fit::vehicle_yaml(vehicle, id);
+  }
+  dir.commit();
+  if (!vtmp.empty()) std::filesystem::rename(vtmp, o.write_vehicle);
+  for (const auto& w : id.warnings) std::cerr << "wallpush: warning: " << w << "\n";
+  if (!o.quiet) {
+    std::cout << "fit of " << log.source << ": " << log.size() << " samples, " << log.segments.size() << " segment(s), "
+              << (id.inertia.converged ? "converged" : "NOT converged") << "\n";
+    for (int p = 0; p < fit::kParamCount; ++p) {
+      const auto& e = id.params[static_cast<std::size_t>(p)];
+      if (e.fixed) continue;
+      std::cout << "  " << fit::param_name(p) << " = " << e.value << " +- " << e.std << " " << fit::param_unit(p)
+                << (e.identifiable ? "" : "  (not identifiable: " + e.note + ")") << "\n";
+    }
+    std::cout << "wrote " << o.out << (o.write_vehicle.empty() ? "" : " and " + o.write_vehicle) << "\n";
+  }
+  return 0;
+}
+}  // namespace
+
+void register_fit(CLI::App& app, Commands& cmds) {
+  auto o = std::make_shared<FitOptions>();
+  CLI::App* c = app.add_subcommand(
+      "fit", "Identify inertias (kg m^2), command scales and wall friction from a lab log; writes fit.json and plots to DIR.");
+  c->add_option("log", o->log, "Canonical lab-log CSV (t in s, angles in rad, N, N m; see README: Identification)");
+  c->add_option("--map", o->map, "Mapping YAML naming several instrument streams (files, time columns, clock offsets, columns)");
+  c->add_option("-o,--out", o->out, "Output folder (default out/fit); replaced when the fit completes");
+  c->add_option("--vehicle", o->vehicle, "Vehicle YAML: mass (kg) and contact distance (m), starting inertias (default: the report's)");
+  c->add_option("--params", o->params, "Parameter YAML: per parameter {initial: v} (free) or {fixed: v}");
+  c->add_option("--fix", o->fix, "Hold a parameter: --fix inertia_contact_pitch=0.378 (SI); repeatable");
+  c->add_option("--free", o->free, "Fit a parameter that is fixed by default, e.g. --free thrust_scale; repeatable");
+  c->add_option("--write-vehicle", o->write_vehicle, "Write a vehicle YAML with the identified inertias and friction");
+  c->add_option("--smoothing", o->smoothing, "Half-width of the acceleration smoothing kernel, s (default 0.05)")->check(CLI::PositiveNumber);
+  c->add_option("--slip-threshold", o->slip_threshold, "Slip speed above which the end-effector slides, m/s (default 0.01)")->check(CLI::PositiveNumber);
+  c->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  c->callback([o, &cmds] { cmds.action = [o] { return do_fit(*o); }; });
+}
+
+}  // namespace wallpush::app

@@ -1,0 +1,134 @@
+// tests/fit/test_fit_cli.cpp: the program end to end: `wallpush run --lab-log`, `wallpush fit`
+// with its outputs and --write-vehicle, and bad logs (exit 2, file and row named, nothing written).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fit_test_util.hpp"
+
+namespace wallpush::fit {
+namespace {
+
+using test::TempDir;
+namespace fs = std::filesystem;
+
+/// Runs the program with `args` (shell words); returns the exit code, stderr into *err.
+int wallpush(const TempDir& d, const std::string& args, std::string* err = nullptr) {
+  const std::string cmd = "cd '" + d.path().string() + "' && '" WALLPUSH_EXE "' " + args + " > out.txt 2> err.txt";
+  const int rc = std::system(cmd.c_str());
+  if (err) {
+    std::ifstream f(d.path() / "err.txt");
+    std::stringstream s;
+    s << f.rdbuf();
+    *err = s.str();
+  }
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+const std::string kHeader =
+    "t,roll,pitch,contact_yaw,contact_pitch,thrust,torque_roll,torque_pitch,torque_yaw,force_normal,force_lateral,"
+    "force_vertical\n";
+
+std::string rows(int n) {
+  std::string s;
+  for (int k = 0; k < n; ++k) s += std::to_string(k * 0.001) + ",0,0.48,0,0,15.5,0,0,0,7.2,0,0\n";
+  return s;
+}
+
+TEST(FitCli, BadLogsExitWith2NamingFileAndRowAndWriteNothing) {
+  TempDir d;
+  d.write("missing.csv", "t,roll,pitch\n0,0,0\n");
+  d.write("backwards.csv", kHeader + rows(100) + "0.05,0,0.48,0,0,15.5,0,0,0,7.2,0,0\n");
+  d.write("nan.csv", kHeader + rows(10) + "0.5,0,nan,0,0,15.5,0,0,0,7.2,0,0\n");
+  d.write("empty.csv", "");
+  d.write("ft.csv", "time,Fx\n0,1\n0.001,1\n");
+  d.write("map.yaml", "streams:\n  sensor:\n    file: ft.csv\n    time: time\n    columns:\n      force_normal: Fz\n");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"missing.csv -o o1", "missing.csv:1: key 'contact_yaw'"},
+      {"backwards.csv -o o2", "backwards.csv:102: key 't'"},
+      {"nan.csv -o o3", "nan.csv:12: key 'pitch'"},
+      {"empty.csv -o o4", "empty.csv"},
+      {"--map map.yaml -o o5", "map.yaml:6: key 'streams.sensor.columns.force_normal'"}};
+  int i = 1;
+  for (const auto& [args, expected] : cases) {
+    std::string err;
+    EXPECT_EQ(wallpush(d, "fit " + args, &err), 2) << args;
+    EXPECT_NE(err.find(expected), std::string::npos) << args << ": " << err;
+    EXPECT_FALSE(fs::exists(d.path() / ("o" + std::to_string(i++)))) << args;
+  }
+}
+
+TEST(FitCli, LabLogThenFitThenVehicleFile) {
+  TempDir d;
+  const std::string sc = test::identification_scenario();
+  ASSERT_EQ(wallpush(d, "run '" + sc + "' --set duration=40 -o run --no-plots -q --lab-log log.csv"), 0);
+  ASSERT_TRUE(fs::exists(d.path() / "log.csv"));
+  std::string err;
+  ASSERT_EQ(wallpush(d, "fit log.csv -o fit --write-vehicle identified.yaml -q", &err), 0) << err;
+  std::ifstream f(d.path() / "fit" / "fit.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  for (const char* p : {"inertia_roll", "inertia_pitch", "inertia_contact_yaw", "inertia_contact_pitch", "mu_static",
+                        "mu_kinetic", "thrust_scale"}) {
+    ASSERT_TRUE(j["parameters"].contains(p)) << p;
+    EXPECT_TRUE(j["parameters"][p].contains("ci95"));
+  }
+  EXPECT_TRUE(j["parameters"]["mu_static"]["lower_bound"].get<bool>());  // the rigid plant never slips
+  EXPECT_FALSE(j["parameters"]["mu_kinetic"]["identifiable"].get<bool>());
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_EQ(j["rank"].get<int>(), 4);
+  EXPECT_TRUE(j["residual_rms"].contains("eq8_contact_yaw"));
+  const VehicleParams v = load_vehicle_file((d.path() / "identified.yaml").string());
+  ASSERT_TRUE(v.inertia.contact_yaw.has_value());
+  EXPECT_NEAR(*v.inertia.contact_yaw / 0.40611, 1.0, 0.08);
+  // identify -> simulate: the vehicle file drives a scenario directly.
+  EXPECT_EQ(wallpush(d, "run '" + sc + "' --set duration=2 --set vehicle=identified.yaml -o run2 --no-plots -q", &err), 0) << err;
+}
+
+TEST(FitCli, MultiStreamLabLogAndMapping) {
+  TempDir d;
+  d.write("sensors.yaml", "seed: 3\nsensor: {rate: 1000, clock_offset: 0.004}\nmocap: {rate: 200}\nfc: {rate: 100}\n");
+  ASSERT_EQ(wallpush(d, "run '" + test::identification_scenario() +
+                            "' --set duration=20 -o run --no-plots -q --lab-log lab/log.yaml sensors.yaml"),
+            0);
+  for (const char* f : {"lab/log.yaml", "lab/log_sensor.csv", "lab/log_mocap.csv", "lab/log_fc.csv"})
+    EXPECT_TRUE(fs::exists(d.path() / f)) << f;
+  std::string err;
+  EXPECT_EQ(wallpush(d, "fit --map lab/log.yaml -o fit -q --no-plots", &err), 0) << err;
+}
+
+TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {
+  // sim2d's wall-slide scenario: the brake is released (mu_s 0.08, mu_k 0.05) from 2 s to 7 s
+  // and the end-effector slides 0.3 m along the wall.
+  TempDir d;
+  std::string err;
+  const int rc = wallpush(d, "run '" WALLPUSH_SCENARIOS "/wall-slide-brake.yaml' --set output.rate=1000 -o run -q --no-plots --lab-log log.csv", &err);
+  if (rc == 2 && err.find("not available") != std::string::npos) GTEST_SKIP() << "no spring plant in this build";
+  ASSERT_EQ(rc, 0) << err;
+  ASSERT_EQ(wallpush(d, "fit log.csv -o fit -q --no-plots", &err), 0) << err;
+  std::ifstream f(d.path() / "fit" / "fit.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  const auto& p = j["parameters"];
+  EXPECT_NEAR(p["mu_static"]["value"].get<double>(), 0.08, 0.03);
+  EXPECT_NEAR(p["mu_kinetic"]["value"].get<double>(), 0.05, 0.03);
+  EXPECT_TRUE(p["mu_kinetic"]["identifiable"].get<bool>());
+  EXPECT_GE(j["slip_events"].get<int>(), 1);
+}
+
+TEST(FitCli, LabLogNeedsRowsAtTheSensorRate) {
+  TempDir d;
+  std::string err;
+  EXPECT_EQ(wallpush(d, "run '" + test::identification_scenario() +
+                            "' --set duration=2 --set output.rate=100 -o run -q --lab-log log.csv",
+                     &err),
+            2);
+  EXPECT_NE(err.find("--lab-log"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d.path() / "log.csv"));
+  EXPECT_FALSE(fs::exists(d.path() / "run"));
+}
+
+}  // namespace
+}  // namespace wallpush::fit

@@ -1,0 +1,164 @@
+// tests/fit/test_inertia_fit.cpp: the Ceres inertia fit on synthetic lab logs of the rigid
+// plant (known truth): recovery, calibration of the 95 % intervals over 20 seeds, the
+// closed-loop bias of plain equation error, identifiability, outliers, multi-stream logs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fit_test_util.hpp"
+#include "wallpush/fit/fit_report.hpp"
+#include "wallpush/fit/inertia_fit.hpp"
+
+namespace wallpush::fit {
+namespace {
+
+using test::TempDir;
+
+constexpr std::array<int, 4> kInertiaParams{kInertiaRoll, kInertiaPitch, kInertiaContactYaw, kInertiaContactPitch};
+
+double truth(const Scenario& s, int p) {
+  const Inertias I = inertias(s.vehicle);
+  return p == kInertiaRoll ? I.roll : p == kInertiaPitch ? I.pitch : p == kInertiaContactYaw ? I.contact_yaw : I.contact_pitch;
+}
+
+/// Starting values 30 % off the truth, so the fit has to move.
+FitParameters perturbed_start(const Scenario& s) {
+  FitParameters p = default_parameters(s.vehicle);
+  for (int i : kInertiaParams) p[i].initial *= 1.3;
+  return p;
+}
+
+const ParamEstimate& at(const InertiaFitResult& r, int p) { return r.params[static_cast<std::size_t>(p)]; }
+
+TEST(InertiaFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
+  TempDir d;
+  Scenario s;
+  const Log log = test::simulate_lab_log(d, test::identification_scenario(), {}, SensorModel{}, "log.csv", &s);
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, perturbed_start(s));
+  EXPECT_TRUE(r.converged) << r.solver_message;
+  for (int i : kInertiaParams) {
+    const double rel = at(r, i).value / truth(s, i) - 1;
+    std::printf("recovery %-22s truth %.5f fit %.5f (%+.2f %%, %.2f std)\n", std::string(param_name(i)).c_str(),
+                truth(s, i), at(r, i).value, 100 * rel, (at(r, i).value - truth(s, i)) / at(r, i).std);
+    EXPECT_LT(std::abs(rel), 0.05) << param_name(i);
+    EXPECT_TRUE(at(r, i).identifiable) << at(r, i).note;
+  }
+  EXPECT_EQ(r.diagnostics.rank, 4);
+  EXPECT_TRUE(r.diagnostics.flat_directions.empty());
+}
+
+TEST(InertiaFit, PlainEquationErrorIsBiasedInClosedLoopTheInstrumentedFitIsNot) {
+  // The report's disturbance level (20 dBW per sample): the controller's reaction to it is
+  // inside the filtered regressors.
+  TempDir d;
+  Scenario s;
+  const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"disturbance.power_dbw=20", "seed=3"},
+                                         SensorModel{}, "log.csv", &s);
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
+  const std::array<double, 4> ee = fit_equation_error(log, s.vehicle);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const int p = kInertiaParams[k];
+    std::printf("bias %-22s equation error %+.1f %%, instrumented %+.1f %% (%.2f std)\n", std::string(param_name(p)).c_str(),
+                100 * (ee[k] / truth(s, p) - 1), 100 * (at(r, p).value / truth(s, p) - 1),
+                (at(r, p).value - truth(s, p)) / at(r, p).std);
+    EXPECT_LT(std::abs(at(r, p).value - truth(s, p)), 3 * at(r, p).std) << param_name(p);
+  }
+  // Equation error: contact pitch and roll are pulled far off (more than 4 of the fit's std).
+  EXPECT_GT(ee[3] / truth(s, kInertiaContactPitch) - 1, 0.2);
+  EXPECT_GT(std::abs(ee[0] - truth(s, kInertiaRoll)), 4 * at(r, kInertiaRoll).std);
+}
+
+TEST(InertiaFit, CalibratedIntervalsOver20Seeds) {
+  const SensorModel m;  // 1 kHz, the realistic noise of SensorModel's defaults
+  std::array<int, 4> hits{};
+  for (int seed = 1; seed <= 20; ++seed) {
+    TempDir d;
+    Scenario s;
+    const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"seed=" + std::to_string(seed)}, m,
+                                           "log.csv", &s);
+    const InertiaFitResult r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
+    for (std::size_t k = 0; k < 4; ++k) {
+      const auto& e = at(r, kInertiaParams[k]);
+      hits[k] += e.lo <= truth(s, kInertiaParams[k]) && truth(s, kInertiaParams[k]) <= e.hi;
+    }
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    std::printf("calibration %-22s %d / 20 intervals contain the truth\n", std::string(param_name(kInertiaParams[k])).c_str(), hits[k]);
+    EXPECT_GE(hits[k], 17) << param_name(kInertiaParams[k]);
+  }
+}
+
+TEST(InertiaFit, NoYawExcitationFlagsTheContactYawInertia) {
+  TempDir d;
+  Scenario s;
+  const Log log = test::simulate_lab_log(
+      d, test::identification_scenario(),
+      {"setpoints.contact_yaw=0", "disturbance.axes=[contact_pitch, pitch]", "duration=30"}, SensorModel{}, "log.csv", &s);
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
+  EXPECT_FALSE(at(r, kInertiaContactYaw).identifiable);
+  EXPECT_FALSE(at(r, kInertiaContactYaw).note.empty());
+  EXPECT_TRUE(at(r, kInertiaContactPitch).identifiable) << at(r, kInertiaContactPitch).note;
+  EXPECT_TRUE(at(r, kInertiaPitch).identifiable) << at(r, kInertiaPitch).note;
+}
+
+TEST(InertiaFit, ForceOutliersMoveTheEstimatesLessThanTheirStd) {
+  // With the thrust scale free the force equation is in the fit; 1 % spikes of 20 N.
+  SensorModel clean, spiky;
+  spiky.outlier_fraction = 0.01;
+  TempDir d;
+  Scenario s;
+  const Log a = test::simulate_lab_log(d, test::identification_scenario(), {"duration=60"}, clean, "a.csv", &s);
+  const Log b = test::simulate_lab_log(d, test::identification_scenario(), {"duration=60"}, spiky, "b.csv", &s);
+  FitParameters p = default_parameters(s.vehicle);
+  p[kThrustScale].fixed = false;
+  const InertiaFitResult ra = fit_inertias(a, s.vehicle, p), rb = fit_inertias(b, s.vehicle, p);
+  for (int i : {kInertiaRoll, kInertiaPitch, kInertiaContactYaw, kInertiaContactPitch, kThrustScale}) {
+    std::printf("outliers %-22s clean %.5f spiky %.5f std %.5f\n", std::string(param_name(i)).c_str(), at(ra, i).value,
+                at(rb, i).value, at(ra, i).std);
+    EXPECT_LT(std::abs(at(ra, i).value - at(rb, i).value), at(ra, i).std) << param_name(i);
+  }
+  EXPECT_NEAR(at(ra, kThrustScale).value, 1.0, 0.01);
+}
+
+TEST(InertiaFit, ThreeStreamsWithKnownClockOffsetsFitTheSameValues) {
+  SensorModel m;
+  m.mocap.clock_offset = 0.013;
+  m.fc.clock_offset = -0.0071;
+  TempDir d;
+  Scenario s;
+  const Log one = test::simulate_lab_log(d, test::identification_scenario(), {}, m, "one.csv", &s);
+  m.sensor = {1000, 0.002};
+  m.mocap.rate = 200;
+  m.fc.rate = 100;
+  const Log three = test::simulate_lab_log(d, test::identification_scenario(), {}, m, "three.yaml", &s);
+  EXPECT_EQ(three.segments.size(), 1u);
+  const InertiaFitResult a = fit_inertias(one, s.vehicle, default_parameters(s.vehicle));
+  const InertiaFitResult b = fit_inertias(three, s.vehicle, default_parameters(s.vehicle));
+  for (int i : kInertiaParams) {
+    std::printf("streams %-22s one file %.5f three streams %.5f (std %.5f)\n", std::string(param_name(i)).c_str(),
+                at(a, i).value, at(b, i).value, at(b, i).std);
+    EXPECT_LT(std::abs(at(a, i).value - at(b, i).value), at(a, i).std + at(b, i).std) << param_name(i);
+  }
+}
+
+TEST(InertiaFit, EstimatedClockOffsetOfTheSensorStream) {
+  SensorModel m;
+  m.sensor = {1000, 0.0237};
+  m.mocap.rate = 200;
+  m.fc.rate = 100;
+  m.estimate_offset = true;
+  TempDir d;
+  const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"duration=40"}, m, "log.yaml");
+  bool found = false;
+  for (const auto& w : log.warnings) {
+    const auto pos = w.find("cross-correlation: ");
+    if (pos == std::string::npos) continue;
+    found = true;
+    EXPECT_NEAR(std::stod(w.substr(pos + 19)), 0.0237, 0.002) << w;
+  }
+  EXPECT_TRUE(found);
+}
+
+}  // namespace
+}  // namespace wallpush::fit

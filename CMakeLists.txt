@@ -24,13 +24,11 @@ find_package(CLI11 REQUIRED)
 add_compile_options(-Wall -Wextra)
 
 add_subdirectory(src)
-# Plant and identification modules (they depend on the core only).
-set(WALLPUSH_MODULES "sim2d;fit" CACHE STRING "Modules to build besides the core")
-foreach(module ${WALLPUSH_MODULES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+# The plant, identification and study modules (each depends on the core only), then the
+# program that composes them.
+add_subdirectory(sim2d)
+add_subdirectory(fit)
+add_subdirectory(src/study)
 add_subdirectory(src/app)
 
 if(WALLPUSH_BUILD_TESTS)

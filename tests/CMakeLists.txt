@@ -13,11 +13,9 @@ add_dependencies(test_core wallpush)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # Module suites live in their own folders with their own CMakeLists.txt.
-foreach(module ${WALLPUSH_MODULES} study)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+add_subdirectory(sim2d)
+add_subdirectory(fit)
+add_subdirectory(study)
 
 # The hello-wall example, built against an installed wallpush (find_package) and run.
 add_test(NAME example_find_package

@@ -4,16 +4,13 @@
 #include <memory>
 #include <stdexcept>
 
-#ifdef WALLPUSH_HAVE_SIM2D
 #include "wallpush/sim2d/spring_plant.hpp"
 #include "wallpush/sim2d/wall_slide_controller.hpp"
-#endif
 
 namespace wallpush::app {
 
 RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* controller) {
   if (s.plant == "rigid") return run_rigid(s, sink, controller);
-#ifdef WALLPUSH_HAVE_SIM2D
   if (s.plant == "spring2d") {
     // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
     if (!controller && s.spring2d.wall_slide.enabled) {
@@ -23,7 +20,6 @@ RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* control
     }
     return sim2d::run_spring2d(s, sink, controller);
   }
-#endif
   throw InputError(s.file, 0, "plant", "plant '" + s.plant + "' is not available in this build");
 }
 

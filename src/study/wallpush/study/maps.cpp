@@ -1,0 +1,149 @@
+// wallpush/study/maps.cpp: gnuplot heat maps and probability plots of a sweep (see maps.hpp).
+#include "wallpush/study/maps.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <algorithm>
+#include <map>
+
+#include "wallpush/output.hpp"
+
+namespace wallpush::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string q(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += c == '\'' ? std::string("''") : std::string(1, c);
+  return o + "'";
+}
+std::string num(double v) { return number_text(v); }
+/// A gnuplot double-quoted string (\n is a line break there).
+std::string dq(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\\\"") : std::string(1, c);
+  return o + "\"";
+}
+
+/// Pooled counts over the axes beyond the first two.
+struct Pool {
+  std::int64_t n = 0, held = 0, stable = 0, slipped = 0, saturated = 0, unstable = 0;
+  double act = INFINITY, fric = INFINITY;
+};
+
+/// True when the values are evenly spaced (gnuplot's `with image` assumes a regular grid).
+bool even(const Axis& a) {
+  if (a.log_scale) return false;
+  std::vector<double> v = a.values;
+  std::sort(v.begin(), v.end());
+  for (std::size_t i = 2; i < v.size(); ++i)
+    if (std::abs((v[i] - v[i - 1]) - (v[1] - v[0])) > 1e-9 * std::abs(v[1] - v[0])) return false;
+  return true;
+}
+
+const char* kMaps[][2] = {{"p_held", "held (no slip, no saturation, stable)"},
+                          {"p_stable", "stable"},
+                          {"p_slip", "slipped"},
+                          {"p_saturated", "motor saturation"}};
+}  // namespace
+
+std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector<MapCell>& cells,
+                      const std::vector<BoundaryLine>& boundary, double actuator_force, double max_pitch) {
+  const bool two = s.axes.size() >= 2;
+  const std::string xk = s.axes[0].key, yk = two ? s.axes[1].key : "";
+  std::map<std::pair<double, double>, Pool> pool;
+  for (const auto& c : cells) {
+    Pool& p = pool[{c.values[0], two ? c.values[1] : 0.0}];
+    p.n += c.stats.n, p.held += c.stats.held, p.stable += c.stats.stable, p.slipped += c.stats.slipped;
+    p.saturated += c.stats.saturated, p.unstable += c.stats.unstable;
+    p.act = std::min(p.act, c.actuator_margin), p.fric = std::min(p.fric, c.friction_margin);
+  }
+  {
+    std::ofstream m(dir / "map.dat");
+    m << "# " << xk << " " << (two ? yk : "-")
+      << " p_held p_stable p_slip p_saturated p_unstable actuator_margin_rad friction_margin_N"
+         " held_lo held_hi stable_lo stable_hi slip_lo slip_hi saturated_lo saturated_hi\n";
+    double last_x = NAN;
+    for (const auto& [xy, p] : pool) {
+      if (!std::isnan(last_x) && xy.first != last_x && two && !s.latin_hypercube) m << "\n";
+      last_x = xy.first;
+      const double n = static_cast<double>(std::max<std::int64_t>(p.n, 1));
+      m << num(xy.first) << " " << num(xy.second) << " " << num(p.held / n) << " " << num(p.stable / n) << " "
+        << num(p.slipped / n) << " " << num(p.saturated / n) << " " << num(p.unstable / n) << " " << num(p.act) << " "
+        << num(p.fric);
+      for (std::int64_t k : {p.held, p.stable, p.slipped, p.saturated}) {
+        const Interval w = wilson95(k, p.n);
+        m << " " << num(w.lo) << " " << num(w.hi);
+      }
+      m << "\n";
+    }
+  }
+  {
+    std::ofstream b(dir / "boundary.dat");
+    b << "# boundary points: " << xk << " " << (two ? yk : "-") << "\n";
+    for (const auto& l : boundary) {
+      if (l.status != "found") continue;
+      double x = l.values[0], y = two ? l.values[1] : 0.0;
+      if (s.boundary.axis == 0) x = l.value;
+      if (s.boundary.axis == 1) y = l.value;
+      b << num(x) << " " << num(y) << "\n";
+    }
+  }
+  const std::string bounds = "eq. 10: the motors carry the weight up to pitch " + num(std::round(max_pitch * 1000) / 1000) +
+                             " rad, i.e. F = m g tan = " + num(std::round(actuator_force * 100) / 100) + " N";
+  std::ofstream g(dir / "maps.gp");
+  g << "# gnuplot script written by wallpush sweep: re-run with `gnuplot maps.gp` in this folder\n"
+    << "set terminal pngcairo size 1000,720 noenhanced font 'sans,11'\n"
+    << "set key outside bottom center horizontal\nset grid front\n";
+  if (s.axes[0].log_scale) g << "set logscale x\n";
+  if (two && s.axes[1].log_scale) g << "set logscale y\n";
+  g << "set xlabel " << q(xk) << "\n";
+  if (two) {
+    g << "set ylabel " << q(yk) << "\n";
+    // The analytic bounds: zero contours of the static margins.
+    g << "set contour base\nset cntrparam levels discrete 0\nunset surface\nset view map\n"
+      << "set table 'actuator_bound.dat'\nsplot 'map.dat' using 1:2:8 with lines\nunset table\n"
+      << "set table 'friction_bound.dat'\nsplot 'map.dat' using 1:2:9 with lines\nunset table\n"
+      << "unset contour\nset surface\n";
+    g << "set cbrange [0:1]\n"
+      << "set xrange [*:*] noextend\nset yrange [*:*] noextend\n";
+    const bool image = !s.latin_hypercube && even(s.axes[0]) && even(s.axes[1]);
+    int col = 3;
+    for (const auto& m : kMaps) {
+      g << "set output " << q(std::string("map_") + m[0] + ".png") << "\n";
+      g << "set title " << dq(s.name + ": share of runs " + m[1] + " (" + std::to_string(s.seeds) + " per point)\\n" + bounds) << "\n";
+      g << "set cblabel " << q(m[0]) << "\n";
+      // Blue where the vehicle holds, red where it does not, whichever way the metric runs.
+      const bool good_high = col <= 4;
+      g << "set palette defined (0 '" << (good_high ? "#b2182b" : "#2166ac") << "', 0.5 '#f7f7f7', 1 '"
+        << (good_high ? "#2166ac" : "#b2182b") << "')\n";
+      g << "plot 'map.dat' using 1:2:" << col << (image ? " with image pixels notitle" : " with points pt 5 ps 4 palette notitle");
+      g << ", 'actuator_bound.dat' using 1:2 with lines lw 3 dt 2 lc rgb '#000000' title 'actuator bound (eq. 10)'";
+      g << ", 'friction_bound.dat' using 1:2 with lines lw 3 dt 3 lc rgb '#7b3294' title 'static friction bound'";
+      g << ", 'boundary.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1b7837' title 'simulated boundary (" << metric_name(s.boundary.metric)
+        << " = " << num(s.boundary.threshold) << ")'\n";
+      g << "unset output\n";
+      col = col == 3 ? 4 : col + 1;
+    }
+  } else {
+    g << "set output 'probabilities.png'\nset yrange [-0.02:1.02]\nset ylabel 'share of runs (Wilson 95 % bars)'\n"
+      << "set title " << dq(s.name + " (" + std::to_string(s.seeds) + " runs per point)\\n" + bounds) << "\n";
+    if (xk == "setpoints.force") g << "set arrow from " << num(actuator_force) << ", graph 0 to " << num(actuator_force) << ", graph 1 nohead lw 2 dt 2 lc rgb '#000000'\n";
+    for (const auto& l : boundary)
+      if (l.status == "found") g << "set arrow from " << num(l.value) << ", graph 0 to " << num(l.value) << ", graph 1 nohead lw 2 lc rgb '#1b7837'\n";
+    g << "plot 'map.dat' using 1:3:10:11 with yerrorlines lw 2 title 'held', '' using 1:4:12:13 with yerrorlines lw 2 title 'stable',"
+      << " '' using 1:5:14:15 with yerrorlines lw 2 title 'slipped', '' using 1:6:16:17 with yerrorlines lw 2 title 'saturated',"
+      << " NaN with lines lw 2 dt 2 lc rgb '#000000' title 'actuator bound (eq. 10)', NaN with lines lw 2 lc rgb '#1b7837' title 'simulated boundary'\n"
+      << "unset output\n";
+  }
+  g.close();
+  const std::string cmd = "cd '" + dir.string() + "' && gnuplot maps.gp > maps.log 2>&1";
+  if (std::system(cmd.c_str()) != 0) return "gnuplot failed or is not installed (see maps.log); no maps were drawn";
+  std::error_code ec;
+  fs::remove(dir / "maps.log", ec);
+  return "";
+}
+
+}  // namespace wallpush::study

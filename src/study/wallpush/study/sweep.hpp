@@ -1,0 +1,82 @@
+// wallpush/study/sweep.hpp: the sweep engine: a pool of workers runs the sweep's points (each
+// point's Monte Carlo repeats as one block), bisects boundary lines, and writes the results.
+//
+// Work units: the design points (one block each), then the boundary lines (a chain of blocks,
+// one per bisection point). Shard I of N takes the units u with u mod N == I. Each finished
+// block is written atomically (temporary file, then rename) to DIR/blocks/p<point>.csv, so an
+// interrupted shard resumes (--resume) by reading the blocks it has and running the rest.
+// An unsharded sweep (N = 1) ends with its results in DIR: runs.csv, points.csv, boundary.csv
+// (if searched), sweep.json and the maps; a shard leaves its blocks and part.json for merge().
+// The run function is injected (the program passes its plant dispatch); printing belongs to
+// the caller (progress callback). Nothing here prints or exits.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wallpush/simulation.hpp"
+#include "wallpush/study/records.hpp"
+#include "wallpush/study/sweep_spec.hpp"
+
+namespace wallpush::study {
+
+/// Runs one scenario (its seed set) on the plant it names; rows go to the sink when given.
+using RunFunction = std::function<RunSummary(const Scenario&, SampleSink*)>;
+
+/// Progress of a sweep, reported from the calling thread about twice a second and at the end.
+struct Progress {
+  std::uint64_t runs_done = 0;   ///< runs finished (including blocks read back on resume)
+  std::uint64_t runs_total = 0;  ///< expected (boundary lines counted at their longest)
+  std::int64_t steps = 0;        ///< plant steps simulated in this invocation
+  double elapsed_s = 0;
+  bool final = false;
+};
+using ProgressFunction = std::function<void(const Progress&)>;
+
+struct SweepOptions {
+  std::filesystem::path out;  ///< output folder
+  int jobs = 0;               ///< worker threads; 0 = all cores
+  int shard = 0, shards = 1;  ///< run part `shard` of `shards`
+  bool resume = false;        ///< reuse the blocks already in `out`
+  bool lockstep = true;       ///< lock-step SoA kernel for the rigid plant where supported
+  bool plots = true;          ///< draw the PNG maps (gnuplot)
+  ProgressFunction progress;
+};
+
+/// What a sweep or merge did.
+struct SweepReport {
+  std::uint64_t runs = 0;        ///< rows of runs.csv (or of this shard)
+  std::uint64_t runs_run = 0;    ///< runs simulated in this invocation (the rest read back)
+  std::int64_t steps = 0;        ///< plant steps of the runs simulated here
+  double wall_time_s = 0;
+  int jobs = 1;
+  bool finalised = false;        ///< results written (unsharded sweep or merge)
+  std::vector<std::string> warnings;  ///< e.g. gnuplot missing
+};
+
+/// Runs (part of) a sweep into opt.out. Throws InputError for bad options (shard out of range,
+/// a resumed folder of another sweep), std::runtime_error for I/O failures.
+SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt);
+
+/// Merges the shard folders of one sweep into `out`. Refuses (InputError) parts of different
+/// sweeps (inputs_hash), a missing or doubled shard, or an incomplete part.
+SweepReport merge_parts(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out, bool plots);
+
+/// Runs one point's repeats (the block of runs.csv rows for it), lock-step where possible.
+std::vector<RunRecord> run_point(const SweepSpec& spec, const Point& p, const RunFunction& run, bool lockstep);
+
+/// Analytic static bounds at a scenario's operating point (pitch at eq. 11's setpoint for the
+/// largest force, zero roll, contact yaw at its final setpoint, thrust carrying the weight):
+///   actuator margin = max_pitch (eq. 10) - arctan(F_sp / (m g)), rad (< 0: the motors cannot);
+///   friction margin = mu_s F_normal - sqrt(F_lateral^2 + F_vertical^2), N (< 0: it slips).
+struct StaticBounds {
+  double actuator_margin = 0, friction_margin = 0;
+  double max_pitch = 0;       ///< eq. 10, rad
+  double actuator_force = 0;  ///< m g tan(max_pitch): the largest force the motors can hold, N
+  double mu_static = 0;
+};
+StaticBounds static_bounds(const Scenario& s);
+
+}  // namespace wallpush::study

@@ -1,0 +1,166 @@
+// tests/study/test_cli.cpp: `wallpush sweep` and `wallpush merge` as a user runs them:
+// determinism over --jobs and --shard (3 shards merged == unsharded, byte for byte), a shard
+// killed midway and resumed, and bad sweep files (exit 2, one clear line).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "cli_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using wallpush::test::read_file;
+using wallpush::test::run_cli;
+using wallpush::test::scratch;
+using wallpush::test::write_file;
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+/// A small rigid-plant sweep with a grid and a boundary search (both shardable units).
+const char* kSweep = R"(name: small
+scenario:
+  duration: 1.0
+  saturation: true
+  disturbance: {power_dbw: 20}
+  output: {rate: 0}
+seed: 3
+seeds: 5
+axes:
+  - {key: setpoints.force, from: 24, to: 34, steps: 4}
+  - {key: controller.rate, values: [50, 25]}
+boundary: {axis: setpoints.force, metric: p_saturated, threshold: 0.5, tolerance: 0.5}
+)";
+
+class SweepCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = scratch("sweep");
+    sweep = dir / "small.yaml";
+    write_file(sweep, kSweep);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir, sweep;
+};
+
+TEST_F(SweepCli, ShardsMergedEqualTheUnshardedSweepByteForByte) {
+  auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "all") + " --jobs 1 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"runs.csv", "points.csv", "boundary.csv", "sweep.json"}) EXPECT_TRUE(fs::exists(dir / "all" / f)) << f;
+  r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "jobs2") + " --jobs 2 --no-plots -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_file(dir / "jobs2" / "runs.csv"), read_file(dir / "all" / "runs.csv"));
+  std::string parts;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path p = dir / ("part-" + std::to_string(i));
+    r = run_cli("sweep " + q(sweep) + " -o " + q(p) + " --shard " + std::to_string(i) + "/3 --jobs 2 -q");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(p / "runs.csv"));
+    parts += " " + q(p);
+  }
+  r = run_cli("merge" + parts + " -o " + q(dir / "merged") + " -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string all = read_file(dir / "all" / "runs.csv");
+  EXPECT_GT(std::count(all.begin(), all.end(), '\n'), 40);
+  EXPECT_EQ(read_file(dir / "merged" / "runs.csv"), all);
+  EXPECT_EQ(read_file(dir / "merged" / "points.csv"), read_file(dir / "all" / "points.csv"));
+  EXPECT_EQ(read_file(dir / "merged" / "boundary.csv"), read_file(dir / "all" / "boundary.csv"));
+  const std::string json = read_file(dir / "all" / "sweep.json");
+  for (const char* k : {"inputs_hash", "version", "\"runs\"", "wall_time_s", "runs_per_second", "run_steps_per_second", "\"jobs\""})
+    EXPECT_NE(json.find(k), std::string::npos) << k;
+  EXPECT_TRUE(fs::exists(dir / "all" / "map_p_held.png"));
+
+  // Merging a part of another sweep (different seed): exit 2, one line naming the hash.
+  write_file(dir / "other.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 3"), 7, "seed: 4"));
+  r = run_cli("sweep " + q(dir / "other.yaml") + " -o " + q(dir / "other-1") + " --shard 1/3 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_cli("merge " + q(dir / "part-0") + " " + q(dir / "other-1") + " " + q(dir / "part-2") + " -o " + q(dir / "bad") + " -q");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("inputs hash"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // A missing shard.
+  r = run_cli("merge " + q(dir / "part-0") + " " + q(dir / "part-2") + " -o " + q(dir / "bad") + " -q");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("shard 1 of 3 is missing"), std::string::npos) << r.err;
+}
+
+TEST_F(SweepCli, AShardKilledMidwayAndResumedLosesAndDoublesNothing) {
+  // Slower runs through the scalar loop (--no-lockstep everywhere), one job, so the kill lands
+  // between blocks.
+  std::string text = kSweep;
+  text.replace(text.find("duration: 1.0"), 13, "duration: 10.0");
+  text.replace(text.find("steps: 4"), 8, "steps: 16");
+  write_file(sweep, text);
+  const std::string flags = " --no-lockstep --no-plots -q";
+  auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "ref") + " --jobs 2" + flags);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string ref = read_file(dir / "ref" / "runs.csv");
+  r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "p0") + " --shard 0/2 --jobs 2" + flags);
+  ASSERT_EQ(r.code, 0) << r.err;
+
+  const fs::path p1 = dir / "p1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string out = p1.string(), sw = sweep.string();
+    execl(WALLPUSH_EXE, WALLPUSH_EXE, "sweep", sw.c_str(), "-o", out.c_str(), "--shard", "1/2", "--jobs", "1",
+          "--no-lockstep", "--no-plots", "-q", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it once a few blocks are on disk.
+  std::size_t blocks = 0;
+  for (int i = 0; i < 20000 && blocks < 3; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::error_code ec;
+    blocks = 0;
+    for (auto it = fs::directory_iterator(p1 / "blocks", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+      blocks += it->path().extension() == ".csv";
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the shard finished before it could be killed";
+  ASSERT_GE(blocks, 3u);
+  // Not complete: merge refuses it.
+  r = run_cli("merge " + q(dir / "p0") + " " + q(p1) + " -o " + q(dir / "m") + " -q");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  r = run_cli("sweep " + q(sweep) + " -o " + q(p1) + " --shard 1/2 --jobs 2 --resume" + flags);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_cli("merge " + q(dir / "p0") + " " + q(p1) + " -o " + q(dir / "m") + " --no-plots -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_file(dir / "m" / "runs.csv"), ref);
+}
+
+TEST_F(SweepCli, BadSweepFilesExitTwoWithOneClearLine) {
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases = {
+      {"scenario: {duration: 1}\naxes:\n  - {key: setpoints.forse, values: [1, 2]}\n", "sweep.yaml:3: key 'axes[0].key'"},
+      {"scenario: {duration: 1}\naxes:\n  - {key: setpoints.force, from: 2, to: 2, steps: 5}\n", "empty range"},
+      {"scenario: {duration: 1}\naxes:\n  - {key: setpoints.force, from: 2, to: 5, steps: 0}\n", "must be >= 1"},
+      {"scenario: {duration: 1}\naxes:\n  - {key: setpoints.force, values: []}\n", "empty list"},
+      {"scenario: {duration: 1}\naxes: []\n", "axes"},
+      {"scenario: {duration: 1}\naxes:\n  - {key: nothing.here, values: [1]}\n", "axes[0].key"},
+      {"scenario: {duration: 1}\naxes:\n  - {key: setpoints.force, values: [1, 2]}\nboundary: {axis: seed}\n", "boundary.axis"},
+  };
+  for (const auto& c : cases) {
+    write_file(dir / "sweep.yaml", c.text);
+    const auto r = run_cli("sweep " + q(dir / "sweep.yaml") + " -o " + q(dir / "o") + " -q");
+    EXPECT_EQ(r.code, 2) << c.text << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.text << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("wallpush: error: ", 0), 0u) << r.err;
+  }
+  for (const char* shard : {"3/3", "-1/2", "1/0", "x"}) {
+    const auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "o") + " --shard " + shard + " -q");
+    EXPECT_EQ(r.code, 2) << shard;
+    EXPECT_NE(r.err.find("--shard"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace

@@ -26,9 +26,9 @@ scenario:
   disturbance: {power_dbw: 20}
   output: {rate: 0, plots: false}
 seed: 7
-seeds: 32
+seeds: 64
 axes:
-  - {key: setpoints.force, from: 2, to: 15, steps: 8}
+  - {key: setpoints.force, from: 2, to: 15, steps: 16}
 )";
 
 study::SweepSpec spec() {

@@ -5,10 +5,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <numbers>
 
 #include "cli_util.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/study/lockstep.hpp"
+#include "wallpush/study/lockstep_kernel.hpp"
 #include "wallpush/study/sweep.hpp"
 
 namespace {
@@ -145,6 +148,29 @@ TEST(Lockstep, EqualsTheScalarLoopWithoutDisturbance) {
       }
     }
   }
+}
+
+TEST(Lockstep, KernelSinCosWithinTwoUlpOfTheLibrary) {
+  // The kernel's own sin and cos (Cody-Waite reduction + Taylor series) against std::sin and
+  // std::cos on [-20, 20] rad, across every quadrant; NaN and infinity give NaN.
+  if (!kernel::cpu_supported()) GTEST_SKIP() << "the kernel's instruction set is not on this CPU";
+  std::vector<double> x;
+  for (int i = -200000; i <= 200000; ++i) x.push_back(i * 1e-4 + 1e-9 * (i % 7));
+  x.push_back(std::numbers::pi / 4);
+  x.push_back(-3 * std::numbers::pi / 4);
+  std::vector<double> s(x.size()), c(x.size());
+  kernel::sincos(x.data(), s.data(), c.data(), static_cast<int>(x.size()));
+  double worst = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, std::abs(s[i] - std::sin(x[i])));
+    worst = std::max(worst, std::abs(c[i] - std::cos(x[i])));
+  }
+  EXPECT_LT(worst, 4.5e-16);  // 2 ulp of 1
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  double bs[3], bc[3];
+  kernel::sincos(bad, bs, bc, 3);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isnan(bs[i]) && std::isnan(bc[i])) << bad[i];
 }
 
 TEST(Lockstep, ARunDoesNotDependOnItsBatch) {

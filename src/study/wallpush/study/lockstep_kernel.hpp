@@ -57,6 +57,9 @@ struct LaneResult {
 /// Runs kWidth lanes (seeds[kWidth]) to the end or until every lane diverged.
 void run_batch(const Params& p, const std::uint64_t* seeds, LaneResult* out);
 
+/// The kernel's own sin and cos (rad) of n values, as run_batch evaluates them (for tests).
+void sincos(const double* x, double* s, double* c, int n);
+
 /// True when this CPU has the kernel's instruction set.
 bool cpu_supported();
 

@@ -1,10 +1,13 @@
 // wallpush/study/lockstep_rigid.cpp: the lock-step rigid Monte Carlo kernel (see lockstep.hpp).
 // Compiled on its own with -O3 and -fno-math-errno for the instruction set WALLPUSH_KERNEL_ARCH
-// (no -ffast-math: the divergence test needs NaN and infinity). The loops over the lanes call
-// glibc's libmvec through the SIMD declarations below. They are declared under other names
-// (same symbols) because GCC merges std::sin and std::cos of one argument into a scalar
-// sincos before it vectorises; the rigid model's templates (rigid_model.hpp) are evaluated on
-// the scalar type Lane, whose sin and cos are these.
+// (no -ffast-math: the divergence test needs NaN and infinity). The loops over the lanes are
+// written so that GCC vectorises them: log comes from glibc's libmvec through the SIMD
+// declaration below (declared under another name, same symbol); sin and cos are the branch-free
+// lane_sincos below (a Cody-Waite reduction to [-pi/4, pi/4] and the Taylor series, within
+// 2 ulp), about three times cheaper than libmvec's pair, and inlined so that the sin and cos of
+// one angle share their reduction. The rigid model's templates (rigid_model.hpp) are evaluated
+// on the scalar type Lane, whose sin and cos are these; results agree with the scalar plant's
+// std::sin / std::cos run to within 1e-9 (test Lockstep.EqualsTheScalarLoopWithoutDisturbance).
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -15,8 +18,6 @@
 #include "wallpush/study/lockstep_kernel.hpp"
 
 extern "C" {
-__attribute__((simd("notinbranch"), const, nothrow)) double wallpush_simd_sin(double) __asm__("sin");
-__attribute__((simd("notinbranch"), const, nothrow)) double wallpush_simd_cos(double) __asm__("cos");
 __attribute__((simd("notinbranch"), const, nothrow)) double wallpush_simd_log(double) __asm__("log");
 }
 
@@ -29,7 +30,45 @@ inline double dmin(double a, double b) { return b < a ? b : a; }
 inline double dmax(double a, double b) { return a < b ? b : a; }
 inline double dabs(double a) { return a < 0 ? -a : a; }
 
-/// A double whose sin and cos (found by the templates' unqualified calls) are libmvec's.
+/// sin and cos of x (rad), branch-free so that loops over lanes vectorise: x = k pi/2 + r with
+/// |r| <= pi/4 (k by the round-to-nearest shift, which vectorises where nearbyint does not; pi/2 in two
+/// parts, accurate for |x| < 1e6), the Taylor series of sin r to
+/// r^15 and cos r to r^16 (truncation below 5e-17), then the quadrant k mod 4 swaps and signs
+/// them. NaN or infinite x gives NaN.
+inline void lane_sincos(double x, double& s, double& c) {
+  constexpr double two_over_pi = 0.63661977236758134308;
+  constexpr double pio2_hi = 1.5707963267948966192, pio2_lo = 6.123233995736766036e-17;
+  constexpr double round_shift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const double k = (x * two_over_pi + round_shift) - round_shift;
+  const double r = (x - k * pio2_hi) - k * pio2_lo;
+  const double z = r * r;
+  // Horner in z with the coefficients (-1)^n / (2n+1)! and (-1)^n / (2n)!.
+  constexpr auto fact = [](int n) { double f = 1; for (int i = 2; i <= n; ++i) f *= i; return f; };
+  constexpr double s3 = -1 / fact(3), s5 = 1 / fact(5), s7 = -1 / fact(7), s9 = 1 / fact(9), s11 = -1 / fact(11),
+                   s13 = 1 / fact(13), s15 = -1 / fact(15);
+  constexpr double c2 = -1 / fact(2), c4 = 1 / fact(4), c6 = -1 / fact(6), c8 = 1 / fact(8), c10 = -1 / fact(10),
+                   c12 = 1 / fact(12), c14 = -1 / fact(14), c16 = 1 / fact(16);
+  const double sr = r + r * z * (s3 + z * (s5 + z * (s7 + z * (s9 + z * (s11 + z * (s13 + z * s15))))));
+  const double cr = 1.0 + z * (c2 + z * (c4 + z * (c6 + z * (c8 + z * (c10 + z * (c12 + z * (c14 + z * c16)))))));
+  const double q = k - 4.0 * std::floor(k * 0.25);  // k mod 4, in {0, 1, 2, 3}
+  // Single comparisons only (GCC does not vectorise this loop body with | of bools).
+  const double odd = q >= 2.0 ? q - 2.0 : q;                  // 1 in quadrants 1 and 3
+  const double s0 = odd == 1.0 ? cr : sr, c0 = odd == 1.0 ? sr : cr;
+  s = q >= 2.0 ? -s0 : s0;                                    // quadrants 2, 3
+  c = (q - 0.5) * (q - 2.5) < 0.0 ? -c0 : c0;                 // quadrants 1, 2
+}
+inline double lane_sin(double x) {
+  double s, c;
+  lane_sincos(x, s, c);
+  return s;
+}
+inline double lane_cos(double x) {
+  double s, c;
+  lane_sincos(x, s, c);
+  return c;
+}
+
+/// A double whose sin and cos (found by the templates' unqualified calls) are lane_sincos's.
 struct Lane {
   double v;
   Lane() = default;
@@ -40,8 +79,8 @@ inline Lane operator-(Lane a, Lane b) { return a.v - b.v; }
 inline Lane operator*(Lane a, Lane b) { return a.v * b.v; }
 inline Lane operator/(Lane a, Lane b) { return a.v / b.v; }
 inline Lane operator-(Lane a) { return -a.v; }
-inline Lane sin(Lane a) { return wallpush_simd_sin(a.v); }
-inline Lane cos(Lane a) { return wallpush_simd_cos(a.v); }
+inline Lane sin(Lane a) { return lane_sin(a.v); }
+inline Lane cos(Lane a) { return lane_cos(a.v); }
 
 
 inline std::uint64_t mix64(std::uint64_t x) {
@@ -51,40 +90,50 @@ inline std::uint64_t mix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+/// kWidth 64-bit lanes as one GCC vector (one zmm register with AVX-512, two ymm with AVX2):
+/// the engines' shifts, rotations and xors are written once for all lanes, so the generator
+/// does not depend on the auto-vectoriser's cost model (which keeps the per-lane loop scalar).
+typedef std::uint64_t U64xW __attribute__((vector_size(8 * W)));
+typedef double F64xW __attribute__((vector_size(8 * W)));
 
-/// Per-lane xoshiro256++ engines.
+inline U64xW rotl(U64xW x, int k) { return (x << k) | (x >> (64 - k)); }
+
+/// Per-lane xoshiro256++ engines (lane j's stream depends only on its seed).
 struct LaneEngines {
-  alignas(64) std::uint64_t s0[W], s1[W], s2[W], s3[W];
+  U64xW s0, s1, s2, s3;
   void seed(int j, std::uint64_t seed) {
     std::uint64_t z = seed;
-    std::uint64_t* st[4] = {s0, s1, s2, s3};
-    for (auto* p : st) p[j] = mix64(z++);
+    s0[j] = mix64(z++);
+    s1[j] = mix64(z++);
+    s2[j] = mix64(z++);
+    s3[j] = mix64(z++);
   }
   /// Uniform in (0, 1] per lane (52 random bits).
   void uniform(double* out) {
-    for (int j = 0; j < W; ++j) {
-      const std::uint64_t r = rotl(s0[j] + s3[j], 23) + s0[j];
-      const std::uint64_t t = s1[j] << 17;
-      s2[j] ^= s0[j];
-      s3[j] ^= s1[j];
-      s1[j] ^= s2[j];
-      s0[j] ^= s3[j];
-      s2[j] ^= t;
-      s3[j] = rotl(s3[j], 45);
-      out[j] = 2.0 - std::bit_cast<double>((r >> 12) | 0x3FF0000000000000ULL);
-    }
+    const U64xW r = rotl(s0 + s3, 23) + s0;
+    const U64xW t = s1 << 17;
+    s2 ^= s0;
+    s3 ^= s1;
+    s1 ^= s2;
+    s0 ^= s3;
+    s2 ^= t;
+    s3 = rotl(s3, 45);
+    const U64xW one = (r >> 12) | 0x3FF0000000000000ULL;
+    const F64xW u = 2.0 - std::bit_cast<F64xW>(one);
+    __builtin_memcpy(out, &u, sizeof u);
   }
 };
 
 /// Box-Muller: two uniforms in (0, 1] -> two standard normals, per lane.
 inline void box_muller(const double* u1, const double* u2, double* n1, double* n2) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
-#pragma GCC unroll 1  // a loop, not 8 scalar calls: the vectoriser then calls libmvec
+#pragma GCC unroll 1  // a loop, not 8 scalar calls: the vectoriser then calls libmvec's log
   for (int j = 0; j < W; ++j) {
     const double r = std::sqrt(-2.0 * wallpush_simd_log(u1[j]));
-    n1[j] = r * wallpush_simd_cos(two_pi * u2[j]);
-    n2[j] = r * wallpush_simd_sin(two_pi * u2[j]);
+    double sn, cs;
+    lane_sincos(two_pi * u2[j], sn, cs);
+    n1[j] = r * cs;
+    n2[j] = r * sn;
   }
 }
 
@@ -97,7 +146,7 @@ struct Batch {
 };
 
 /// d/dt of the state for lanes j (with the held command and disturbance), written to k.
-inline void derivative(const RigidCoefficients<Lane>& cl, const Batch& b, const double (*x)[W], double (*k)[W]) {
+[[gnu::always_inline]] inline void derivative(const RigidCoefficients<Lane>& cl, const Batch& b, const double (*x)[W], double (*k)[W]) {
   for (int j = 0; j < W; ++j) {
     const auto a = rigid_accelerations<Lane>(x[kRoll][j], x[kPitch][j], x[kContactPitch][j], b.T[j], b.tr[j],
                                              b.tp[j], b.ty[j], cl);
@@ -114,6 +163,10 @@ inline void derivative(const RigidCoefficients<Lane>& cl, const Batch& b, const 
 
 }  // namespace
 
+void sincos(const double* x, double* s, double* c, int n) {
+  for (int i = 0; i < n; ++i) lane_sincos(x[i], s[i], c[i]);
+}
+
 bool cpu_supported() {
 #if defined(__x86_64__) && defined(WALLPUSH_KERNEL_AVX512)
   __builtin_cpu_init();
@@ -127,7 +180,9 @@ bool cpu_supported() {
 #endif
 }
 
-void run_batch(const Params& P, const std::uint64_t* seeds, LaneResult* out) {
+// flatten: everything run_batch calls is inlined into it, so the loops over the lanes see the
+// whole rigid model and vectorise.
+[[gnu::flatten]] void run_batch(const Params& P, const std::uint64_t* seeds, LaneResult* out) {
   const RigidCoefficients<Lane> cl{P.mass, P.contact_distance, P.gravity, P.inertia_roll, P.inertia_pitch,
                                    P.inertia_contact_yaw, P.inertia_contact_pitch};
   const double h = P.h, r = P.contact_distance;
@@ -190,9 +245,9 @@ void run_batch(const Params& P, const std::uint64_t* seeds, LaneResult* out) {
         for (int j = 0; j < W; ++j) {
           const double psi = b.x[kContactYaw][j], dpsi = b.x[kContactYawRate][j], phi = b.x[kRoll][j],
                        dphi = b.x[kRollRate][j], th = b.x[kPitch][j], dth = b.x[kPitchRate][j];
-          const double z = r * wallpush_simd_sin(b.x[kContactPitch][j]);
-          const double vz = r * wallpush_simd_cos(b.x[kContactPitch][j]) * b.x[kContactPitchRate][j];
-          const double tilt = dmax(wallpush_simd_cos(th) * wallpush_simd_cos(phi), 0.1);
+          const double z = r * lane_sin(b.x[kContactPitch][j]);
+          const double vz = r * lane_cos(b.x[kContactPitch][j]) * b.x[kContactPitchRate][j];
+          const double tilt = dmax(lane_cos(th) * lane_cos(phi), 0.1);
           const double T = (P.model_mg + G.altitude_kp * (alt_sp - z) - G.altitude_kd * vz) / tilt;
           const double tr = n0 - (G.K[0][0] * psi + G.K[0][1] * dpsi + G.K[0][2] * phi + G.K[0][3] * dphi);
           const double ty = n1v - (G.K[1][0] * psi + G.K[1][1] * dpsi + G.K[1][2] * phi + G.K[1][3] * dphi);

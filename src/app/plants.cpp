@@ -5,21 +5,12 @@
 #include <stdexcept>
 
 #include "wallpush/sim2d/spring_plant.hpp"
-#include "wallpush/sim2d/wall_slide_controller.hpp"
 
 namespace wallpush::app {
 
 RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* controller) {
   if (s.plant == "rigid") return run_rigid(s, sink, controller);
-  if (s.plant == "spring2d") {
-    // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
-    if (!controller && s.spring2d.wall_slide.enabled) {
-      sim2d::WallSlideController slide(make_controller(s), s.vehicle.contact_distance, s.spring2d.wall_slide,
-                                       s.spring2d.friction_static);
-      return sim2d::run_spring2d(s, sink, &slide);
-    }
-    return sim2d::run_spring2d(s, sink, controller);
-  }
+  if (s.plant == "spring2d") return sim2d::run_spring2d(s, sink, controller);
   throw InputError(s.file, 0, "plant", "plant '" + s.plant + "' is not available in this build");
 }
 

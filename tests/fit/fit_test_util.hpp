@@ -51,25 +51,45 @@ InputError expect_input_error(F&& f) {
 
 }  // namespace wallpush::fit::test
 
+#include "wallpush/fit/inertia_fit.hpp"
 #include "wallpush/fit/lab_log_writer.hpp"
 #include "wallpush/fit/log.hpp"
 #include "wallpush/fit/streams.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/scenario.hpp"
+#include "wallpush/sim2d/spring_plant.hpp"
 
 namespace wallpush::fit::test {
 
 /// The shipped identification scenario on the rigid plant.
 inline std::string identification_scenario() { return std::string(WALLPUSH_SCENARIOS) + "/identification-rigid.yaml"; }
 
-/// Runs a scenario on the rigid plant with a lab-log sink and reads the log back (a .csv name:
-/// canonical; .yaml: the three mapped streams).
+/// The four inertias of the rigid model, in the order of the tests' tables.
+inline constexpr std::array<int, 4> kInertiaParams{kInertiaRoll, kInertiaPitch, kInertiaContactYaw, kInertiaContactPitch};
+
+/// The truth of inertia parameter p: the scenario's vehicle (section 3 formulas or overrides), kg m^2.
+inline double truth(const Scenario& s, int p) {
+  const Inertias I = inertias(s.vehicle);
+  return p == kInertiaRoll ? I.roll : p == kInertiaPitch ? I.pitch : p == kInertiaContactYaw ? I.contact_yaw : I.contact_pitch;
+}
+
+/// Parameter p's estimate in a fit result.
+inline const ParamEstimate& at(const InertiaFitResult& r, int p) { return r.params[static_cast<std::size_t>(p)]; }
+
+/// The shipped identification scenarios on the spring plant (inertias without slip; friction
+/// from brake releases).
+inline std::string spring_identification_scenario() { return std::string(WALLPUSH_SCENARIOS) + "/identification-spring.yaml"; }
+inline std::string friction_identification_scenario() { return std::string(WALLPUSH_SCENARIOS) + "/identification-friction.yaml"; }
+
+/// Runs a scenario on its plant (rigid or spring2d) with a lab-log sink and reads the log back
+/// (a .csv name: canonical; .yaml: the three mapped streams).
 inline Log simulate_lab_log(const TempDir& d, const std::string& scenario, const std::vector<std::string>& sets,
                             const SensorModel& model, const std::string& name = "log.csv", Scenario* out = nullptr) {
   Scenario s = load_scenario(scenario, sets);
   resolve_gains(s);
   LabLogSink lab(d.file(name), model, s.seed, nullptr);
-  run_rigid(s, &lab);
+  if (s.plant == "spring2d") sim2d::run_spring2d(s, &lab);
+  else run_rigid(s, &lab);
   lab.commit();
   if (out) *out = s;
   return name.ends_with(".csv") ? read_canonical_log(d.file(name)) : read_mapped_log(load_mapping(d.file(name)));

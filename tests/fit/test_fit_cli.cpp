@@ -106,7 +106,6 @@ TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {
   TempDir d;
   std::string err;
   const int rc = wallpush(d, "run '" WALLPUSH_SCENARIOS "/wall-slide-brake.yaml' --set output.rate=1000 -o run -q --no-plots --lab-log log.csv", &err);
-  if (rc == 2 && err.find("not available") != std::string::npos) GTEST_SKIP() << "no spring plant in this build";
   ASSERT_EQ(rc, 0) << err;
   ASSERT_EQ(wallpush(d, "fit log.csv -o fit -q --no-plots", &err), 0) << err;
   std::ifstream f(d.path() / "fit" / "fit.json");

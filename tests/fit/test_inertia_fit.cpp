@@ -13,14 +13,11 @@
 namespace wallpush::fit {
 namespace {
 
+using test::at;
+using test::kInertiaParams;
 using test::TempDir;
+using test::truth;
 
-constexpr std::array<int, 4> kInertiaParams{kInertiaRoll, kInertiaPitch, kInertiaContactYaw, kInertiaContactPitch};
-
-double truth(const Scenario& s, int p) {
-  const Inertias I = inertias(s.vehicle);
-  return p == kInertiaRoll ? I.roll : p == kInertiaPitch ? I.pitch : p == kInertiaContactYaw ? I.contact_yaw : I.contact_pitch;
-}
 
 /// Starting values 30 % off the truth, so the fit has to move.
 FitParameters perturbed_start(const Scenario& s) {
@@ -29,7 +26,6 @@ FitParameters perturbed_start(const Scenario& s) {
   return p;
 }
 
-const ParamEstimate& at(const InertiaFitResult& r, int p) { return r.params[static_cast<std::size_t>(p)]; }
 
 TEST(InertiaFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   TempDir d;
@@ -100,6 +96,32 @@ TEST(InertiaFit, NoYawExcitationFlagsTheContactYawInertia) {
   EXPECT_FALSE(at(r, kInertiaContactYaw).note.empty());
   EXPECT_TRUE(at(r, kInertiaContactPitch).identifiable) << at(r, kInertiaContactPitch).note;
   EXPECT_TRUE(at(r, kInertiaPitch).identifiable) << at(r, kInertiaPitch).note;
+}
+
+TEST(InertiaFit, AScaleFactorThatTradesOffAgainstAnInertiaIsFlagged) {
+  // Eq. 15, I_phi phi'' = s_roll tau_roll,log, determines only the ratio s_roll / I_phi; eq. 8
+  // (-S_theta s_roll tau_roll among larger terms) separates them only weakly: the two are
+  // correlated above 0.95 and both are flagged, with the reason (so is I_Psi, which eq. 8 ties
+  // to s_roll); pitch and contact pitch, which s_roll does not enter, are not.
+  TempDir d;
+  Scenario s;
+  const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"duration=30"}, SensorModel{}, "log.csv", &s);
+  FitParameters p = default_parameters(s.vehicle);
+  p[kTorqueRollScale].fixed = false;
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, p);
+  for (int i : {kInertiaRoll, kTorqueRollScale}) {
+    EXPECT_FALSE(at(r, i).identifiable) << param_name(i);
+    EXPECT_NE(at(r, i).note.find("trades off against"), std::string::npos) << at(r, i).note;
+  }
+  bool listed = false;
+  for (const auto& pair : r.diagnostics.correlated_pairs)
+    listed |= pair.find("inertia_roll") != std::string::npos && pair.find("torque_roll_scale") != std::string::npos;
+  EXPECT_TRUE(listed);
+  EXPECT_TRUE(at(r, kInertiaPitch).identifiable) << at(r, kInertiaPitch).note;
+  EXPECT_TRUE(at(r, kInertiaContactPitch).identifiable) << at(r, kInertiaContactPitch).note;
+  // Fixing the scale again makes the roll inertia identifiable.
+  const InertiaFitResult fixed = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
+  EXPECT_TRUE(at(fixed, kInertiaRoll).identifiable) << at(fixed, kInertiaRoll).note;
 }
 
 TEST(InertiaFit, ForceOutliersMoveTheEstimatesLessThanTheirStd) {

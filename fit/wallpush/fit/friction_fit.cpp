@@ -236,6 +236,35 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   } else {
     out.warnings.push_back("the covariance of mu_kinetic could not be computed");
   }
+  // Ceres' covariance treats the 1 kHz samples as independent; within one slide they are not
+  // (the force follows the slow slide dynamics). Cluster-robust sandwich over the slides
+  // (contiguous runs of sliding samples), with the Cauchy loss's IRLS weights w:
+  //   var = sum_c (sum_{k in c} w_k J_k r_k)^2 / (sum_k w_k J_k^2)^2 ;  the larger of the two is kept.
+  {
+    const double* p[1] = {&mu};
+    double* jac[1];
+    double bread = 0, meat = 0, score = 0;
+    std::size_t clusters = 0;
+    for (std::size_t i = 0, c = 0; c < costs.size(); i += stride, ++c) {
+      if (c == 0 || sliding[i] != sliding[i - stride] + stride) {
+        meat += score * score;
+        score = 0;
+        ++clusters;
+      }
+      double r = 0, j = 0;
+      jac[0] = &j;
+      costs[c]->Evaluate(p, &r, jac);
+      double rho[3];
+      loss.Evaluate(r * r, rho);
+      bread += rho[1] * j * j;
+      score += rho[1] * j * r;
+    }
+    meat += score * score;
+    if (clusters >= 2 && bread > 0) {
+      const double sandwich = std::sqrt(meat * static_cast<double>(clusters) / static_cast<double>(clusters - 1)) / bread;
+      e.std = std::max(e.std, sandwich);
+    }
+  }
   e.lo = mu - 1.96 * e.std;
   e.hi = mu + 1.96 * e.std;
   e.note = "Huber fit over " + std::to_string(sliding.size()) + " sliding samples, sign smoothed by tanh(v/" +

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "wallpush/run.hpp"
+#include "wallpush/sim2d/wall_slide_controller.hpp"
 
 namespace wallpush::sim2d {
 
@@ -355,6 +356,12 @@ void SpringPlant::Metrics::write(std::vector<std::pair<std::string, double>>& ou
 
 RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller) {
   const SpringPlant plant(s.vehicle, s.spring2d, s.integrator);
+  // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
+  if (!controller && s.spring2d.wall_slide.enabled) {
+    WallSlideController slide(make_controller(s), s.vehicle.contact_distance, s.spring2d.wall_slide,
+                              s.spring2d.friction_static);
+    return run_scenario(s, plant, plant.initial_state(s.initial), sink, &slide);
+  }
   return run_scenario(s, plant, plant.initial_state(s.initial), sink, controller);
 }
 

@@ -137,7 +137,7 @@ class SpringPlant {
 };
 
 /// Runs a scenario on the spring plant (the scenario's initial angles, its controller unless
-/// one is given).
+/// one is given; with `wall_slide:` the scenario's controller inside the wall-slide controller).
 RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
 
 }  // namespace wallpush::sim2d

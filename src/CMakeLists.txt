@@ -18,6 +18,7 @@ add_library(wallpush_core
   wallpush/output.cpp
   wallpush/run.cpp
   wallpush/interrupt.cpp
+  wallpush/limits.cpp
 )
 add_library(wallpush::core ALIAS wallpush_core)
 set_target_properties(wallpush_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

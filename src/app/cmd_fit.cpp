@@ -10,6 +10,7 @@
 #include "wallpush/error.hpp"
 #include "wallpush/fit/fit_report.hpp"
 #include "wallpush/fit/streams.hpp"
+#include "wallpush/limits.hpp"
 #include "wallpush/output.hpp"
 #include "wallpush/scenario.hpp"
 
@@ -20,6 +21,7 @@ struct FitOptions {
   std::string log, map, out = "out/fit", vehicle, params, write_vehicle;
   std::vector<std::string> fix, free;
   double smoothing = 0.05, slip_threshold = 0.01;
+  std::uint64_t max_memory = 0;  ///< bytes; 0 = the default budget (half of the memory)
   bool no_plots = false, quiet = false;
 };
 
@@ -30,21 +32,26 @@ int do_fit(const FitOptions& o) {
   fit::FitParameters params = fit::default_parameters(vehicle);
   if (!o.params.empty()) fit::apply_parameter_file(o.params, &params);
   fit::apply_parameter_options(o.fix, o.free, &params);
-  const fit::Log log = fit::load_log(o.log, o.map);
+  fit::LogLimits limits;
+  limits.memory_budget = o.max_memory > 0 ? o.max_memory : default_memory_budget();
+  limits.budget_from_option = o.max_memory > 0;
+  const fit::Log log = fit::load_log(o.log, o.map, limits);
   fit::InertiaFitOptions io;
   io.smoothing = o.smoothing;
   fit::FrictionFitOptions fo;
   fo.slip_threshold = o.slip_threshold;
-  OutputDirectory dir(o.out);
+  OutputDirectory dir(o.out, "fit.json");
   fit::Identification id = fit::identify(log, vehicle, params, io, fo);
   fit::write_fit_outputs(dir.path(), id, log, vehicle, io, !o.no_plots);
-  std::filesystem::path vtmp;
+  // The vehicle file is written (under a temporary name) before anything is published.
+  std::unique_ptr<OutputFile> vehicle_file;
   if (!o.write_vehicle.empty()) {
-    vtmp = o.write_vehicle + ".tmp";
-    std::ofstream(vtmp) << fit::vehicle_yaml(vehicle, id);
+    vehicle_file = std::make_unique<OutputFile>(o.write_vehicle);
+    vehicle_file->write(fit::vehicle_yaml(vehicle, id));
+    vehicle_file->close();  // a write error (disk full, /dev/full) shows now, before publishing
   }
   dir.commit();
-  if (!vtmp.empty()) std::filesystem::rename(vtmp, o.write_vehicle);
+  if (vehicle_file) vehicle_file->commit();
   for (const auto& w : id.warnings) std::cerr << "wallpush: warning: " << w << "\n";
   if (!o.quiet) {
     std::cout << "fit of " << log.source << ": " << log.size() << " samples, " << log.segments.size() << " segment(s), "
@@ -75,6 +82,10 @@ void register_fit(CLI::App& app, Commands& cmds) {
   c->add_option("--write-vehicle", o->write_vehicle, "Write a vehicle YAML with the identified inertias and friction");
   c->add_option("--smoothing", o->smoothing, "Half-width of the acceleration smoothing kernel, s (default 0.05)")->check(CLI::PositiveNumber);
   c->add_option("--slip-threshold", o->slip_threshold, "Slip speed above which the end-effector slides, m/s (default 0.01)")->check(CLI::PositiveNumber);
+  c->add_option("--max-memory", o->max_memory,
+                 "Memory budget of the fit, SIZE in bytes or e.g. 8G: a log whose fit would need more (estimated "
+                 "before reading, about 640 bytes a sample) is refused; default: half of the machine's memory")
+      ->transform(CLI::AsSizeValue(true));
   c->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
   c->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   c->callback([o, &cmds] { cmds.action = [o] { return do_fit(*o); }; });

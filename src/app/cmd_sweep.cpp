@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "plants.hpp"
+#include "wallpush/limits.hpp"
 #include "wallpush/study/sweep.hpp"
 
 namespace wallpush::app {
@@ -19,12 +20,14 @@ namespace {
 struct SweepCli {
   std::string sweep, out, shard;
   int jobs = 0;
+  std::uint64_t max_memory = 0;  ///< bytes; 0 = the default budget
   bool resume = false, no_plots = false, no_lockstep = false, quiet = false;
 };
 
 struct MergeCli {
   std::vector<std::string> parts;
   std::string out;
+  std::uint64_t max_memory = 0;
   bool no_plots = false, quiet = false;
 };
 
@@ -90,6 +93,13 @@ void print_report(const std::string& what, const study::SweepReport& r, const st
             << " jobs; wrote " << where << "\n";
 }
 
+study::SweepLimits limits(std::uint64_t max_memory) {
+  study::SweepLimits l;
+  l.memory_budget = max_memory > 0 ? max_memory : default_memory_budget();
+  l.from_option = max_memory > 0;
+  return l;
+}
+
 int do_sweep(const SweepCli& o) {
   study::SweepOptions opt;
   if (!o.shard.empty()) parse_shard(o.shard, &opt.shard, &opt.shards);
@@ -100,6 +110,7 @@ int do_sweep(const SweepCli& o) {
   opt.plots = !o.no_plots;
   opt.lockstep = !o.no_lockstep;
   opt.progress = progress_printer(o.quiet);
+  opt.limits = limits(o.max_memory);
   const study::RunFunction run = [](const Scenario& s, SampleSink* sink) { return run_on_plant(s, sink); };
   const auto r = study::run_sweep(spec, run, opt);
   if (!o.quiet)
@@ -110,12 +121,16 @@ int do_sweep(const SweepCli& o) {
 
 int do_merge(const MergeCli& o) {
   std::vector<std::filesystem::path> parts(o.parts.begin(), o.parts.end());
-  const auto r = study::merge_parts(parts, o.out, !o.no_plots);
+  const auto r = study::merge_parts(parts, o.out, !o.no_plots, limits(o.max_memory));
   if (!o.quiet) print_report("merge", r, o.out);
   return 0;
 }
 
 }  // namespace
+
+const char* const kMaxMemoryHelp =
+    "Memory budget, SIZE in bytes or e.g. 8G: a sweep whose runs would need more (about 400 bytes a run and 2000 a "
+    "point, counted before anything runs) is refused; default: half of the machine's memory";
 
 void register_sweep(CLI::App& app, Commands& cmds) {
   auto o = std::make_shared<SweepCli>();
@@ -125,7 +140,9 @@ void register_sweep(CLI::App& app, Commands& cmds) {
   c->add_option("-o,--out", o->out, "Output folder (default out/<sweep name>)");
   c->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   c->add_option("--shard", o->shard, "Run part I of N (0 <= I < N): leaves blocks and part.json for `wallpush merge`");
-  c->add_flag("--resume", o->resume, "Keep the finished blocks already in DIR and run only the rest");
+  c->add_flag("--resume", o->resume, "Keep the finished blocks already in DIR and run only the rest (after an "
+                                     "interrupt, a kill or a write failure)");
+  c->add_option("--max-memory", o->max_memory, kMaxMemoryHelp)->transform(CLI::AsSizeValue(true));
   c->add_flag("--no-lockstep", o->no_lockstep, "Run every repeat through the scalar loop (no SoA kernel)");
   c->add_flag("--no-plots", o->no_plots, "Do not draw the PNG maps");
   c->add_flag("-q,--quiet", o->quiet, "No progress and no summary line");
@@ -135,6 +152,7 @@ void register_sweep(CLI::App& app, Commands& cmds) {
   CLI::App* g = app.add_subcommand("merge", "Merge the shard folders of one sweep into its results (refuses parts of different sweeps).");
   g->add_option("parts", m->parts, "Shard folders (written by sweep --shard I/N)")->required();
   g->add_option("-o,--out", m->out, "Output folder for the merged results")->required();
+  g->add_option("--max-memory", m->max_memory, kMaxMemoryHelp)->transform(CLI::AsSizeValue(true));
   g->add_flag("--no-plots", m->no_plots, "Do not draw the PNG maps");
   g->add_flag("-q,--quiet", m->quiet, "No summary line");
   g->callback([m, &cmds] { cmds.action = [m] { return do_merge(*m); }; });

@@ -14,6 +14,10 @@ RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* control
   throw InputError(s.file, 0, "plant", "plant '" + s.plant + "' is not available in this build");
 }
 
+std::size_t plant_extra_columns(const Scenario& s) {
+  return s.plant == "spring2d" ? sim2d::SpringPlant::kExtraColumns.size() : RigidPlant::kExtraColumns.size();
+}
+
 std::vector<PlotSpec> plant_plots(const Scenario& s) {
   if (s.plant != "spring2d") return {};
   std::vector<PlotSpec> p;

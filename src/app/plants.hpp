@@ -11,6 +11,9 @@ namespace wallpush::app {
 /// Runs the scenario on the plant it names; the sink receives the plant's columns.
 RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
 
+/// Number of plant-specific time-series columns (after common_columns()).
+std::size_t plant_extra_columns(const Scenario& s);
+
 /// Extra plots for the plant (e.g. slip shading for spring2d).
 std::vector<PlotSpec> plant_plots(const Scenario& s);
 

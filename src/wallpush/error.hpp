@@ -27,7 +27,14 @@ class InputError : public std::runtime_error {
   int line_;
 };
 
-/// Formats "file:line: key 'k': problem" (parts omitted when empty).
+/// The problem with a text file whose last line has content but no line break: it was most
+/// likely cut off while it was written or copied (and its last value may be shortened).
+inline constexpr const char* kTruncatedFileProblem =
+    "the last line has no line break: the file looks truncated (cut off while it was written or copied); "
+    "if it is complete, end it with a line break";
+
+/// Formats "file:line: key 'k': problem" (parts omitted when empty) on one line: control characters
+/// are written as \xNN and a very long problem is cut after 400 characters.
 std::string format_input_error(const std::string& file, int line, const std::string& key,
                                const std::string& problem);
 

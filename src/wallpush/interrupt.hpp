@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <string>
 
 namespace wallpush {
 
@@ -16,7 +17,8 @@ std::atomic<bool>& interrupt_requested();
 /// OutputDirectory::commit(), which then removes its temporary directory instead of renaming).
 class Interrupted : public std::runtime_error {
  public:
-  Interrupted() : std::runtime_error("interrupted") {}
+  /// what: what was kept and how to continue (the program prints it after "interrupted: ").
+  explicit Interrupted(const std::string& what = "nothing half-written was left behind") : std::runtime_error(what) {}
 };
 
 /// The signal that set it (0 if none), for the exit code 128 + signal.

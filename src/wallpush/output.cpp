@@ -4,8 +4,10 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -16,9 +18,17 @@ namespace wallpush {
 
 namespace fs = std::filesystem;
 
-OutputDirectory::OutputDirectory(const fs::path& target) : target_(target) {
+OutputDirectory::OutputDirectory(const fs::path& target, const std::string& marker) : target_(target) {
   static std::atomic<int> counter{0};
   std::error_code ec;
+  const auto st = fs::status(target_, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st))
+      throw InputError("", 0, "-o", "'" + target_.string() + "' exists and is not a folder: refusing to replace it");
+    if (!marker.empty() && !fs::is_empty(target_, ec) && !fs::exists(target_ / marker, ec))
+      throw InputError("", 0, "-o", "the folder '" + target_.string() + "' exists and is not a wallpush result (it has no " +
+                                        marker + "): refusing to replace it; give a new or an empty folder");
+  }
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   if (!parent.empty()) fs::create_directories(parent, ec);
   if (ec) throw InputError("", 0, "-o", "cannot create the folder '" + parent.string() + "': " + ec.message());
@@ -60,9 +70,75 @@ void append_number(std::string& out, double v) {
   out.append(b, r.ptr);
 }
 
+std::string write_failure(const fs::path& file) {
+  return "writing '" + file.string() + "' failed: " + std::strerror(errno);
+}
+
+OutputFile::OutputFile(const fs::path& target) : target_(target), tmp_(target) {
+  static std::atomic<int> counter{0};
+  std::error_code ec;
+  const auto st = fs::status(target_, ec);
+  direct_ = fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st);
+  if (!direct_) tmp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  f_ = std::fopen(tmp_.c_str(), "wb");
+  if (!f_) throw std::runtime_error("cannot write '" + tmp_.string() + "': " + std::strerror(errno));
+}
+
+OutputFile::~OutputFile() {
+  if (f_) std::fclose(f_);
+  std::error_code ec;
+  if ((f_ || closed_) && !direct_) fs::remove(tmp_, ec);
+}
+
+void OutputFile::fail(const std::string& what) {
+  const std::string why = what + std::strerror(errno);
+  std::fclose(f_);
+  f_ = nullptr;
+  std::error_code ec;
+  if (!direct_) fs::remove(tmp_, ec);
+  throw std::runtime_error(why);
+}
+
+void OutputFile::write(const std::string& text) {
+  if (!f_) throw std::logic_error("OutputFile::write after commit");
+  if (std::fwrite(text.data(), 1, text.size(), f_) != text.size()) fail("writing '" + tmp_.string() + "' failed: ");
+}
+
+void OutputFile::close() {
+  if (!f_) return;
+  if (std::fflush(f_) != 0) fail("writing '" + tmp_.string() + "' failed: ");
+  const int rc = std::fclose(f_);
+  f_ = nullptr;
+  closed_ = true;
+  if (rc != 0) {
+    const std::string why = "writing '" + tmp_.string() + "' failed: " + std::strerror(errno);
+    std::error_code ec;
+    if (!direct_) fs::remove(tmp_, ec);
+    throw std::runtime_error(why);
+  }
+}
+
+void OutputFile::commit() {
+  close();
+  if (direct_ || !closed_) return;
+  closed_ = false;
+  std::error_code ec;
+  fs::rename(tmp_, target_, ec);
+  if (ec) {
+    fs::remove(tmp_, ec);
+    throw std::runtime_error("cannot rename '" + tmp_.string() + "' to '" + target_.string() + "': " + ec.message());
+  }
+}
+
+void write_file_atomic(const fs::path& file, const std::string& text) {
+  OutputFile f(file);
+  f.write(text);
+  f.commit();
+}
+
 CsvSink::CsvSink(const fs::path& file) : file_(file) {
   f_ = std::fopen(file.c_str(), "wb");
-  if (!f_) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!f_) throw std::runtime_error("cannot write '" + file.string() + "': " + std::strerror(errno));
   buf_.reserve(1 << 16);
 }
 
@@ -71,7 +147,12 @@ CsvSink::~CsvSink() {
 }
 
 void CsvSink::flush() {
-  if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) failed_ = true;
+  if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) {
+    const std::string why = write_failure(file_);
+    std::fclose(f_);
+    f_ = nullptr;
+    throw std::runtime_error(why);
+  }
   buf_.clear();
 }
 
@@ -84,6 +165,7 @@ void CsvSink::columns(const std::vector<std::string>& names) {
 }
 
 void CsvSink::row(std::span<const double> v) {
+  if (!f_) throw std::logic_error("CsvSink::row after close or a failed write");
   for (size_t i = 0; i < v.size(); ++i) {
     if (i) buf_ += ',';
     append_number(buf_, v[i]);
@@ -95,17 +177,15 @@ void CsvSink::row(std::span<const double> v) {
 void CsvSink::close() {
   if (!f_) return;
   flush();
-  if (std::fclose(f_) != 0) failed_ = true;
+  const bool ok = std::fflush(f_) == 0;
+  const std::string why = ok ? "" : write_failure(file_);
+  const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
-  if (failed_) throw std::runtime_error("writing '" + file_.string() + "' failed (disk full?)");
+  if (!ok) throw std::runtime_error(why);
+  if (!closed) throw std::runtime_error(write_failure(file_));
 }
 
-void write_json(const fs::path& file, const nlohmann::json& j) {
-  std::ofstream o(file, std::ios::binary);
-  o << j.dump(2) << '\n';
-  o.close();
-  if (!o) throw std::runtime_error("writing '" + file.string() + "' failed (disk full?)");
-}
+void write_json(const fs::path& file, const nlohmann::json& j) { write_file_atomic(file, j.dump(2) + "\n"); }
 
 namespace {
 std::string quote(const std::string& s) {

@@ -407,7 +407,9 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets) {
   YAML::Node root = load_yaml_file(path);
   YamlOrigin origin{path, {}};
-  if (!root.IsMap()) throw InputError(path, yaml_line(root), "", "a scenario must be a map of keys");
+  if (!root.IsMap())
+    throw InputError(path, yaml_line(root), "",
+                     root.IsNull() ? "is empty: a scenario is a map of keys" : "a scenario must be a map of keys");
   apply_overrides(root, sets, &origin);
   return parse_scenario(root, origin, fs::path(path).parent_path().string());
 }

@@ -8,10 +8,16 @@
 //                     |theta| > pi/2  ->  stop, stable = false, diverged_at = t (a result, not an error)
 //   every n_o steps a row goes to the sink (state, delivered command, wall force, setpoints,
 //   plant-specific columns).
+// Numerical faults: a non-finite controller output, wall force or plant state ends the run at
+// the step it appears (stable = false, RunSummary::failure names the quantity, the time and the
+// source); so does a controller that throws. The row of that step is not written, nor any
+// after it: the time series holds only finite numbers (a row with a non-finite value that the
+// checks above did not name is itself caught, by its column, and not written).
 // A Plant is any type with
 //   State step(const State&, const Command&, const AngularDisturbance&, double h) const;
 //   Measurement measure(const State&) const;   WallForce wall_force(const State&, const Command&) const;
 //   static bool finite(const State&);   MonitoredAngles angles(const State&) const;
+//   optionally  static std::string first_non_finite(const State&)  (the quantity's name, "" if none)
 //   kExtraColumns;   void extra_values(const State&, std::span<double>) const;
 //   optionally  struct Metrics { void observe(const Plant&, const State&, double t, double h);
 //                                void write(std::vector<std::pair<std::string,double>>&) const; };
@@ -183,7 +189,9 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   const bool track_settling = band > 0;
   double last_outside = t_change;
 
-  const auto emit = [&](double t, const typename P::State& xs, const WallForce& f) {
+  // Fills the row of state xs; returns the first column holding a non-finite value ("" when
+  // the row is written).
+  const auto emit = [&](double t, const typename P::State& xs, const WallForce& f) -> std::string {
     const Measurement y = plant.measure(xs);
     std::size_t i = 0;
     row[i++] = t;
@@ -196,7 +204,17 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     row[i++] = spt.contact_yaw;
     row[i++] = saturated ? 1.0 : 0.0;
     if constexpr (n_extra > 0) plant.extra_values(xs, std::span<double>(row.data() + i, n_extra));
+    for (std::size_t c = 0; c < row.size(); ++c)
+      if (!std::isfinite(row[c])) return c < common_columns().size() ? common_columns()[c] : P::kExtraColumns[c - common_columns().size()];
     sink->row(row);
+    return "";
+  };
+  const auto state_fault = [&](const typename P::State& xs) -> std::string {
+    if constexpr (requires { P::first_non_finite(xs); }) {
+      if (std::string bad = P::first_non_finite(xs); !bad.empty()) return bad;
+    }
+    const std::string bad = first_non_finite(plant.measure(xs));
+    return bad.empty() ? "state" : bad;
   };
 
   const auto add_force = [&](const WallForce& f) {
@@ -205,16 +223,16 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     s.force_min = std::min(s.force_min, f.normal);
     s.force_max = std::max(s.force_max, f.normal);
   };
+  const auto fail = [&](std::string quantity, double when, std::string source) {
+    s.failure = RunFailure{std::move(quantity), when, std::move(source)};
+    s.stable = false;
+    s.diverged_at = when;
+    s.divergence_reason = "failure";
+  };
   std::int64_t k = 0;
   for (; k < n_steps; ++k) {
     const double t = static_cast<double>(k) * h;
     const bool update = k % n_ctrl == 0, record = sink && n_out && k % n_out == 0;
-    const auto fail = [&](std::string quantity, double when, std::string source) {
-      s.failure = RunFailure{std::move(quantity), when, std::move(source)};
-      s.stable = false;
-      s.diverged_at = when;
-      s.divergence_reason = "failure";
-    };
     if (cfg.stop && (k & 1023) == 0 && cfg.stop->load(std::memory_order_relaxed)) {
       s.interrupted = true;
       break;
@@ -249,7 +267,11 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
         break;
       }
       if (update) add_force(f);
-      if (record) emit(t, x, f);
+      if (record)
+        if (const std::string bad = emit(t, x, f); !bad.empty()) {
+          fail(bad, t, plant_label<P>());
+          break;
+        }
     }
     const AngularDisturbance w = disturbance.sample(rng);
     x = plant.step(x, u, w, h);
@@ -263,8 +285,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     s.max_abs_contact_pitch = std::max(s.max_abs_contact_pitch, a_cp);
     if (track_settling && t1 >= t_change && std::abs(a.contact_yaw - yaw_after) > band) last_outside = t1;
     if (!P::finite(x)) {
-      const std::string bad = first_non_finite(plant.measure(x));
-      fail(bad.empty() ? "state" : bad, t1, plant_label<P>());
+      fail(state_fault(x), t1, plant_label<P>());
       ++k;
       break;
     }
@@ -285,8 +306,13 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   s.simulated_time = static_cast<double>(k) * h;
   if (s.stable && !s.interrupted) {
     const WallForce f = plant.wall_force(x, u);
-    if (first_non_finite(f).empty()) add_force(f);
-    if (sink && n_out && k % n_out == 0) emit(s.simulated_time, x, f);
+    if (first_non_finite(f).empty()) {
+      add_force(f);
+      if (sink && n_out && k % n_out == 0)
+        if (const std::string bad = emit(s.simulated_time, x, f); !bad.empty()) fail(bad, s.simulated_time, plant_label<P>());
+    } else {
+      fail(first_non_finite(f), s.simulated_time, plant_label<P>());
+    }
   }
   s.force_mean = s.force_samples > 0 ? force_sum / static_cast<double>(s.force_samples) : 0.0;
   if (s.force_samples == 0) s.force_min = s.force_max = 0;

@@ -1,10 +1,14 @@
 // wallpush/yaml_reader.cpp: strict map reading with file/line/key errors.
 #include "wallpush/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
+
+#include "wallpush/limits.hpp"
 
 namespace wallpush {
 
@@ -158,16 +162,39 @@ void MapReader::finish() const {
   }
 }
 
+bool unterminated_last_line(const std::string& text, int* line) {
+  const auto end = text.find_last_of("\n\r");
+  const std::size_t begin = end == std::string::npos ? 0 : end + 1;
+  if (text.find_first_not_of(" \t\f\v", begin) == std::string::npos) return false;
+  if (line) *line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(begin), '\n'));
+  return true;
+}
+
 YAML::Node load_yaml_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path, 0, "", std::filesystem::exists(path, ec) ? "is not a regular file" : "no such file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxYamlBytes)
+    throw InputError(path, 0, "", "is " + bytes_text(size) + ", larger than the " + bytes_text(kMaxYamlBytes) +
+                                      " limit on YAML inputs: not a wallpush YAML file");
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  if (in) {
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    text = buf.str();
+  }
+  if (!in) throw InputError(path, 0, "", "cannot be read");
   try {
-    return YAML::LoadFile(path);
+    YAML::Node root = YAML::Load(text);
+    int line = 0;
+    if (unterminated_last_line(text, &line)) throw InputError(path, line, "", kTruncatedFileProblem);
+    return root;
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, 0, "", "cannot be read");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML error: " + e.msg);
   }
 }
 
@@ -176,6 +203,8 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& what) {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(what, 0, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(what, 0, "", "YAML error: " + e.msg);
   }
 }
 

@@ -117,17 +117,21 @@ TEST(CliErrors, BadCommandLine) {
 }
 
 TEST(CliErrors, SigtermMidRunLeavesNoOutputAndSaysSo) {
-  const auto dir = scratch("term");
-  write_file(dir / "long.yaml", "duration: 100000\noutput:\n  rate: 10\n  plots: false\n");
-  const auto out = dir / "out";
-  // timeout sends SIGTERM after 0.5 s; --preserve-status returns the program's own exit code.
-  const std::string cmd = "timeout --preserve-status -s TERM 0.5 '" + std::string(WALLPUSH_EXE) + "' run '" +
-                          (dir / "long.yaml").string() + "' -o '" + out.string() + "' 2> '" + (dir / "err").string() + "'";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 128 + 15);
-  EXPECT_NE(read_file(dir / "err").find("interrupted"), std::string::npos) << read_file(dir / "err");
-  EXPECT_FALSE(fs::exists(out));
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find("out."), std::string::npos) << e.path();
-  fs::remove_all(dir);
+  // SIGTERM (a scheduler ending a job) and SIGINT (Ctrl-C) alike.
+  for (const auto& [name, sig] : {std::pair{"TERM", 15}, std::pair{"INT", 2}}) {
+    const auto dir = scratch("term");
+    write_file(dir / "long.yaml", "duration: 100000\noutput:\n  rate: 10\n  plots: false\n");
+    const auto out = dir / "out";
+    // timeout sends the signal after 0.5 s; --preserve-status returns the program's own exit code.
+    const std::string cmd = std::string("timeout --preserve-status -s ") + name + " 0.5 '" + WALLPUSH_EXE + "' run '" +
+                            (dir / "long.yaml").string() + "' -o '" + out.string() + "' 2> '" + (dir / "err").string() + "'";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << name;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << name;
+    EXPECT_EQ(read_file(dir / "err"), "wallpush: interrupted: nothing half-written was left behind\n") << name;
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& e : fs::directory_iterator(dir))
+      EXPECT_EQ(e.path().filename().string().find("out."), std::string::npos) << e.path();
+    fs::remove_all(dir);
+  }
 }

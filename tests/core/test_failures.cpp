@@ -7,12 +7,16 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fault_injection.hpp"
 #include "wallpush/run.hpp"
 
 using namespace wallpush;
+using test::AllFinite;
+using test::BadController;
+using test::expect_failure;
+using test::kNaN;
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The rigid plant with a NaN injected into the roll rate from time t_bad on.
 struct FaultyPlant : RigidPlant {
@@ -24,34 +28,6 @@ struct FaultyPlant : RigidPlant {
     t += h;
     if (t >= t_bad - 1e-12) n[kRollRate] = kNaN;
     return n;
-  }
-};
-
-/// A user controller that misbehaves from t_bad on: NaN output or an exception.
-struct BadController : Controller {
-  std::unique_ptr<Controller> inner;
-  double t_bad;
-  bool throws;
-  BadController(std::unique_ptr<Controller> c, double tb, bool th) : inner(std::move(c)), t_bad(tb), throws(th) {}
-  std::string name() const override { return "user-bad"; }
-  double period() const override { return inner->period(); }
-  Command update(double t, const Measurement& y, const Setpoints& sp) override {
-    Command u = inner->update(t, y, sp);
-    if (t >= t_bad - 1e-12) {
-      if (throws) throw std::runtime_error("boom");
-      u.torque_yaw = kNaN;
-    }
-    return u;
-  }
-};
-
-struct AllFinite : SampleSink {
-  size_t rows = 0;
-  bool finite = true;
-  void columns(const std::vector<std::string>&) override {}
-  void row(std::span<const double> v) override {
-    ++rows;
-    for (double x : v) finite &= std::isfinite(x);
   }
 };
 
@@ -72,14 +48,8 @@ TEST(Failures, NonFiniteInThePlantStateIsCaughtAtItsStep) {
   const FaultyPlant plant(0.5);
   AllFinite rec;
   const RunSummary r = run_scenario(s, plant, s.initial, &rec);
-  EXPECT_FALSE(r.stable);
-  ASSERT_TRUE(r.failure.has_value());
-  EXPECT_EQ(r.failure->quantity, "roll_rate");
-  EXPECT_EQ(r.failure->source, "plant rigid");
-  EXPECT_NEAR(r.failure->time, 0.5, 1e-9);
+  expect_failure(r, &rec, "roll_rate", "plant rigid", 0.5, 500);  // rows at t = 0 .. 0.499 s
   EXPECT_EQ(r.steps, 500);
-  EXPECT_TRUE(rec.finite);
-  EXPECT_EQ(rec.rows, 500u);  // rows at t = 0 .. 0.499 s, nothing after the fault
   const auto j = summary_json(s, r, design_contact_yaw(s.vehicle, {}), "rigid");
   EXPECT_EQ(j["failure"]["quantity"], "roll_rate");
   EXPECT_EQ(j["stable"], false);
@@ -89,24 +59,13 @@ TEST(Failures, NonFiniteControllerOutputIsNamed) {
   const Scenario s = base();
   BadController c(make_controller(s), 0.3, false);
   AllFinite rec;
-  const RunSummary r = run_rigid(s, &rec, &c);
-  ASSERT_TRUE(r.failure.has_value());
-  EXPECT_EQ(r.failure->quantity, "controller output torque_yaw");
-  EXPECT_EQ(r.failure->source, "controller user-bad");
-  EXPECT_NEAR(r.failure->time, 0.3, 1e-9);
-  EXPECT_FALSE(r.stable);
-  EXPECT_TRUE(rec.finite);
+  expect_failure(run_rigid(s, &rec, &c), &rec, "controller output torque_yaw", "controller user-bad", 0.3, 300);
 }
 
 TEST(Failures, ThrowingUserControllerGetsTheSameTreatment) {
   const Scenario s = base();
   BadController c(make_controller(s), 0.2, true);
-  const RunSummary r = run_rigid(s, nullptr, &c);
-  ASSERT_TRUE(r.failure.has_value());
-  EXPECT_EQ(r.failure->quantity, "exception: boom");
-  EXPECT_EQ(r.failure->source, "controller user-bad");
-  EXPECT_NEAR(r.failure->time, 0.2, 1e-9);
-  EXPECT_FALSE(r.stable);
+  expect_failure(run_rigid(s, nullptr, &c), nullptr, "exception: boom", "controller user-bad", 0.2, 0);
 }
 
 TEST(Failures, StopFlagEndsTheRunEarly) {
@@ -122,4 +81,28 @@ TEST(Failures, StopFlagEndsTheRunEarly) {
   const RunSummary r = simulate(plant, s.initial, *c, m, s.setpoints, d, rng, cfg);
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.steps, 0);
+}
+
+namespace {
+/// The rigid plant with one extra time-series column that turns NaN from t_bad on while the
+/// state stays finite: a value no state check sees.
+struct NaNColumnPlant : RigidPlant {
+  static constexpr std::array<const char*, 1> kExtraColumns{"probe"};
+  double t_bad;
+  NaNColumnPlant(double tb) : RigidPlant(VehicleParams{}, Integrator::euler), t_bad(tb) {}
+  mutable double t = 0;
+  State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
+    t += h;
+    return RigidPlant::step(x, u, w, h);
+  }
+  void extra_values(const State&, std::span<double> out) const { out[0] = t >= t_bad - 1e-12 ? kNaN : t; }
+};
+}  // namespace
+
+TEST(Failures, ANonFiniteColumnIsCaughtByNameAndItsRowIsNotWritten) {
+  const Scenario s = base();
+  const NaNColumnPlant plant(0.25);
+  AllFinite rec;
+  expect_failure(run_scenario(s, plant, s.initial, &rec), &rec, "probe", "plant rigid", 0.25, 250);
+  EXPECT_NEAR(rec.last_t, 0.249, 1e-12);
 }

@@ -1,6 +1,7 @@
 # tests/fit/: the identification suite (log input, lab-log writer, Ceres fits, CLI).
 file(GLOB WALLPUSH_FIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_fit ${WALLPUSH_FIT_TESTS})
+target_include_directories(test_fit PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(test_fit PRIVATE wallpush::fit wallpush::sim2d wallpush::core GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_fit PRIVATE
   WALLPUSH_EXE="$<TARGET_FILE:wallpush>"

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "wallpush/error.hpp"
+#include "wallpush/limits.hpp"
 
 namespace wallpush::fit {
 
@@ -25,6 +26,7 @@ struct RecordBuilder {
   std::vector<std::string_view> views;
   int line = 0;                            // physical line being fed
   int record_line = 0;                     // line the current record started on
+  std::size_t pending = 0;                 // bytes fed since the last record ended
   bool stop = false;
   const std::function<bool(std::span<const std::string_view>, int)>* sink = nullptr;
 
@@ -47,6 +49,7 @@ struct RecordBuilder {
   void clear() {
     buffer.clear();
     ends.clear();
+    pending = 0;
   }
 };
 
@@ -79,20 +82,45 @@ void read_csv_records(const std::string& path,
   std::string carry;
   rb.line = 1;
   std::size_t got = 0;
+  bool open_line = false;  // the last line read so far has content and no line end yet
   while (!rb.stop && (got = std::fread(chunk.data(), 1, chunk.size(), f.get())) > 0) {
     const char* s = chunk.data();
     const char* end = s + got;
     while (s < end && !rb.stop) {
       const char* nl = static_cast<const char*>(std::memchr(s, '\n', static_cast<std::size_t>(end - s)));
       const char* stop = nl ? nl + 1 : end;
-      if (csv_parse(&p, s, static_cast<std::size_t>(stop - s), on_cell, on_record_end, &rb) !=
-          static_cast<std::size_t>(stop - s))
+      const auto n = static_cast<std::size_t>(stop - s);
+      // libcsv holds a record until it ends: bound it, so a file without line breaks (binary
+      // data, a sparse file of zeros) is refused instead of filling the memory.
+      rb.pending += n;
+      if (rb.pending > kMaxCsvRecordBytes)
+        throw InputError(path, rb.ends.empty() ? rb.line : rb.record_line, "",
+                         "a record longer than " + bytes_text(kMaxCsvRecordBytes) +
+                             " (the limit on one CSV row): not a CSV lab log");
+      if (csv_parse(&p, s, n, on_cell, on_record_end, &rb) != n)
         throw InputError(path, rb.line, "", std::string("not valid CSV: ") + csv_strerror(csv_error(&p)));
+      if (nl) {
+        open_line = false;
+      } else {  // a piece of the file's last line so far (it may go on in the next chunk)
+        const char* from = s;
+        for (const char* c = stop; c > s; --c)
+          if (c[-1] == '\r') {  // old Mac line ends
+            from = c;
+            open_line = false;
+            break;
+          }
+        for (const char* c = from; c < stop && !open_line; ++c) open_line = *c != ' ' && *c != '\t';
+      }
       if (nl) ++rb.line;
       s = stop;
     }
   }
-  if (!rb.stop) csv_fini(&p, on_cell, on_record_end, &rb);
+  if (std::ferror(f.get())) throw InputError(path, rb.line, "", std::string("read error: ") + std::strerror(errno));
+  if (rb.stop) return;
+  // A last row without a line break was most likely cut off (a copy or an export that did not
+  // finish): its last cell may be a shortened number. Refused rather than read as a sample.
+  if (open_line) throw InputError(path, rb.line, "", kTruncatedFileProblem);
+  csv_fini(&p, on_cell, on_record_end, &rb);
 }
 
 std::string_view trim_cell(std::string_view c) {

@@ -12,7 +12,9 @@
 namespace wallpush::fit {
 
 /// Calls `on_record(cells, line)` for each record of `path`; a false return stops reading.
-/// Throws InputError when the file cannot be opened or is not valid CSV.
+/// Throws InputError when the file cannot be opened or is not valid CSV, when a record is longer
+/// than kMaxCsvRecordBytes (limits.hpp), or when the last line has content but no line break
+/// (a truncated file: its last row is refused rather than read with a cut-off number).
 void read_csv_records(const std::string& path,
                       const std::function<bool(std::span<const std::string_view> cells, int line)>& on_record);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "wallpush/error.hpp"
 #include "wallpush/fit/log.hpp"
@@ -93,6 +94,9 @@ void LabLogSink::init(const fs::path& file, const SensorModel& model, std::uint6
   file_ = file;
   model_ = model;
   rng_.seed(model.seed.value_or(seed) ^ 0x9e3779b97f4a7c15ULL);
+  std::error_code ec;
+  if (fs::exists(file_, ec) && !fs::is_regular_file(file_, ec))
+    throw InputError("", 0, "--lab-log", "'" + file_.string() + "' exists and is not a regular file: give a file path");
   const std::string ext = file_.extension().string();
   if (ext != ".csv" && ext != ".yaml" && ext != ".yml")
     throw InputError("", 0, "--lab-log", "FILE must end in .csv (canonical log) or .yaml (mapped multi-file log)");
@@ -195,15 +199,14 @@ void LabLogSink::row(std::span<const double> v) {
   ++rows_;
 }
 
-void LabLogSink::commit() {
-  if (!active_) return;
+void LabLogSink::finish() {
+  if (!active_ || finished_) return;
   if (rows_ < 2)
     throw InputError("", 0, "--lab-log", "the run wrote no time-series rows (output.rate is 0?): no lab log written");
   for (auto& s : streams_) s->csv->close();
   if (multi_) {
     // The mapping that reads the three files back (the offsets are the known truth).
-    const fs::path tmp = fs::path(file_.string() + ".tmp");
-    std::ofstream m(tmp);
+    std::ostringstream m;
     m << "# Mapping written by wallpush run --lab-log: three streams at their own rates and clocks.\n";
     m << "rate: " << model_.sensor.rate << "   # Hz, common time base\nstreams:\n";
     for (auto& s : streams_) {
@@ -213,14 +216,21 @@ void LabLogSink::commit() {
       m << "    columns:\n";
       for (const auto& n : s->names) m << "      " << n << ": " << n << "\n";
     }
-    m.close();
-    if (!m) throw std::runtime_error("writing '" + tmp.string() + "' failed");
-    for (auto& s : streams_) fs::rename(s->tmp_path, s->final_path);
-    fs::rename(tmp, file_);
-  } else {
-    fs::rename(streams_[0]->tmp_path, streams_[0]->final_path);
+    mapping_ = std::make_unique<OutputFile>(file_);
+    mapping_->write(m.str());
+    mapping_->close();
   }
-  for (auto& s : streams_) s->tmp_path.clear();
+  finished_ = true;
+}
+
+void LabLogSink::commit() {
+  if (!active_) return;
+  finish();
+  for (auto& s : streams_) {
+    fs::rename(s->tmp_path, s->final_path);
+    s->tmp_path.clear();
+  }
+  if (mapping_) mapping_->commit();
 }
 
 }  // namespace wallpush::fit

@@ -69,8 +69,12 @@ class LabLogSink : public SampleSink {
   SampleSink* wrap() { return active_ ? this : next_; }
   void columns(const std::vector<std::string>& names) override;
   void row(std::span<const double> values) override;
-  /// Closes the files and renames them into place (no-op when inactive). Throws InputError
-  /// (key --lab-log) when the run gave no rows or too few for the streams' rates.
+  /// Closes the files and writes the mapping, all still under temporary names (no-op when
+  /// inactive). Throws InputError (key --lab-log) when the run gave no rows or too few for the
+  /// streams' rates, std::runtime_error when a write failed (e.g. disk full).
+  void finish();
+  /// finish() if not done, then renames the files into place. Destroyed without commit(), the
+  /// sink removes its temporary files.
   void commit();
 
  private:
@@ -84,7 +88,8 @@ class LabLogSink : public SampleSink {
   std::vector<std::string> in_names_;
   double last_t_ = -1;
   std::int64_t rows_ = 0;
-  bool multi_ = false;
+  bool multi_ = false, finished_ = false;
+  std::unique_ptr<OutputFile> mapping_;  ///< the mapping YAML of a multi-file log
   void init(const std::filesystem::path& file, const SensorModel& model, std::uint64_t seed);
   void open(const std::vector<std::string>& names);
 };

@@ -4,8 +4,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -13,6 +15,7 @@
 
 #include "wallpush/error.hpp"
 #include "wallpush/fit/csv_reader.hpp"
+#include "wallpush/limits.hpp"
 #include "wallpush/yaml_reader.hpp"
 
 namespace wallpush::fit {
@@ -53,6 +56,13 @@ struct RawTable {
       throw InputError(file, bad[col].first, keys[col], "'" + bad[col].second + "' is not a number");
   }
 
+  /// One (maybe empty) column per key, also when the file has no data rows (a header-only
+  /// export): the format readers index cols by key.
+  void size_columns() {
+    cols.resize(keys.size());
+    bad.resize(keys.size(), {0, ""});
+  }
+
   int index(const std::string& key) const {
     for (std::size_t i = 0; i < keys.size(); ++i)
       if (keys[i] == key) return static_cast<int>(i);
@@ -69,8 +79,7 @@ struct RawTable {
 /// Appends a data row (cells from `first_cell` on); cells that are not numbers are noted.
 void add_row(RawTable& t, std::span<const std::string_view> cells, int line, const std::string& file,
              std::size_t first_cell = 0) {
-  if (t.cols.size() != t.keys.size()) t.cols.resize(t.keys.size());
-  if (t.bad.size() != t.keys.size()) t.bad.resize(t.keys.size(), {0, ""});
+  t.size_columns();
   // Short rows (trailing empty cells dropped by some exporters) are padded with NaN.
   if (cells.size() > first_cell + t.keys.size()) {
     throw InputError(file, line, "", "row has " + std::to_string(cells.size()) + " cells, the header has " +
@@ -81,8 +90,12 @@ void add_row(RawTable& t, std::span<const std::string_view> cells, int line, con
     if (first_cell + i < cells.size() && !parse_cell(cells[first_cell + i], &v)) {
       // Hexadecimal status words ("0x00000000") are numbers too.
       const std::string_view c = trim_cell(cells[first_cell + i]);
-      if (c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X')) {
-        v = static_cast<double>(std::stoull(std::string(c.substr(2)), nullptr, 16));
+      std::uint64_t word = 0;
+      const auto hex = c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X')
+                           ? std::from_chars(c.data() + 2, c.data() + c.size(), word, 16)
+                           : std::from_chars_result{c.data(), std::errc::invalid_argument};
+      if (hex.ec == std::errc() && hex.ptr == c.data() + c.size()) {
+        v = static_cast<double>(word);
       } else {
         v = kNaN;  // an error only if the mapping uses this column (check_numeric)
         if (t.bad[i].first == 0) t.bad[i] = {line, std::string(c)};
@@ -106,6 +119,7 @@ RawTable read_plain(const std::string& file) {
     return true;
   });
   if (!header) throw InputError(file, 0, "", "the file is empty (no header row)");
+  t.size_columns();
   return t;
 }
 
@@ -139,6 +153,7 @@ RawTable read_ati(const std::string& file) {
     return true;
   });
   if (!header) throw InputError(file, 0, "Status (hex)", "no ATI header row (a row starting with 'Status') was found");
+  t.size_columns();
   const auto find_meta = [&](const std::string& needle) -> std::optional<double> {
     for (const auto& [k, v] : meta)
       if (k.find(needle) != std::string::npos) return v;
@@ -156,10 +171,10 @@ RawTable read_ati(const std::string& file) {
   const int seq = t.index("RDT Sequence");
   if (seq >= 0 && !t.lines.empty()) {
     const auto& s = t.cols[static_cast<std::size_t>(seq)];
-    std::size_t lost = 0;
+    double lost = 0;  // a double: sequence cells can be any number
     for (std::size_t r = 1; r < s.size(); ++r)
-      if (s[r] > s[r - 1] + 1) lost += static_cast<std::size_t>(s[r] - s[r - 1] - 1);
-    if (lost) t.notes.push_back(std::to_string(lost) + " lost packet(s) (gaps in RDT Sequence)");
+      if (s[r] > s[r - 1] + 1) lost += s[r] - s[r - 1] - 1;
+    if (lost > 0) t.notes.push_back(num(lost) + " lost packet(s) (gaps in RDT Sequence)");
   }
   // Status non-zero: a fault; drop those rows (they become dropouts).
   const int st = t.index("Status (hex)") >= 0 ? t.index("Status (hex)") : 0;
@@ -244,6 +259,7 @@ RawTable read_motive(const std::string& file) {
     return true;
   });
   if (!in_data) throw InputError(file, 0, "Frame", "no Motive component row (starting with 'Frame') was found");
+  t.size_columns();
   for (std::size_t i = 0; i < t.keys.size(); ++i)
     if (t.keys[i].find("/Position/") != std::string::npos && length_scale != 1.0)
       for (double& v : t.cols[i]) v *= length_scale;
@@ -551,7 +567,25 @@ double estimate_clock_offset(const std::vector<double>& t_ref, const std::vector
   return best;
 }
 
-Log read_mapped_log(const Mapping& m) {
+Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
+  if (limits.memory_budget > 0) {
+    // Before reading: every stream's table (8 B a cell, twice: as read and mapped) and the
+    // common time base (at most about the longest stream's rows).
+    double need = 0, rows = 0;
+    std::string sizes;
+    for (const auto& st : m.streams) {
+      const CsvSizeEstimate e = estimate_csv_size(st.file);
+      need += e.rows * e.cells_per_row * 16.0;
+      rows = std::max(rows, e.rows);
+      sizes += (sizes.empty() ? "" : ", ") + fs::path(st.file).filename().string() + " " + bytes_text(e.bytes);
+    }
+    need += rows * kFitBytesPerRow;
+    if (need > static_cast<double>(limits.memory_budget))
+      throw InputError(m.file, 0, "", "the streams (" + sizes + ") need about " +
+                                          bytes_text(static_cast<std::uint64_t>(std::min(need, 1.8e19))) +
+                                          " of memory to fit, more than the memory budget of " +
+                                          budget_text(limits.memory_budget, limits.budget_from_option));
+  }
   std::vector<StreamData> data;
   for (const auto& s : m.streams) data.push_back(read_stream(m, s));
   Log log;
@@ -600,7 +634,17 @@ Log read_mapped_log(const Mapping& m) {
   }
   if (!(t1 > t0)) throw InputError(m.file, 0, "streams", "the streams do not overlap in time (check clock_offset)");
   const double h = m.rate > 0 ? 1.0 / m.rate : fastest;
-  const auto n = static_cast<std::size_t>(std::floor((t1 - t0) / h + 1e-9)) + 1;
+  const double samples = std::floor((t1 - t0) / h + 1e-9) + 1;
+  // The common time base spans the streams' overlap: timestamps far apart (a wrong unit, a
+  // clock jump) would make it longer than the memory allows.
+  if (limits.memory_budget > 0 && samples * kFitBytesPerRow > static_cast<double>(limits.memory_budget))
+    throw InputError(m.file, 0, "rate",
+                     "the common time base from " + num(t0) + " s to " + num(t1) + " s at " + num(1.0 / h) + " Hz has " +
+                         count_text(samples) + " samples; a fit holds about " + num(kFitBytesPerRow) +
+                         " B a sample: " + bytes_text(static_cast<std::uint64_t>(std::min(samples * kFitBytesPerRow, 1.8e19))) +
+                         ", more than the memory budget of " + budget_text(limits.memory_budget, limits.budget_from_option) +
+                         " (check the time units and clock offsets)");
+  const auto n = static_cast<std::size_t>(samples);
   // Columns: each canonical name from the first stream that has it.
   struct Source {
     const StreamData* d;
@@ -643,8 +687,40 @@ Log read_mapped_log(const Mapping& m) {
   return log;
 }
 
-Log load_log(const std::string& log_file, const std::string& map_file) {
-  if (!map_file.empty()) return read_mapped_log(load_mapping(map_file));
+CsvSizeEstimate estimate_csv_size(const std::string& path) {
+  CsvSizeEstimate e;
+  std::error_code ec;
+  e.bytes = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
+  if (ec || e.bytes == 0) return e;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(static_cast<std::size_t>(std::min<std::uint64_t>(e.bytes, 1u << 20)), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  if (head.empty()) return e;
+  // Rows from the complete lines of the sample (a sample without a line break: one row).
+  const auto end = head.rfind('\n');
+  const std::size_t used = end == std::string::npos ? head.size() : end + 1;
+  const auto lines = static_cast<double>(std::max<std::ptrdiff_t>(std::count(head.begin(), head.end(), '\n'), 1));
+  const auto cells = static_cast<double>(std::count(head.begin(), head.begin() + static_cast<std::ptrdiff_t>(used), ','));
+  e.rows = std::ceil(static_cast<double>(e.bytes) / (static_cast<double>(used) / lines));
+  e.cells_per_row = cells / lines + 1;
+  return e;
+}
+
+Log load_log(const std::string& log_file, const std::string& map_file, const LogLimits& limits) {
+  if (!map_file.empty()) return read_mapped_log(load_mapping(map_file), limits);
+  if (limits.memory_budget > 0) {
+    const CsvSizeEstimate e = estimate_csv_size(log_file);
+    const double need = e.rows * kFitBytesPerRow;
+    if (need > static_cast<double>(limits.memory_budget))
+      throw InputError(log_file, 0, "",
+                       "the log is " + bytes_text(e.bytes) + ", about " + count_text(e.rows) +
+                           " rows (from its first MiB); a fit holds about " + num(kFitBytesPerRow) +
+                           " B a row: " + bytes_text(static_cast<std::uint64_t>(std::min(need, 1.8e19))) +
+                           ", more than the memory budget of " +
+                           budget_text(limits.memory_budget, limits.budget_from_option) +
+                           "; or fit a part of the log (e.g. split it with head/tail)");
+  }
   return read_canonical_log(log_file);
 }
 

@@ -28,6 +28,7 @@
 // "Name/Quantity/Component"), ulog2csv per-topic CSVs (timestamp in us).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -90,9 +91,28 @@ Mapping load_mapping(const std::string& path);
 /// Reads one stream of a mapping (before offsets are estimated).
 StreamData read_stream(const Mapping& m, const StreamSpec& s);
 
+/// Bytes a fit holds per sample of its log (the log's columns and the fit's working arrays):
+/// measured 460 B (a 240,000-row, 18-column log: 118 MB peak; 60,000 rows: 38 MB), with margin.
+inline constexpr double kFitBytesPerRow = 640;
+
+/// The memory a fit may use (README "Faults and limits"); 0 = unchecked.
+struct LogLimits {
+  std::uint64_t memory_budget = 0;  ///< bytes
+  bool budget_from_option = false;  ///< given with --max-memory (for messages)
+};
+
+/// A CSV file's size and its rows and cells per row, extrapolated from its first MiB.
+struct CsvSizeEstimate {
+  std::uint64_t bytes = 0;
+  double rows = 0, cells_per_row = 0;
+};
+CsvSizeEstimate estimate_csv_size(const std::string& path);
+
 /// Reads every stream, applies or estimates clock offsets, resamples onto one time base and
 /// splits at gaps. The log's warnings name estimated offsets, lost packets, dropped segments.
-Log read_mapped_log(const Mapping& m);
+/// With a memory budget, refuses (InputError) streams or a common time base that would not fit
+/// in it, before reading and before allocating.
+Log read_mapped_log(const Mapping& m, const LogLimits& limits = {});
 
 /// Offset (s) to add to the times of `sig` so that it best matches `ref` (normalised cross-
 /// correlation of the mean-removed signals, searched over [-max_offset, max_offset], refined to
@@ -111,7 +131,9 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& v, d
 /// are resampled by holding the last value, measurements by linear interpolation.
 bool is_command(std::string_view canonical);
 
-/// Reads a log: the canonical CSV, or a mapping (`map` non-empty) naming the streams.
-Log load_log(const std::string& log_file, const std::string& map_file);
+/// Reads a log: the canonical CSV, or a mapping (`map` non-empty) naming the streams. With a
+/// memory budget, a log whose fit would need more (rows estimated from the file size and its
+/// first MiB, kFitBytesPerRow each) is refused with an InputError before it is read.
+Log load_log(const std::string& log_file, const std::string& map_file, const LogLimits& limits = {});
 
 }  // namespace wallpush::fit

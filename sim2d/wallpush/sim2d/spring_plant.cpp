@@ -312,10 +312,18 @@ WallForce SpringPlant::wall_force(const State& x, const Command& u) const {
   return {x.force_normal, x.force_lateral, f[2]};
 }
 
-bool SpringPlant::finite(const State& x) {
-  return x.rigid.allFinite() && std::isfinite(x.com_x) && std::isfinite(x.com_y) && std::isfinite(x.yaw) &&
-         std::isfinite(x.ee_x) && std::isfinite(x.ee_y) && std::isfinite(x.force_normal) &&
-         std::isfinite(x.force_lateral);
+bool SpringPlant::finite(const State& x) { return first_non_finite(x).empty(); }
+
+std::string SpringPlant::first_non_finite(const State& x) {
+  for (int i = 0; i < kRigidStateSize; ++i)
+    if (!std::isfinite(x.rigid[i])) return state_names()[static_cast<std::size_t>(i)];
+  const std::pair<const char*, double> q[] = {
+      {"force_normal", x.force_normal}, {"force_lateral", x.force_lateral}, {"ee_x", x.ee_x},
+      {"ee_y", x.ee_y}, {"ee_slip_velocity", x.ee_vy}, {"ee_vx", x.ee_vx}, {"x", x.com_x}, {"y", x.com_y},
+      {"yaw", x.yaw}, {"vx", x.com_vx}, {"vy", x.com_vy}, {"yaw_rate", x.yaw_rate}};
+  for (const auto& [name, v] : q)
+    if (!std::isfinite(v)) return name;
+  return "";
 }
 
 double SpringPlant::spring_extension(const State& x) const {

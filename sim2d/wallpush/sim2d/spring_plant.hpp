@@ -108,7 +108,11 @@ class SpringPlant {
   MonitoredAngles angles(const State& x) const {
     return {x.rigid[kContactYaw], x.rigid[kContactPitch], x.rigid[kRoll], x.rigid[kPitch]};
   }
+  /// True when every number of the state (angles, positions, velocities, contact forces) is.
   static bool finite(const State& x);
+  /// The first non-finite quantity of the state by its time-series name (e.g. "ee_slip_velocity",
+  /// "force_normal"), "" when all are finite.
+  static std::string first_non_finite(const State& x);
   void extra_values(const State& x, std::span<double> out) const;
 
   /// Arm length l - r, m (negative when compressed).

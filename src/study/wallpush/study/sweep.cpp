@@ -14,6 +14,8 @@
 #include <sstream>
 #include <thread>
 
+#include "wallpush/interrupt.hpp"
+#include "wallpush/limits.hpp"
 #include "wallpush/output.hpp"
 #include "wallpush/rigid_model.hpp"
 #include "wallpush/study/lockstep.hpp"
@@ -36,21 +38,8 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-/// Writes `text` to `file` atomically: a temporary sibling, then rename.
-void write_atomic(const fs::path& file, const std::string& text) {
-  static std::atomic<int> counter{0};
-  fs::path tmp = file;
-  tmp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    o.close();
-    if (!o) throw std::runtime_error("writing '" + tmp.string() + "' failed (disk full?)");
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + file.string() + "': " + ec.message());
-}
+/// Writes `text` to `file` atomically: a temporary sibling, then rename (removed on failure).
+void write_atomic(const fs::path& file, const std::string& text) { write_file_atomic(file, text); }
 
 fs::path block_file(const fs::path& dir, std::uint64_t point) {
   char name[40];
@@ -288,6 +277,20 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
 
 }  // namespace
 
+void check_sweep_size(const SweepSpec& s, const SweepLimits& limits) {
+  if (limits.memory_budget == 0) return;
+  const double runs = sweep_run_count(s), points = sweep_point_count(s);
+  const double need = runs * kSweepBytesPerRun + points * kSweepBytesPerPoint;
+  if (need <= static_cast<double>(limits.memory_budget)) return;
+  throw InputError(s.file, 0, "axes",
+                   "the sweep has " + count_text(runs) + " runs (" + count_text(points) + " points x " + std::to_string(s.seeds) +
+                       " seeds" + (s.boundary.enabled ? ", boundary searches at their longest" : "") +
+                       "); the engine keeps about " + count_text(kSweepBytesPerRun) + " B a run and " + count_text(kSweepBytesPerPoint) +
+                       " B a point in memory: " + bytes_text(static_cast<std::uint64_t>(std::min(need, 1.8e19))) +
+                       ", more than the memory budget of " + budget_text(limits.memory_budget, limits.from_option) +
+                       "; use fewer axis values or seeds");
+}
+
 StaticBounds static_bounds(const Scenario& s) {
   StaticBounds b;
   const VehicleParams& v = s.vehicle;
@@ -343,6 +346,7 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
   if (opt.shard < 0 || opt.shard >= opt.shards)
     throw InputError("", 0, "--shard", "shard index " + std::to_string(opt.shard) + " is out of range 0.." +
                                            std::to_string(opt.shards - 1) + " (write --shard I/N with 0 <= I < N)");
+  check_sweep_size(spec, opt.limits);
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir = opt.out;
   const fs::path part = dir / "part.json";
@@ -403,7 +407,10 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
         done += b->size();
         return aggregate(*b);
       }
+    if (interrupt_requested()) throw Interrupted();
     const auto rows = run_point(spec, p, run, opt.lockstep);
+    // A run cut short by SIGINT/SIGTERM is not a result: its block is not written.
+    if (interrupt_requested()) throw Interrupted();
     write_atomic(f, block_text(rows));
     std::int64_t st = 0;
     for (const auto& r : rows) st += r.steps;
@@ -456,7 +463,18 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
     }
   }
   for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  const auto kept = [&] {
+    return std::to_string(done.load()) + " finished runs are kept in '" + (dir / "blocks").string() +
+           "': run the same command with --resume to continue";
+  };
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const Interrupted&) {
+      throw Interrupted(kept());
+    }
+  }
+  if (interrupt_requested()) throw Interrupted(kept());
   // A boundary line that ended early ran fewer points than counted: the total is what ran.
   total = done;
   report(true);
@@ -485,7 +503,18 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
                 {"lockstep", opt.lockstep}};
   };
   if (opt.shards == 1) {
-    finalise(spec, {store}, dir, opt.plots, timing(rep), rep);
+    try {
+      finalise(spec, {store}, dir, opt.plots, timing(rep), rep);
+      if (interrupt_requested()) throw Interrupted(kept());
+    } catch (...) {
+      // No partial results: the files written so far go; the blocks and part.json (complete:
+      // false) stay, so `--resume` finishes the sweep without running anything again.
+      for (const char* f : {"runs.csv", "points.csv", "boundary.csv", "sweep.json", "maps.gp", "maps.log"})
+        fs::remove(dir / f, ec);
+      for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+        if (it->path().filename().string().rfind("map_", 0) == 0) fs::remove(it->path(), ec);
+      throw;
+    }
     fs::remove_all(dir / "blocks", ec);
     fs::remove(part, ec);
   } else {
@@ -494,7 +523,7 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
   return rep;
 }
 
-SweepReport merge_parts(const std::vector<fs::path>& parts, const fs::path& out, bool plots) {
+SweepReport merge_parts(const std::vector<fs::path>& parts, const fs::path& out, bool plots, const SweepLimits& limits) {
   if (parts.empty()) throw InputError("", 0, "DIR", "give the shard folders to merge");
   std::vector<json> pj;
   for (const auto& d : parts) {
@@ -550,7 +579,10 @@ SweepReport merge_parts(const std::vector<fs::path>& parts, const fs::path& out,
                     {"jobs", jobs},
                     {"shards", n},
                     {"merged_from", parts.size()}};
-  finalise(spec, stores, out, plots, timing, rep);
+  check_sweep_size(spec, limits);
+  OutputDirectory dir(out, "sweep.json");  // published whole, or not at all
+  finalise(spec, stores, dir.path(), plots, timing, rep);
+  dir.commit();
   return rep;
 }
 

@@ -35,6 +35,21 @@ struct Progress {
 };
 using ProgressFunction = std::function<void(const Progress&)>;
 
+/// Bytes the engine keeps per run and per point until the results are written (runs.csv text,
+/// per-point records and statistics): measured 246 B a run (40,000 runs of 1,000 points) and
+/// 1,240 B a point (20,000 points of one run), with margin.
+inline constexpr double kSweepBytesPerRun = 400, kSweepBytesPerPoint = 2000;
+
+/// The memory a sweep or merge may use (README "Faults and limits"); 0 = unchecked.
+struct SweepLimits {
+  std::uint64_t memory_budget = 0;  ///< bytes
+  bool from_option = false;         ///< given with --max-memory (for messages)
+};
+
+/// Refuses (InputError naming the sweep file, the run count and the budget) a sweep whose runs
+/// and points would need more memory than the budget, before anything is created.
+void check_sweep_size(const SweepSpec& s, const SweepLimits& limits);
+
 struct SweepOptions {
   std::filesystem::path out;  ///< output folder
   int jobs = 0;               ///< worker threads; 0 = all cores
@@ -42,6 +57,7 @@ struct SweepOptions {
   bool resume = false;        ///< reuse the blocks already in `out`
   bool lockstep = true;       ///< lock-step SoA kernel for the rigid plant where supported
   bool plots = true;          ///< draw the PNG maps (gnuplot)
+  SweepLimits limits;         ///< checked before the output folder is created
   ProgressFunction progress;
 };
 
@@ -57,12 +73,17 @@ struct SweepReport {
 };
 
 /// Runs (part of) a sweep into opt.out. Throws InputError for bad options (shard out of range,
-/// a resumed folder of another sweep), std::runtime_error for I/O failures.
+/// a resumed folder of another sweep) or a sweep beyond opt.limits, std::runtime_error for I/O
+/// failures, Interrupted on SIGINT/SIGTERM (interrupt_requested()): the finished blocks stay,
+/// no block of a cut-short run is written, and no results are (the results written when a
+/// failure hits the final files are removed again), so `--resume` continues either way.
 SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt);
 
-/// Merges the shard folders of one sweep into `out`. Refuses (InputError) parts of different
-/// sweeps (inputs_hash), a missing or doubled shard, or an incomplete part.
-SweepReport merge_parts(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out, bool plots);
+/// Merges the shard folders of one sweep into `out` (written under a temporary name, renamed
+/// when complete). Refuses (InputError) parts of different sweeps (inputs_hash), a missing or
+/// doubled shard, an incomplete part, or a sweep beyond `limits`.
+SweepReport merge_parts(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out, bool plots,
+                        const SweepLimits& limits = {});
 
 /// Runs one point's repeats (the block of runs.csv rows for it), lock-step where possible.
 std::vector<RunRecord> run_point(const SweepSpec& spec, const Point& p, const RunFunction& run, bool lockstep);

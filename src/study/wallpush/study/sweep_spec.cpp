@@ -123,7 +123,11 @@ SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std
   } else {
     r.fail("scenario", "must be a scenario file path or an inline scenario map");
   }
-  if (!s.scenario.IsMap()) r.fail("scenario", "the scenario must be a map of keys");
+  if (!s.scenario.IsMap()) {
+    const std::string what = s.scenario.IsNull() ? "is empty" : "a scenario must be a map of keys";
+    if (!s.scenario_file.empty()) throw InputError(s.scenario_file, yaml_line(s.scenario), "", what);
+    r.fail("scenario", "the scenario must be a map of keys");
+  }
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   s.seeds = static_cast<int>(r.integer("seeds", 1, 1, 1000000));
   if (r.has("design")) {
@@ -190,7 +194,9 @@ SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std
 
 SweepSpec load_sweep(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw InputError(path, yaml_line(root), "", "a sweep file must be a map of keys");
+  if (!root.IsMap())
+    throw InputError(path, yaml_line(root), "",
+                     root.IsNull() ? "is empty: a sweep file is a map of keys" : "a sweep file must be a map of keys");
   SweepSpec s = parse_sweep(root, path, fs::path(path).parent_path().string());
   validate_axes(s);
   return s;
@@ -263,8 +269,27 @@ std::vector<std::vector<double>> boundary_lines(const SweepSpec& s) {
   return lines;
 }
 
+double design_point_count(const SweepSpec& s) {
+  if (s.latin_hypercube) return s.lhs_points;
+  double g = 1;
+  for (const auto& a : s.axes) g *= static_cast<double>(a.values.size());
+  return g;
+}
+
+double sweep_point_count(const SweepSpec& s) {
+  double lines = 0;
+  if (s.boundary.enabled) {
+    lines = 1;
+    for (std::size_t a = 0; a < s.axes.size(); ++a)
+      if (a != s.boundary.axis) lines *= static_cast<double>(s.axes[a].values.size());
+  }
+  return design_point_count(s) + lines * (2 + s.boundary.iterations);
+}
+
+double sweep_run_count(const SweepSpec& s) { return sweep_point_count(s) * s.seeds; }
+
 std::uint64_t boundary_point_index(const SweepSpec& s, std::size_t line, int iteration) {
-  const std::uint64_t g = s.latin_hypercube ? static_cast<std::uint64_t>(s.lhs_points) : design_points(s).size();
+  const auto g = static_cast<std::uint64_t>(design_point_count(s));
   return g + line * static_cast<std::uint64_t>(2 + s.boundary.iterations) + static_cast<std::uint64_t>(iteration);
 }
 

@@ -85,6 +85,14 @@ struct Point {
   int iteration = 0;           ///< boundary iteration
 };
 
+/// Number of design points G (grid product or Latin hypercube n), as a double so that no axis
+/// product overflows.
+double design_point_count(const SweepSpec& s);
+/// All points: G plus the boundary lines at their longest (2 + iterations points each).
+double sweep_point_count(const SweepSpec& s);
+/// All runs: sweep_point_count x seeds.
+double sweep_run_count(const SweepSpec& s);
+
 /// The design's points (grid or Latin hypercube), indices 0..G-1.
 std::vector<Point> design_points(const SweepSpec& s);
 /// Boundary lines: the values of the non-boundary axes (the boundary axis entry is unset).

@@ -1,0 +1,163 @@
+// tests/fit/test_faults.cpp: `wallpush fit` when its outputs cannot be written (a folder below
+// a regular file, --write-vehicle below a file or onto /dev/full, a full disk by RLIMIT_FSIZE)
+// publishes nothing and exits non-zero with one line; and logs too large for the memory (a
+// sparse 10 GB log, a 1 TB one, a file of zeros without line breaks, streams whose common time
+// base spans years) are refused before they are read, naming the limit.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "cli_util.hpp"
+#include "fit_test_util.hpp"
+
+namespace wallpush::fit {
+namespace {
+
+using test::TempDir;
+using wallpush::test::CliResult;
+using wallpush::test::entries_starting;
+using wallpush::test::lines;
+using wallpush::test::refusal_problem;
+using wallpush::test::run_cli;
+using wallpush::test::run_cli_limited;
+namespace fs = std::filesystem;
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+/// The shipped three-stream lab log (30 s), fitted in about 0.3 s.
+std::string shipped_map() { return std::string(WALLPUSH_SCENARIOS) + "/identification-log/log.yaml"; }
+
+/// A few hundred canonical rows of lab-log length, the head of a huge sparse file.
+std::string canonical_head() {
+  std::ostringstream o;
+  o.precision(17);
+  o << "t,roll,pitch,contact_yaw,contact_pitch,thrust,torque_roll,torque_pitch,torque_yaw,force_normal,"
+       "force_lateral,force_vertical\n";
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * 1e-3, s = std::sin(7 * t);
+    o << t << "," << 0.01 * s << "," << 0.48 + 0.02 * s << "," << 0.1 * s << "," << 0.003 * s << "," << 15.5 + s
+      << "," << 0.02 * s << "," << 0.01 * s << "," << 0.001 * s << "," << 7.2 + s << "," << 0.1 * s << ","
+      << 0.05 * s << "\n";
+  }
+  return o.str();
+}
+
+class FitFaults : public ::testing::Test {
+ protected:
+  TempDir d;
+  fs::path out() const { return d.path() / "out"; }
+  /// Only these entries in the test folder (nothing half-written, no temporary file).
+  void expect_only(const std::vector<std::string>& names) {
+    for (const auto& e : fs::directory_iterator(d.path()))
+      EXPECT_NE(std::find(names.begin(), names.end(), e.path().filename().string()), names.end()) << e.path();
+  }
+};
+
+TEST_F(FitFaults, OutputBelowARegularFileOrOntoAForeignFolderIsRefused) {
+  d.write("file", "x\n");
+  CliResult r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(d.path() / "file" / "out") + " -q");
+  EXPECT_EQ(refusal_problem(r, "Not a directory", d.path() / "file" / "out"), "");
+  fs::create_directories(d.path() / "data");
+  d.write("data/raw.csv", "precious\n");
+  r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(d.path() / "data") + " -q");
+  EXPECT_EQ(refusal_problem(r, "is not a wallpush result (it has no fit.json)", d.path() / "none"), "");
+  EXPECT_EQ(wallpush::test::read_file(d.path() / "data" / "raw.csv"), "precious\n");
+  expect_only({"file", "data"});
+}
+
+TEST_F(FitFaults, VehicleFileThatCannotBeWrittenPublishesNothing) {
+  // Before: the fit folder was published first, then the rename of the vehicle file failed
+  // (and the vehicle's write itself was never checked).
+  d.write("file", "x\n");
+  CliResult r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " -q --no-plots --write-vehicle " +
+                        q(d.path() / "file" / "v.yaml"));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
+  expect_only({"file"});
+  // /dev/full is written directly (a device is never replaced by a rename) and fails.
+  r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " -q --write-vehicle /dev/full");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.err, "wallpush: failed: writing '/dev/full' failed: No space left on device\n");
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/full", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  expect_only({"file"});
+  // A good path gets both.
+  r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " -q --no-plots --write-vehicle " + q(d.path() / "v.yaml"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out() / "fit.json"));
+  EXPECT_NE(wallpush::test::read_file(d.path() / "v.yaml").find("inertia:"), std::string::npos);
+}
+
+TEST_F(FitFaults, FullDiskDuringTheFitPublishesNothing) {
+  // accelerations.csv (about 500 kB) passes 100 kB.
+  const CliResult r = run_cli_limited("fit --map " + q(shipped_map()) + " -o " + q(out()) + " --no-plots -q --write-vehicle " +
+                                          q(d.path() / "v.yaml"),
+                                      100000);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("accelerations.csv' failed: File too large"), std::string::npos) << r.err;
+  expect_only({});
+}
+
+TEST_F(FitFaults, TenGigabyteLogIsRefusedBeforeItIsRead) {
+  const std::string f = d.write("big.csv", canonical_head());
+  fs::resize_file(f, 10000000000);  // sparse: no disk space used
+  const CliResult r = run_cli("fit " + q(f) + " -o " + q(out()) + " --max-memory 4G -q");
+  EXPECT_EQ(refusal_problem(r, f + ": the log is 10.0 GB, about ", out()), "");
+  EXPECT_NE(r.err.find(" rows (from its first MiB); a fit holds about 640 B a row: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("more than the memory budget of 4.00 GB (--max-memory)"), std::string::npos) << r.err;
+}
+
+TEST_F(FitFaults, DefaultBudgetIsHalfTheMemory) {
+  const std::string f = d.write("huge.csv", canonical_head());
+  std::error_code ec;
+  fs::resize_file(f, 1000000000000, ec);  // 1 TB, sparse
+  if (ec) GTEST_SKIP() << "this file system has no 1 TB sparse files: " << ec.message();
+  const CliResult r = run_cli("fit " + q(f) + " -o " + q(out()) + " -q");
+  EXPECT_EQ(refusal_problem(r, f + ": the log is 1.00 TB", out()), "");
+  EXPECT_NE(r.err.find("(half of this machine's "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" of memory; raise it with --max-memory SIZE)"), std::string::npos) << r.err;
+}
+
+TEST_F(FitFaults, FileOfZerosWithoutLineBreaksStopsAtTheRecordLimit) {
+  // Passes the size estimate (it looks like a few rows of 1 MiB) and is refused by the reader
+  // after 16 MB instead of being held whole.
+  const std::string f = d.write("zeros.csv", "");
+  fs::resize_file(f, 10000000000);
+  const CliResult r = run_cli("fit " + q(f) + " -o " + q(out()) + " --max-memory 100G -q");
+  EXPECT_EQ(refusal_problem(r, f + ":1: a record longer than 16.0 MB (the limit on one CSV row)", out()), "");
+}
+
+TEST_F(FitFaults, StreamsWhoseTimeBaseSpansYearsAreRefusedBeforeAllocating) {
+  // Two samples 10^8 s apart (a clock in the wrong unit): 10^11 samples at 1 kHz.
+  std::string cols = "thrust,roll,pitch,contact_yaw,contact_pitch,torque_roll,torque_pitch,torque_yaw,force_normal,"
+                     "force_lateral,force_vertical";
+  d.write("fc.csv", "timestamp," + cols + "\n0,15,0,0.48,0,0,0,0,0,7,0,0\n100000000000000,15,0,0.48,0,0,0,0,0,7,0,0\n");
+  std::string map = "rate: 1000\nstreams:\n  fc:\n    file: fc.csv\n    format: ulog2csv\n    columns:\n";
+  for (std::size_t a = 0, b; a < cols.size(); a = b + 1) {
+    b = cols.find(',', a);
+    if (b == std::string::npos) b = cols.size();
+    map += "      " + cols.substr(a, b - a) + ": " + cols.substr(a, b - a) + "\n";
+  }
+  d.write("map.yaml", map);
+  const CliResult r = run_cli("fit --map " + q(d.file("map.yaml")) + " -o " + q(out()) + " -q");
+  EXPECT_EQ(refusal_problem(r, d.file("map.yaml") + ": key 'rate': the common time base from 0 s to 1e+08 s at 1000 Hz "
+                                                    "has 100000000001 samples",
+                            out()),
+            "");
+  EXPECT_NE(r.err.find("check the time units and clock offsets"), std::string::npos) << r.err;
+}
+
+TEST_F(FitFaults, StreamsLargerThanTheBudgetAreRefusedBeforeTheyAreRead) {
+  const CliResult r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " --max-memory 1M -q");
+  EXPECT_EQ(refusal_problem(r, shipped_map() + ": the streams (log_sensor.csv 2.00 MB, log_mocap.csv 2.08 MB, log_fc.csv 616 kB) need about ", out()), "");
+  EXPECT_NE(r.err.find("more than the memory budget of 1.00 MB (--max-memory)"), std::string::npos) << r.err;
+  EXPECT_EQ(run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " --max-memory 1G -q --no-plots").code, 0);
+}
+
+}  // namespace
+}  // namespace wallpush::fit

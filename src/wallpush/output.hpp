@@ -112,7 +112,8 @@ struct PlotSpec {
 };
 
 /// Draws the plots with gnuplot from `csv` (in `dir`). Returns "" on success, otherwise why
-/// not (gnuplot missing or failed): plots are a convenience, their absence a warning.
+/// not (gnuplot missing or failed): plots are a convenience, their absence a warning. When
+/// gnuplot fails, the PNGs it may have left cut off (a full disk) are removed.
 std::string draw_plots(const std::filesystem::path& dir, const std::string& csv, const std::vector<std::string>& columns,
                        const std::vector<PlotSpec>& plots);
 

@@ -5,6 +5,7 @@
 // base spans years) are refused before they are read, naming the limit.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <sstream>
@@ -101,6 +102,24 @@ TEST_F(FitFaults, FullDiskDuringTheFitPublishesNothing) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("accelerations.csv' failed: File too large"), std::string::npos) << r.err;
   expect_only({});
+}
+
+TEST_F(FitFaults, SigtermMidFitPublishesNothing) {
+  // A 120 s log at 1 kHz takes about 1.5 s to fit: the signal lands in the middle.
+  ASSERT_EQ(run_cli("run " + q(test::identification_scenario()) + " -o " + q(d.path() / "run") + " -q --no-plots " +
+                    "--lab-log " + q(d.path() / "log.csv"))
+                .code,
+            0);
+  fs::remove_all(d.path() / "run");
+  const std::string cmd = "timeout --preserve-status -s TERM 0.5 '" WALLPUSH_EXE "' fit " + q(d.path() / "log.csv") +
+                          " -o " + q(out()) + " --no-plots -q --write-vehicle " + q(d.path() / "v.yaml") + " 2> " +
+                          q(d.path() / "err");
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + 15);
+  EXPECT_EQ(wallpush::test::read_file(d.path() / "err"), "wallpush: interrupted: nothing half-written was left behind\n");
+  fs::remove(d.path() / "err");
+  expect_only({"log.csv"});
 }
 
 TEST_F(FitFaults, TenGigabyteLogIsRefusedBeforeItIsRead) {

@@ -140,8 +140,14 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
   }
   g.close();
   const std::string cmd = "cd '" + dir.string() + "' && gnuplot maps.gp > maps.log 2>&1";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed or is not installed (see maps.log); no maps were drawn";
   std::error_code ec;
+  if (std::system(cmd.c_str()) != 0) {
+    // No map cut off by a full disk is left.
+    for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+      if (const std::string n = it->path().filename().string(); n.rfind("map_", 0) == 0 || n == "probabilities.png")
+        fs::remove(it->path(), ec);
+    return "gnuplot failed or is not installed (see maps.log); no maps were drawn";
+  }
   fs::remove(dir / "maps.log", ec);
   return "";
 }

@@ -39,7 +39,7 @@ void check_output_space(const Scenario& s, const std::filesystem::path& dir, std
   const std::uint64_t free = max_output > 0 ? max_output : std::filesystem::space(dir, ec).available;
   if (ec || need <= static_cast<double>(free)) return;
   std::ostringstream why;
-  why << "timeseries.csv would take about " << bytes_text(static_cast<std::uint64_t>(std::min(need, 1.8e19))) << " ("
+  why << "timeseries.csv would take about " << bytes_text(need) << " ("
       << rows << " rows at output.rate " << s.output.rate << " Hz over duration " << s.duration << " s, " << cols
       << " columns of about " << kBytesPerCell << " B), more than "
       << (max_output > 0 ? "--max-output " + bytes_text(max_output)

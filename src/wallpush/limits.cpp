@@ -31,14 +31,14 @@ std::uint64_t usable_memory_bytes() {
 
 std::uint64_t default_memory_budget() { return usable_memory_bytes() / 2; }
 
-std::string bytes_text(std::uint64_t bytes) {
-  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};
-  double v = static_cast<double>(bytes);
+std::string bytes_text(double bytes) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB", "ZB", "YB"};
+  double v = bytes;
   int u = 0;
-  while (v >= 1000 && u < 6) v /= 1000, ++u;
-  char b[32];
-  if (u == 0) std::snprintf(b, sizeof b, "%llu B", static_cast<unsigned long long>(bytes));
-  else std::snprintf(b, sizeof b, v < 10 ? "%.2f %s" : v < 100 ? "%.1f %s" : "%.0f %s", v, units[u]);
+  while (v >= 999.5 && u < 8) v /= 1000, ++u;
+  char b[48];
+  if (u == 0) std::snprintf(b, sizeof b, "%.0f B", v);
+  else std::snprintf(b, sizeof b, v < 9.995 ? "%.2f %s" : v < 99.95 ? "%.1f %s" : "%.0f %s", v, units[u]);
   return b;
 }
 

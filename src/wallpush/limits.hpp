@@ -25,8 +25,9 @@ std::uint64_t usable_memory_bytes();
 /// `--max-memory SIZE` replaces it.
 std::uint64_t default_memory_budget();
 
-/// A byte count in decimal units with three significant figures: "980 B", "1.50 MB", "10.7 GB".
-std::string bytes_text(std::uint64_t bytes);
+/// A byte count in decimal units with three significant figures: "980 B", "1.50 MB", "10.7 GB"
+/// (a double, so that estimates beyond 2^64 print too).
+std::string bytes_text(double bytes);
 
 /// A count as a whole number ("31375400"; "1e+24" beyond 1e15), for messages.
 std::string count_text(double count);

@@ -5,10 +5,11 @@
 // base spans years) are refused before they are read, naming the limit.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
@@ -105,20 +106,21 @@ TEST_F(FitFaults, FullDiskDuringTheFitPublishesNothing) {
 }
 
 TEST_F(FitFaults, SigtermMidFitPublishesNothing) {
-  // A 120 s log at 1 kHz takes about 1.5 s to fit: the signal lands in the middle.
+  // A 120 s log at 1 kHz; SIGTERM once the fit has its temporary output folder (the log is read,
+  // Ceres is running).
   ASSERT_EQ(run_cli("run " + q(test::identification_scenario()) + " -o " + q(d.path() / "run") + " -q --no-plots " +
                     "--lab-log " + q(d.path() / "log.csv"))
                 .code,
             0);
   fs::remove_all(d.path() / "run");
-  const std::string cmd = "timeout --preserve-status -s TERM 0.5 '" WALLPUSH_EXE "' fit " + q(d.path() / "log.csv") +
-                          " -o " + q(out()) + " --no-plots -q --write-vehicle " + q(d.path() / "v.yaml") + " 2> " +
-                          q(d.path() / "err");
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 128 + 15);
-  EXPECT_EQ(wallpush::test::read_file(d.path() / "err"), "wallpush: interrupted: nothing half-written was left behind\n");
-  fs::remove(d.path() / "err");
+  wallpush::test::Background b = wallpush::test::start_cli("fit " + q(d.path() / "log.csv") + " -o " + q(out()) +
+                                                           " --no-plots -q --write-vehicle " + q(d.path() / "v.yaml"));
+  for (int i = 0; i < 20000 && entries_starting(d.path(), "out.tmp-").empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_EQ(::kill(b.pid, SIGTERM), 0);
+  const CliResult r = b.wait();
+  EXPECT_EQ(r.code, 128 + 15) << r.err;
+  EXPECT_EQ(r.err, "wallpush: interrupted: nothing half-written was left behind\n");
   expect_only({"log.csv"});
 }
 

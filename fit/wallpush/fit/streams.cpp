@@ -582,7 +582,7 @@ Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
     need += rows * kFitBytesPerRow;
     if (need > static_cast<double>(limits.memory_budget))
       throw InputError(m.file, 0, "", "the streams (" + sizes + ") need about " +
-                                          bytes_text(static_cast<std::uint64_t>(std::min(need, 1.8e19))) +
+                                          bytes_text(need) +
                                           " of memory to fit, more than the memory budget of " +
                                           budget_text(limits.memory_budget, limits.budget_from_option));
   }
@@ -641,7 +641,7 @@ Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
     throw InputError(m.file, 0, "rate",
                      "the common time base from " + num(t0) + " s to " + num(t1) + " s at " + num(1.0 / h) + " Hz has " +
                          count_text(samples) + " samples; a fit holds about " + num(kFitBytesPerRow) +
-                         " B a sample: " + bytes_text(static_cast<std::uint64_t>(std::min(samples * kFitBytesPerRow, 1.8e19))) +
+                         " B a sample: " + bytes_text(samples * kFitBytesPerRow) +
                          ", more than the memory budget of " + budget_text(limits.memory_budget, limits.budget_from_option) +
                          " (check the time units and clock offsets)");
   const auto n = static_cast<std::size_t>(samples);
@@ -716,7 +716,7 @@ Log load_log(const std::string& log_file, const std::string& map_file, const Log
       throw InputError(log_file, 0, "",
                        "the log is " + bytes_text(e.bytes) + ", about " + count_text(e.rows) +
                            " rows (from its first MiB); a fit holds about " + num(kFitBytesPerRow) +
-                           " B a row: " + bytes_text(static_cast<std::uint64_t>(std::min(need, 1.8e19))) +
+                           " B a row: " + bytes_text(need) +
                            ", more than the memory budget of " +
                            budget_text(limits.memory_budget, limits.budget_from_option) +
                            "; or fit a part of the log (e.g. split it with head/tail)");

@@ -31,16 +31,23 @@ int do_run(const RunOptions& o) {
   OutputDirectory dir(target);
   CsvSink csv(dir.path() / "timeseries.csv");
   std::vector<std::string> columns;
+  PlotEnvelope envelope;  // bounded plot data: a long run's plots cost what a short run's do
   struct Tee : SampleSink {
     CsvSink* csv;
+    PlotEnvelope* plot;
     std::vector<std::string>* names;
     void columns(const std::vector<std::string>& n) override {
       *names = n;
       csv->columns(n);
+      if (plot) plot->columns(n);
     }
-    void row(std::span<const double> v) override { csv->row(v); }
+    void row(std::span<const double> v) override {
+      csv->row(v);
+      if (plot) plot->row(v);
+    }
   } tee;
   tee.csv = &csv;
+  tee.plot = s.output.plots ? &envelope : nullptr;
   tee.names = &columns;
   fit::LabLogSink lab(o.lab_log, s.seed, s.output.rate > 0 ? &tee : nullptr);
   const RunSummary r = run_on_plant(s, lab.wrap());
@@ -51,7 +58,10 @@ int do_run(const RunOptions& o) {
   if (s.output.plots && s.output.rate > 0) {
     auto plots = standard_plots(s);
     for (auto& p : plant_plots(s)) plots.push_back(p);
-    const std::string why = draw_plots(dir.path(), "timeseries.csv", columns, plots);
+    // More rows than the envelope's buckets: the plots are drawn from its min/max rows.
+    std::string data = "timeseries.csv";
+    if (envelope.decimated()) envelope.write(dir.path() / (data = "plots.csv"));
+    const std::string why = draw_plots(dir.path(), data, columns, plots);
     if (!why.empty()) {
       std::cerr << "wallpush: warning: " << why << "\n";
       summary["warnings"].push_back(why);

@@ -7,7 +7,9 @@
 //   divergence check: non-finite state, or |Psi|, |Theta|, |phi| > divergence_angle, or
 //                     |theta| > pi/2  ->  stop, stable = false, diverged_at = t (a result, not an error)
 //   every n_o steps a row goes to the sink (state, delivered command, wall force, setpoints,
-//   plant-specific columns).
+//   plant-specific columns); the row at the end of the run is the one a longer run writes at
+//   that time (a controller update due then is made for it), so a run's rows are a prefix of
+//   a longer run's, byte for byte (tests/core/test_long_runs.cpp).
 // A Plant is any type with
 //   State step(const State&, const Command&, const AngularDisturbance&, double h) const;
 //   Measurement measure(const State&) const;   WallForce wall_force(const State&, const Command&) const;
@@ -286,7 +288,29 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   if (s.stable && !s.interrupted) {
     const WallForce f = plant.wall_force(x, u);
     if (first_non_finite(f).empty()) add_force(f);
-    if (sink && n_out && k % n_out == 0) emit(s.simulated_time, x, f);
+    if (sink && n_out && k % n_out == 0) {
+      // The last row is the one a longer run writes at this time: when a controller update is
+      // due, with the command it gives (not counted in the statistics, which end with the last
+      // step). Should that update throw or give a non-finite command, the held one is written.
+      WallForce f_row = f;
+      if (k % n_ctrl == 0) {
+        const double t = s.simulated_time;
+        try {
+          const Command cmd = controller.update(t, plant.measure(x), sp.at(t));
+          if (first_non_finite(cmd).empty()) {
+            bool sat = false;
+            const Command delivered = mixer.deliver(cmd, &sat);
+            if (const WallForce g = plant.wall_force(x, delivered); first_non_finite(g).empty()) {
+              u = delivered;
+              saturated = sat;
+              f_row = g;
+            }
+          }
+        } catch (...) {
+        }
+      }
+      emit(s.simulated_time, x, f_row);
+    }
   }
   s.force_mean = s.force_samples > 0 ? force_sum / static_cast<double>(s.force_samples) : 0.0;
   if (s.force_samples == 0) s.force_min = s.force_max = 0;

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace wallpush::test {
 
@@ -33,6 +34,14 @@ inline std::string read_file(const std::filesystem::path& p) {
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+/// The lines of a text file (without their newlines).
+inline std::vector<std::string> read_lines(const std::filesystem::path& p) {
+  std::istringstream in(read_file(p));
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
 }
 
 inline void write_file(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }

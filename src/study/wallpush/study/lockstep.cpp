@@ -2,6 +2,7 @@
 // run summaries (the kernel itself is lockstep_rigid.cpp).
 #include "wallpush/study/lockstep.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -31,14 +32,23 @@ std::vector<RunEvents> run_lockstep(const Scenario& s, std::span<const std::uint
   P.h = s.time_step;
   P.n_ctrl = std::max<std::int64_t>(1, std::llround(1.0 / s.controller.rate / s.time_step));
   P.n_steps = static_cast<std::int64_t>(std::llround(s.duration / s.time_step));
+  // The setpoint tables end at the first update at or after the schedules' last points: from
+  // there on every schedule returns its last value, which the kernel holds. Their length (and
+  // memory) is set by the schedules, not by the length of the run.
+  const SetpointSchedules& sch = s.setpoints;
+  const double t_hold = std::max({sch.force.points().back().first, sch.contact_yaw.points().back().first,
+                                  sch.altitude.points().back().first});
   std::vector<double> theta, yaw, alt;
   for (std::int64_t k = 0; k < P.n_steps; k += P.n_ctrl) {
-    const Setpoints sp = s.setpoints.at(static_cast<double>(k) * s.time_step);
+    const double t = static_cast<double>(k) * s.time_step;
+    const Setpoints sp = sch.at(t);
     theta.push_back(pitch_for_force(s.controller.model, sp.force));  // eq. 11
     yaw.push_back(sp.contact_yaw);
     alt.push_back(sp.altitude);
+    if (t >= t_hold) break;
   }
   P.theta_sp = theta.data(), P.yaw_sp = yaw.data(), P.altitude_sp = alt.data();
+  P.n_table = static_cast<std::int64_t>(theta.size());
   P.model_mg = s.controller.model.mass * kGravity;
   const ContactGains& g = s.controller.gains;
   for (int i = 0; i < 2; ++i) {

@@ -31,6 +31,7 @@ struct Params {
   const double* theta_sp;       ///< eq. 11 pitch setpoint at each controller update, rad
   const double* yaw_sp;         ///< contact-yaw setpoint at each update, rad
   const double* altitude_sp;    ///< altitude setpoint at each update, m
+  std::int64_t n_table;         ///< entries of the three tables; later updates hold the last one
   double model_mg;              ///< controller's m g, N
   double K[2][4], N[2][2];      ///< eq. 19 gains
   double pitch_kp, pitch_kd, altitude_kp, altitude_kd;

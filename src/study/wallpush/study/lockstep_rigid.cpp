@@ -186,7 +186,7 @@ bool cpu_supported() {
   const RigidCoefficients<Lane> cl{P.mass, P.contact_distance, P.gravity, P.inertia_roll, P.inertia_pitch,
                                    P.inertia_contact_yaw, P.inertia_contact_pitch};
   const double h = P.h, r = P.contact_distance;
-  const std::int64_t n_ctrl = P.n_ctrl, n_steps = P.n_steps;
+  const std::int64_t n_ctrl = P.n_ctrl, n_steps = P.n_steps, n_table = P.n_table;
   {
     Batch b{};
     LaneEngines eng{};
@@ -235,7 +235,7 @@ bool cpu_supported() {
       const double t = static_cast<double>(k) * h;
       if (k % n_ctrl == 0) {
         // Contact controller (contact_controller.cpp) and mixer (mixer.cpp), all lanes.
-        const std::int64_t u_i = k / n_ctrl;
+        const std::int64_t u_i = k / n_ctrl < n_table ? k / n_ctrl : n_table - 1;
         const double theta_sp = P.theta_sp[u_i], yaw_sp = P.yaw_sp[u_i], alt_sp = P.altitude_sp[u_i];
         const double n0 = P.N[0][0] * yaw_sp + P.N[0][1] * yaw_sp;
         const double n1v = P.N[1][0] * yaw_sp + P.N[1][1] * yaw_sp;

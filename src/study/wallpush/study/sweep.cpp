@@ -36,20 +36,54 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
+/// A file written under a temporary sibling name and renamed onto its name by commit(), streamed
+/// (nothing of it is kept in memory); removed when destroyed uncommitted.
+class AtomicFile {
+ public:
+  explicit AtomicFile(const fs::path& file) : file_(file), tmp_(file) {
+    static std::atomic<int> counter{0};
+    tmp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    o_.open(tmp_, std::ios::binary);
+    if (!o_) throw std::runtime_error("cannot write '" + tmp_.string() + "'");
+  }
+  ~AtomicFile() { discard(); }
+  /// Closes and removes the temporary file (nothing when committed).
+  void discard() {
+    if (committed_) return;
+    o_.close();
+    std::error_code ec;
+    fs::remove(tmp_, ec);
+  }
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  /// Appends text; counts its newlines.
+  void write(const std::string& text) {
+    o_ << text;
+    lines_ += static_cast<std::uint64_t>(std::count(text.begin(), text.end(), '\n'));
+  }
+  std::uint64_t lines() const { return lines_; }
+  /// Closes and renames into place; throws std::runtime_error when writing or renaming failed.
+  void commit() {
+    o_.close();
+    if (!o_) throw std::runtime_error("writing '" + tmp_.string() + "' failed (disk full?)");
+    std::error_code ec;
+    fs::rename(tmp_, file_, ec);
+    if (ec) throw std::runtime_error("cannot rename '" + tmp_.string() + "' to '" + file_.string() + "': " + ec.message());
+    committed_ = true;
+  }
+
+ private:
+  fs::path file_, tmp_;
+  std::ofstream o_;
+  std::uint64_t lines_ = 0;
+  bool committed_ = false;
+};
+
 /// Writes `text` to `file` atomically: a temporary sibling, then rename.
 void write_atomic(const fs::path& file, const std::string& text) {
-  static std::atomic<int> counter{0};
-  fs::path tmp = file;
-  tmp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    o.close();
-    if (!o) throw std::runtime_error("writing '" + tmp.string() + "' failed (disk full?)");
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + file.string() + "': " + ec.message());
+  AtomicFile f(file);
+  f.write(text);
+  f.commit();
 }
 
 fs::path block_file(const fs::path& dir, std::uint64_t point) {
@@ -170,7 +204,12 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
   const int n_shards = static_cast<int>(stores.size());
   std::vector<std::string> keys;
   for (const auto& a : s.axes) keys.push_back(a.key);
-  std::string runs = runs_header(keys);
+  // runs.csv is streamed block by block: its size grows with the runs, the memory does not. An
+  // output folder created for it goes again when a block cannot be read.
+  const bool out_existed = fs::exists(out);
+  fs::create_directories(out);
+  AtomicFile runs(out / "runs.csv");
+  runs.write(runs_header(keys));
   struct PointRow {
     Point p;
     PointStats st;
@@ -181,20 +220,26 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
     const fs::path f = block_file(st.dir, p.index);
     auto block = read_block(f, st.n_axes, st.seeds);
     if (!block) throw InputError(st.dir.string(), 0, "", "the part is incomplete: block " + f.filename().string() + " is missing (resume that shard with --resume)");
-    runs += read_text(f);
+    runs.write(read_text(f));
     PointStats ps = aggregate(*block);
     rows.push_back({p, ps});
     return ps;
   };
-  for (std::size_t u = 0; u < points.size(); ++u) read_point(u, points[u]);
   std::vector<LineResult> results;
-  for (std::size_t l = 0; l < lines.size(); ++l)
-    results.push_back(bisect(s, l, lines[l], [&](const Point& p, std::vector<RunRecord>*) {
-      return read_point(points.size() + l, p);
-    }));
+  try {
+    for (std::size_t u = 0; u < points.size(); ++u) read_point(u, points[u]);
+    for (std::size_t l = 0; l < lines.size(); ++l)
+      results.push_back(bisect(s, l, lines[l], [&](const Point& p, std::vector<RunRecord>*) {
+        return read_point(points.size() + l, p);
+      }));
+  } catch (...) {
+    runs.discard();
+    std::error_code ec;
+    if (!out_existed) fs::remove(out, ec);  // only if empty
+    throw;
+  }
   (void)n_units;
-  fs::create_directories(out);
-  write_atomic(out / "runs.csv", runs);
+  runs.commit();
 
   // points.csv
   std::string pc = "point,kind";
@@ -205,9 +250,11 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
   pc += ",first_saturated,first_slipped,first_unstable,limit,mean_first_event_time,mean_max_abs_contact_yaw,"
         "max_max_abs_contact_yaw,mean_max_abs_roll,mean_force,min_force,mean_saturation_fraction,"
         "mean_max_slip_distance,actuator_margin,friction_margin\n";
+  AtomicFile points_csv(out / "points.csv");  // streamed row by row, as runs.csv
+  points_csv.write(pc);
   std::vector<MapCell> cells;
   for (const auto& [p, st] : rows) {
-    pc += std::to_string(p.index) + (p.boundary ? ",boundary" : ",grid");
+    pc = std::to_string(p.index) + (p.boundary ? ",boundary" : ",grid");
     for (double v : p.values) pc += ',', append_number(pc, v);
     pc += "," + std::to_string(st.n);
     for (std::int64_t k : {st.held, st.stable, st.slipped, st.saturated, st.unstable}) {
@@ -225,9 +272,10 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
                      sb.friction_margin})
       pc += ',', append_number(pc, v);
     pc += '\n';
+    points_csv.write(pc);
     if (!p.boundary) cells.push_back({p.values, st, sb.actuator_margin, sb.friction_margin});
   }
-  write_atomic(out / "points.csv", pc);
+  points_csv.commit();
 
   std::vector<BoundaryLine> blines;
   if (s.boundary.enabled) {
@@ -255,7 +303,7 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
   j["name"] = s.name;
   j["inputs_hash"] = s.inputs_hash;
   j["version"] = WALLPUSH_VERSION;
-  j["runs"] = rep.runs = static_cast<std::uint64_t>(std::count(runs.begin(), runs.end(), '\n') - 1);
+  j["runs"] = rep.runs = runs.lines() - 1;
   j["points"] = rows.size();
   j["seeds"] = s.seeds;
   j["seed"] = s.seed;

@@ -7,7 +7,9 @@
 //   divergence check: non-finite state, or |Psi|, |Theta|, |phi| > divergence_angle, or
 //                     |theta| > pi/2  ->  stop, stable = false, diverged_at = t (a result, not an error)
 //   every n_o steps a row goes to the sink (state, delivered command, wall force, setpoints,
-//   plant-specific columns).
+//   plant-specific columns); the row at the end of the run is the one a longer run writes at
+//   that time (a controller update due then is made for it), so a run's rows are a prefix of
+//   a longer run's, byte for byte (tests/core/test_long_runs.cpp).
 // Numerical faults: a non-finite controller output, wall force or plant state ends the run at
 // the step it appears (stable = false, RunSummary::failure names the quantity, the time and the
 // source); so does a controller that throws. The row of that step is not written, nor any
@@ -205,10 +207,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     row[i++] = saturated ? 1.0 : 0.0;
     if constexpr (n_extra > 0) plant.extra_values(xs, std::span<double>(row.data() + i, n_extra));
     for (std::size_t c = 0; c < row.size(); ++c)
-      if (!std::isfinite(row[c])) {
-        const auto common = common_columns();
-        return c < common.size() ? common[c] : std::string(P::kExtraColumns[c - common.size()]);
-      }
+      if (!std::isfinite(row[c])) return c < common_columns().size() ? common_columns()[c] : P::kExtraColumns[c - common_columns().size()];
     sink->row(row);
     return "";
   };
@@ -311,8 +310,29 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     const WallForce f = plant.wall_force(x, u);
     if (first_non_finite(f).empty()) {
       add_force(f);
-      if (sink && n_out && k % n_out == 0)
-        if (const std::string bad = emit(s.simulated_time, x, f); !bad.empty()) fail(bad, s.simulated_time, plant_label<P>());
+      if (sink && n_out && k % n_out == 0) {
+        // The last row is the one a longer run writes at this time: when a controller update is
+        // due, with the command it gives (not counted in the statistics, which end with the last
+        // step). Should that update throw or give a non-finite command, the held one is written.
+        WallForce f_row = f;
+        if (k % n_ctrl == 0) {
+          const double t = s.simulated_time;
+          try {
+            const Command cmd = controller.update(t, plant.measure(x), sp.at(t));
+            if (first_non_finite(cmd).empty()) {
+              bool sat = false;
+              const Command delivered = mixer.deliver(cmd, &sat);
+              if (const WallForce g = plant.wall_force(x, delivered); first_non_finite(g).empty()) {
+                u = delivered;
+                saturated = sat;
+                f_row = g;
+              }
+            }
+          } catch (...) {
+          }
+        }
+        if (const std::string bad = emit(s.simulated_time, x, f_row); !bad.empty()) fail(bad, s.simulated_time, plant_label<P>());
+      }
     } else {
       fail(first_non_finite(f), s.simulated_time, plant_label<P>());
     }

@@ -303,8 +303,11 @@ std::string draw_plots(const fs::path& dir, const std::string& csv, const std::v
   }
   const std::string cmd = "cd " + quote(dir.string()) + " && gnuplot plots.gp > plots.log 2>&1";
   const int rc = std::system(cmd.c_str());
-  if (rc != 0) return "gnuplot failed or is not installed (see plots.log); no plots were drawn";
   std::error_code ec;
+  if (rc != 0) {
+    for (const auto& p : plots) fs::remove(dir / p.file, ec);  // a PNG cut off by a full disk
+    return "gnuplot failed or is not installed (see plots.log); no plots were drawn";
+  }
   fs::remove(dir / "plots.log", ec);
   return "";
 }

@@ -207,7 +207,10 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     row[i++] = saturated ? 1.0 : 0.0;
     if constexpr (n_extra > 0) plant.extra_values(xs, std::span<double>(row.data() + i, n_extra));
     for (std::size_t c = 0; c < row.size(); ++c)
-      if (!std::isfinite(row[c])) return c < common_columns().size() ? common_columns()[c] : P::kExtraColumns[c - common_columns().size()];
+      if (!std::isfinite(row[c])) {
+        const auto common = common_columns();
+        return c < common.size() ? common[c] : std::string(P::kExtraColumns[c - common.size()]);
+      }
     sink->row(row);
     return "";
   };

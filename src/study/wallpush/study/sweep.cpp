@@ -343,7 +343,7 @@ void check_sweep_size(const SweepSpec& s, const SweepLimits& limits) {
                    "the sweep has " + count_text(runs) + " runs (" + count_text(points) + " points x " + std::to_string(s.seeds) +
                        " seeds" + (s.boundary.enabled ? ", boundary searches at their longest" : "") +
                        "); the engine keeps about " + count_text(kSweepBytesPerRun) + " B a run and " + count_text(kSweepBytesPerPoint) +
-                       " B a point in memory: " + bytes_text(static_cast<std::uint64_t>(std::min(need, 1.8e19))) +
+                       " B a point in memory: " + bytes_text(need) +
                        ", more than the memory budget of " + budget_text(limits.memory_budget, limits.from_option) +
                        "; use fewer axis values or seeds");
 }

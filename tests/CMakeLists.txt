@@ -16,6 +16,7 @@ gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 add_subdirectory(sim2d)
 add_subdirectory(fit)
 add_subdirectory(study)
+add_subdirectory(fuzz)
 
 # The hello-wall example, built against an installed wallpush (find_package) and run.
 add_test(NAME example_find_package

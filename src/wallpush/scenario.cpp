@@ -135,12 +135,15 @@ VehicleParams read_vehicle(const YAML::Node& n, const MapReader& parent, const s
   const std::string s = n.Scalar();
   if (auto b = builtin_vehicle(s)) return *b;
   fs::path p(s);
+  // The error_code overloads: a name the file system refuses (too long, no permission) is a
+  // file that does not exist, not a std::filesystem::filesystem_error.
+  std::error_code ec;
   if (p.is_relative() && !base_dir.empty()) {
     // Relative to the scenario's folder, then its vehicles/ subfolder.
-    if (fs::exists(fs::path(base_dir) / p)) p = fs::path(base_dir) / p;
-    else if (fs::exists(fs::path(base_dir) / "vehicles" / p)) p = fs::path(base_dir) / "vehicles" / p;
+    if (fs::exists(fs::path(base_dir) / p, ec)) p = fs::path(base_dir) / p;
+    else if (fs::exists(fs::path(base_dir) / "vehicles" / p, ec)) p = fs::path(base_dir) / "vehicles" / p;
   }
-  if (!fs::exists(p)) parent.fail_at(n, key, "'" + s + "' is neither a built-in vehicle (report) nor an existing file");
+  if (!fs::exists(p, ec)) parent.fail_at(n, key, "'" + s + "' is neither a built-in vehicle (report) nor an existing file");
   return load_vehicle_file(p.string());
 }
 

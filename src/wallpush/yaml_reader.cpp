@@ -16,8 +16,9 @@ int yaml_line(const YAML::Node& n) {
 
 MapReader::MapReader(const YAML::Node& node, const YamlOrigin& origin, std::string path)
     : node_(node), origin_(&origin), path_(std::move(path)) {
-  if (!node_.IsMap()) {
-    const std::string what = node_.IsNull() ? "is empty" : "must be a map of keys";
+  // IsDefined() first: yaml-cpp throws YAML::InvalidNode for IsMap() on a missing key's node.
+  if (!node_.IsDefined() || !node_.IsMap()) {
+    const std::string what = !node_.IsDefined() ? "is missing" : node_.IsNull() ? "is empty" : "must be a map of keys";
     throw InputError(origin_->file, yaml_line(node_), path_, what);
   }
 }
@@ -46,7 +47,7 @@ YAML::Node MapReader::node(const std::string& key) const {
 MapReader MapReader::map(const std::string& key) const {
   read_.insert(key);
   const YAML::Node n = node_[key];
-  if (!n.IsMap()) fail(key, n.IsDefined() && !n.IsNull() ? "must be a map of keys" : "is missing or empty");
+  if (!n.IsDefined() || !n.IsMap()) fail(key, n.IsDefined() && !n.IsNull() ? "must be a map of keys" : "is missing or empty");
   return MapReader(n, *origin_, full_key(key));
 }
 

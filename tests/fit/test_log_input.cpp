@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "fit_test_util.hpp"
 #include "wallpush/fit/log.hpp"
@@ -237,6 +238,54 @@ TEST(Formats, Ulog2csvTimestampInMicrosecondsAndFrdQuaternion) {
   EXPECT_NEAR(s.values[0][5], 0.0, 1e-9);
 }
 
+/// ATI rows with one cell replaced (fuzz findings: hexadecimal cells went through std::stoull,
+/// which threw std::invalid_argument / std::out_of_range past the InputError contract and took
+/// "0x1g" for 1).
+std::string ati_rows_with(int row, int col, const std::string& cell) {
+  std::ostringstream o;
+  o << "RDT Sample Rate,1000\nStatus (hex),RDT Sequence,F/T Sequence,Fx,Fy,Fz,Tx,Ty,Tz,Time\n";
+  for (int seq = 1; seq <= 5; ++seq) {
+    std::vector<std::string> c{"0x00000000", std::to_string(seq), std::to_string(seq), "0", "0", "-7", "0", "0", "0", "0"};
+    if (seq == row) c[static_cast<std::size_t>(col)] = cell;
+    for (std::size_t i = 0; i < c.size(); ++i) o << (i ? "," : "") << c[i];
+    o << "\n";
+  }
+  return o.str();
+}
+
+TEST(Formats, AtiHexadecimalCellsAreWholeWordsOfAtMost64Bits) {
+  TempDir d;
+  const std::string map = d.write("map.yaml", "streams:\n  ft:\n    file: ft.csv\n    format: ati\n"
+                                              "    columns: {force_normal: {column: Fz, scale: -1}}\n");
+  const Mapping m = load_mapping(map);
+  const auto error_for = [&](int row, int col, const std::string& cell) {
+    d.write("ft.csv", ati_rows_with(row, col, cell));
+    return expect_input_error([&] { read_stream(m, m.streams[0]); });
+  };
+  // A status word that is not a number is an error (not a sensor fault), naming its row.
+  for (const char* bad : {"0xZZ", "0x", "0x1g", "0xFFFFFFFFFFFFFFFFF"}) {
+    const InputError e = error_for(3, 0, bad);
+    EXPECT_EQ(e.file(), d.file("ft.csv")) << bad;
+    EXPECT_EQ(e.line(), 5) << bad;  // line 1 metadata, line 2 header, row 3 on line 5
+    EXPECT_EQ(e.key(), "Status (hex)") << bad;
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  // A mapped column holding a word beyond 64 bits or with trailing garbage.
+  for (const char* bad : {"0xFFFFFFFFFFFFFFFFFFFF", "0x10q"}) {
+    const InputError e = error_for(2, 5, bad);
+    EXPECT_EQ(e.line(), 4) << bad;
+    EXPECT_EQ(e.key(), "Fz") << bad;
+  }
+  // Well-formed words are numbers; a non-zero status is a fault, left out with a warning.
+  d.write("ft.csv", ati_rows_with(2, 5, "0xA"));
+  StreamData s = read_stream(m, m.streams[0]);
+  ASSERT_EQ(s.t.size(), 5u);
+  EXPECT_DOUBLE_EQ(s.values[0][1], -10.0);
+  d.write("ft.csv", ati_rows_with(2, 0, "0X00020000"));
+  s = read_stream(m, m.streams[0]);
+  EXPECT_EQ(s.t.size(), 4u);
+}
+
 // ---- mapping errors ---------------------------------------------------------------------------
 
 TEST(Mapping, NamingAMissingColumnGivesTheMappingLine) {
@@ -266,6 +315,16 @@ TEST(Mapping, UnknownKeysAndBadNamesAreRejected) {
   EXPECT_EQ(expect_input_error([&] { load_mapping(b); }).key(), "streams.s.columns.rol");
   const std::string c = d.write("c.yaml", "streams:\n  s:\n    file: x.csv\n    time: {column: t, unit: min}\n    columns: {roll: r}\n");
   EXPECT_EQ(expect_input_error([&] { load_mapping(c); }).line(), 4);
+}
+
+TEST(Mapping, MissingStreamsKeyIsAnInputError) {
+  // Fuzz finding: yaml-cpp threw YAML::InvalidNode (exit 1, no file or key) for a mapping
+  // without `streams:`.
+  TempDir d;
+  const std::string a = d.write("a.yaml", "rate: 500\nmin_segment: 0.1\n");
+  const InputError e = expect_input_error([&] { load_mapping(a); });
+  EXPECT_EQ(e.file(), a);
+  EXPECT_EQ(e.key(), "streams");
 }
 
 TEST(Mapping, NonMonotonicStreamTimeNamesItsFileAndRow) {

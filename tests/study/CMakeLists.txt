@@ -10,4 +10,4 @@ target_compile_definitions(test_study PRIVATE
   WALLPUSH_SLURM_SCRIPT="${PROJECT_SOURCE_DIR}/src/study/slurm/sweep-array.sh"
   WALLPUSH_SLURM_TEST_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/slurm_local.sh")
 add_dependencies(test_study wallpush)
-gtest_discover_tests(test_study DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(test_study DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS study)

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -79,10 +80,13 @@ void add_row(RawTable& t, std::span<const std::string_view> cells, int line, con
   for (std::size_t i = 0; i < t.keys.size(); ++i) {
     double v = kNaN;
     if (first_cell + i < cells.size() && !parse_cell(cells[first_cell + i], &v)) {
-      // Hexadecimal status words ("0x00000000") are numbers too.
+      // Hexadecimal status words ("0x00000000", at most 64 bits) are numbers too.
       const std::string_view c = trim_cell(cells[first_cell + i]);
-      if (c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X')) {
-        v = static_cast<double>(std::stoull(std::string(c.substr(2)), nullptr, 16));
+      std::uint64_t word = 0;
+      const bool hex = c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X');
+      const auto r = hex ? std::from_chars(c.data() + 2, c.data() + c.size(), word, 16) : std::from_chars_result{};
+      if (hex && r.ec == std::errc() && r.ptr == c.data() + c.size()) {
+        v = static_cast<double>(word);
       } else {
         v = kNaN;  // an error only if the mapping uses this column (check_numeric)
         if (t.bad[i].first == 0) t.bad[i] = {line, std::string(c)};
@@ -161,10 +165,12 @@ RawTable read_ati(const std::string& file) {
       if (s[r] > s[r - 1] + 1) lost += static_cast<std::size_t>(s[r] - s[r - 1] - 1);
     if (lost) t.notes.push_back(std::to_string(lost) + " lost packet(s) (gaps in RDT Sequence)");
   }
-  // Status non-zero: a fault; drop those rows (they become dropouts).
+  // Status non-zero: a fault; drop those rows (they become dropouts). A status that is not a
+  // number is an error (it would otherwise count as a fault).
   const int st = t.index("Status (hex)") >= 0 ? t.index("Status (hex)") : 0;
   std::size_t faults = 0;
   if (!t.cols.empty()) {
+    t.check_numeric(static_cast<std::size_t>(st), file);
     std::vector<std::size_t> keep;
     for (std::size_t r = 0; r < t.lines.size(); ++r)
       if (t.cols[static_cast<std::size_t>(st)][r] == 0) keep.push_back(r);
@@ -302,7 +308,7 @@ Mapping load_mapping(const std::string& path) {
   m.max_gap = r.number("max_gap", 0, 0, kInf);
   m.min_segment = r.number("min_segment", m.min_segment, 0, kInf);
   const YAML::Node streams = r.node("streams");
-  if (!streams.IsMap() || streams.size() == 0) r.fail("streams", "must be a map of stream name -> {file, time, columns}");
+  if (!streams.IsDefined() || !streams.IsMap() || streams.size() == 0) r.fail("streams", "must be a map of stream name -> {file, time, columns}");
   const fs::path base = fs::path(path).parent_path();
   for (const auto& kv : streams) {
     StreamSpec s;

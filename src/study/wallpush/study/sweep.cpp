@@ -499,7 +499,8 @@ SweepReport merge_parts(const std::vector<fs::path>& parts, const fs::path& out,
   std::vector<json> pj;
   for (const auto& d : parts) {
     const fs::path f = d / "part.json";
-    if (!fs::exists(f)) throw InputError(d.string(), 0, "", "is not a sweep part (no part.json)");
+    std::error_code ec;  // a name the file system refuses is no part either
+    if (!fs::exists(f, ec)) throw InputError(d.string(), 0, "", "is not a sweep part (no part.json)");
     try {
       pj.push_back(json::parse(read_text(f)));
     } catch (const json::exception& e) {

@@ -113,7 +113,8 @@ SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std
   if (sc.IsScalar()) {
     fs::path p = sc.Scalar();
     if (p.is_relative() && !base_dir.empty()) p = fs::path(base_dir) / p;
-    if (!fs::exists(p)) r.fail("scenario", "file '" + p.string() + "' does not exist");
+    std::error_code ec;  // a name the file system refuses (too long, ...) does not exist either
+    if (!fs::exists(p, ec)) r.fail("scenario", "file '" + p.string() + "' does not exist");
     s.scenario_file = p.string();
     s.scenario = load_yaml_file(s.scenario_file);
     s.scenario_base_dir = p.parent_path().string();

@@ -1,0 +1,38 @@
+# tests/fuzz/: fuzz targets for every input reader (scenario, vehicle, sweep, fit mapping and the
+# four lab-log formats), one .cpp each (README.md). Normal build: each target is also a plain
+# program (replay_main.cpp) and ctest replays its corpus/ and regressions/ inputs (label fuzz).
+# WALLPUSH_LIBFUZZER=ON (the `fuzz` preset, clang): libFuzzer programs; ctest runs each over its
+# corpus and regressions (every input executed first) and then fuzzes for WALLPUSH_FUZZ_SECONDS.
+option(WALLPUSH_LIBFUZZER "Build the fuzz targets as libFuzzer programs (clang, -fsanitize=fuzzer)" OFF)
+set(WALLPUSH_FUZZ_SECONDS 10 CACHE STRING "Seconds of fuzzing per target in the libFuzzer ctest run")
+
+set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(name IN ITEMS scenario vehicle sweep mapping canonical_log ati motive ulog2csv)
+  set(t fuzz_${name})
+  if(WALLPUSH_LIBFUZZER)
+    add_executable(${t} ${t}.cpp)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${t} ${t}.cpp replay_main.cpp)
+  endif()
+  target_link_libraries(${t} PRIVATE wallpush::fit wallpush::study)
+  target_compile_definitions(${t} PRIVATE
+    WALLPUSH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
+    WALLPUSH_FUZZ_FIXTURES="${_fuzz_dir}/fixtures")
+
+  set(inputs ${_fuzz_dir}/corpus/${name})
+  if(EXISTS ${_fuzz_dir}/regressions/${name})
+    list(APPEND inputs ${_fuzz_dir}/regressions/${name})
+  endif()
+  if(WALLPUSH_LIBFUZZER)
+    # New inputs go to the first folder (in the build tree), crash files to artifacts/.
+    set(found ${CMAKE_CURRENT_BINARY_DIR}/found/${name})
+    file(MAKE_DIRECTORY ${found} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+    add_test(NAME ${t} COMMAND ${t} -max_total_time=${WALLPUSH_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+      -dict=${_fuzz_dir}/dict/${name}.dict -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
+      -print_final_stats=1 ${found} ${inputs})
+  else()
+    add_test(NAME ${t} COMMAND ${t} ${inputs})
+  endif()
+  set_tests_properties(${t} PROPERTIES LABELS fuzz TIMEOUT 600)
+endforeach()

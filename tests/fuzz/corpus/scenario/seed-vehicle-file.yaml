@@ -1,0 +1,2 @@
+duration: 0.5
+vehicle: report-quadrotor.yaml

@@ -1,0 +1,1 @@
+m# Mapping written by wallpuin: Fz, scash run le--

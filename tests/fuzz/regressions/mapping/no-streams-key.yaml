@@ -1,0 +1,2 @@
+rate: 500
+min_segment: 0.1

@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+# tests/fuzz/seed_corpora.py: writes the fuzz seeds (corpus/<target>/seed-*) and the sample stream
+# files the mapping target reads (fixtures/), from the shipped scenarios and the layouts the tests
+# write (tests/fit/test_log_input.cpp: ATI, Motive, ulog2csv; tests/study: sweeps). Run once by
+# hand from the repository root; the campaigns grow the corpora and -merge=1 minimises them (see
+# README.md). Deterministic: the same files every time.
+import math
+import os
+import shutil
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+FUZZ = os.path.join(ROOT, "tests", "fuzz")
+SCEN = os.path.join(ROOT, "scenarios")
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", newline="") as f:
+        f.write(text)
+
+
+def seed(target, name, text):
+    write(os.path.join(FUZZ, "corpus", target, "seed-" + name), text)
+
+
+def head(path, seconds, time_col=0):
+    """The header and the rows of a shipped CSV whose time is below `seconds`."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    out = [lines[0]]
+    for line in lines[1:]:
+        if float(line.split(",")[time_col]) < seconds:
+            out.append(line)
+    return "\n".join(out) + "\n"
+
+
+HEADER = ("t,roll,pitch,contact_yaw,contact_pitch,thrust,torque_roll,torque_pitch,torque_yaw,force_normal,"
+          "force_lateral,force_vertical,battery\n")
+
+
+def canonical_rows(n, dt, t0=0.0):
+    rows = []
+    for k in range(n):
+        t = t0 + k * dt
+        rows.append(f"{t:g},{0.01 * math.sin(t):.6g},0.48,{0.1 * math.cos(t):.6g},0,15.5,0.01,0,0.02,7.2,0.1,0,16.1\n")
+    return "".join(rows)
+
+
+def ati(rows, counts, colon_meta=False):
+    sep = ": " if colon_meta else ","
+    o = [f"Start Time{sep}03/29/2023 06:23:40 PM\n", f"RDT Sample Rate{sep}1000\n", f"Force Units{sep}N\n",
+         f"Counts per Unit Force{sep}{counts}\n", f"Torque Units{sep}N-m\n", f"Counts per Unit Torque{sep}{counts}\n",
+         "Status (hex),RDT Sequence,F/T Sequence,Fx,Fy,Fz,Tx,Ty,Tz,Time\n"]
+    for seq in range(1, rows + 1):
+        if 20 < seq <= 23:
+            continue  # lost packets
+        t = seq / 1000.0
+        fz = -(7.0 + math.sin(2 * math.pi * t))
+        status = "0x00020000" if seq == 5 else "0x00000000"
+        o.append(f"{status},{seq},{1000 + seq},{round(0.5 * counts)},{round(0.1 * counts)},{round(fz * counts)},0,0,"
+                 f"{round(0.01 * counts)},06:23:40.{seq}\n")
+    return "".join(o)
+
+
+def motive(frames, occluded=(10, 13), units="Millimeters"):
+    o = ["Format Version,1.23,Take Name,push_03,Capture Frame Rate,120.000000,Export Frame Rate,120.000000,"
+         "Capture Start Time,2023-03-29 06.23.40.520 PM,Total Exported Frames,40,Rotation Type,Quaternion,"
+         f"Length Units,{units},Coordinate Space,Global\n",
+         "\n",
+         ",Type,Rigid Body,Rigid Body,Rigid Body,Rigid Body,Rigid Body,Rigid Body,Rigid Body,Rigid Body Marker,"
+         "Rigid Body Marker,Rigid Body Marker,Marker,Marker,Marker\n",
+         ",Name,Box,Box,Box,Box,Box,Box,Box,Box:Marker1,Box:Marker1,Box:Marker1,Box:Marker2,Box:Marker2,Box:Marker2\n",
+         ",ID,1,1,1,1,1,1,1,\"1\",\"1\",\"1\",9A1F,9A1F,9A1F\n",
+         ",,Rotation,Rotation,Rotation,Rotation,Position,Position,Position,Position,Position,Position,Position,"
+         "Position,Position\n",
+         "Frame,Time (Seconds),X,Y,Z,W,X,Y,Z,X,Y,Z,X,Y,Z\n"]
+    roll, pitch, yaw = 0.05, 0.3, -0.2
+    cr, sr, cp, sp = math.cos(roll / 2), math.sin(roll / 2), math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    w = cr * cp * cy + sr * sp * sy
+    x = sr * cp * cy - cr * sp * sy
+    y = cr * sp * cy + sr * cp * sy
+    z = cr * cp * sy - sr * sp * cy
+    t = 0.0
+    for f in range(frames):
+        row = f"{f},{t:.6f}"
+        if occluded[0] <= f < occluded[1]:
+            row += ",,,,,,,,,,,,,"
+        else:
+            row += f",{x:.6f},{z:.6f},{-y:.6f},{w:.6f},-500.0,100.0,20.0,-480,120,22,-480,120,22"
+        o.append(row + "\n")
+        t += 0.008 if f % 2 == 0 else 0.009
+    return "".join(o)
+
+
+def ulog(rows):
+    o = ["timestamp,rollspeed,q[0],q[1],q[2],q[3],delta_q_reset[0]\n"]
+    for k in range(rows):
+        o.append(f"{1000000 + k * 4000},0.01,{math.cos(0.1):.9f},0,{math.sin(0.1):.9f},0,0\n")
+    return "".join(o)
+
+
+def main():
+    for d in ("corpus", "fixtures"):
+        shutil.rmtree(os.path.join(FUZZ, d), ignore_errors=True)
+
+    # Scenarios and sweeps as shipped (a sweep file has `axes:`).
+    for name in sorted(os.listdir(SCEN)):
+        if not name.endswith(".yaml"):
+            continue
+        with open(os.path.join(SCEN, name)) as f:
+            text = f.read()
+        seed("sweep" if "\naxes:" in text else "scenario", name, text)
+    seed("scenario", "vehicle-file.yaml", "duration: 0.5\nvehicle: report-quadrotor.yaml\n")
+    seed("scenario", "inline-vehicle.yaml",
+         "duration: 0.5\nvehicle: {mass: 1.6, arm_length: 0.3, inertia: {roll: 0.03, contact_yaw: 0.5},"
+         " friction: {static: 0.9, kinetic: 0.5}}\ncontroller: {type: contact, rate: 100, K: [[1, 2, 3, 4], [5, 6, 7, 8]],"
+         " N: [1, 5]}\n")
+    seed("scenario", "lqr.yaml",
+         "controller:\n  type: contact\n  lqr: {Q: [1, 0, 1, 0], R: [[1, 0], [0, 5]], force_range: [2, 15]}\n"
+         "  gains: {pitch_kp: 12.9, pitch_kd: 2.0, altitude_kp: 54, altitude_kd: 18}\n"
+         "  model: {mass: 1.5}\ninitial: {contact_yaw: 0.1, roll_rate: -0.2}\n")
+    seed("scenario", "contact-rate.yaml",
+         "time_step: 0.0005\nintegrator: rk4\ncontroller: {type: contact-rate, rate: 50, inner_rate: 500,"
+         " rate_loop: {roll_rate: 1, yaw_rate: 2, pitch_rate: 2}}\ndisturbance: {density: 0.01, axes: [roll, pitch]}\n"
+         "output: {rate: 50, plots: false}\nseed: 7\ndivergence_angle: 0.8\n")
+    seed("scenario", "baseline.yaml",
+         "controller: {type: baseline, baseline: {position_kp: 2, yaw_kd: 0.2}}\n"
+         "setpoints: {force: [[0, 2], [1, 2], [1, 5]], lateral: 0.2, altitude: 0.1}\ndisturbance: {sigma: 0.3}\n")
+    seed("scenario", "spring.yaml",
+         "plant: spring2d\nspring: {stiffness: 200000, damping: 50, bending_stiffness: 3}\n"
+         "friction: {static: [[0, 0.8], [2, 0.1]], kinetic: 0.05, stick_velocity: 0.002}\n"
+         "box2d: {velocity_iterations: 20, position_iterations: 5}\n"
+         "wall_slide: {release_below: 0.3, kp: 1.5, max_roll: 0.03}\n")
+    seed("vehicle", "report-quadrotor.yaml", open(os.path.join(SCEN, "vehicles", "report-quadrotor.yaml")).read())
+    seed("vehicle", "full.yaml",
+         "name: full\nmass: 1.4\narm_mass: 0.2\narm_length: 0.335\ncontact_distance: 0.5\nmax_motor_thrust: 8.5\n"
+         "yaw_moment_coefficient: 0.016\nend_effector_mass: 0.033\n"
+         "inertia: {roll: 0.028, pitch: 0.028, yaw: 0.056, contact_yaw: 0.406, contact_pitch: 0.378}\n"
+         "friction: {static: 0.8, kinetic: 0.6}\n")
+    seed("sweep", "small.yaml",
+         "name: small\nscenario:\n  duration: 1.0\n  saturation: true\n  disturbance: {power_dbw: 20}\n"
+         "  output: {rate: 0}\nseed: 3\nseeds: 5\naxes:\n  - {key: setpoints.force, from: 24, to: 34, steps: 4}\n"
+         "  - {key: controller.rate, values: [50, 25]}\n"
+         "boundary: {axis: setpoints.force, metric: p_saturated, threshold: 0.5, tolerance: 0.5}\n")
+    seed("sweep", "path-lhs.yaml",
+         "scenario: base.yaml\ndesign: {latin_hypercube: 16}\nseeds: 2\naxes:\n"
+         "  - {key: setpoints.force, from: 1, to: 30, steps: 2, scale: log}\n"
+         "  - {key: setpoints.contact_yaw, values: [-0.1, 0.1]}\nclassify: {saturation_fraction: 0.1}\n")
+    seed("mapping", "identification-log.yaml", open(os.path.join(SCEN, "identification-log", "log.yaml")).read()
+         .replace("rate: 500", "rate: 500\nmin_segment: 0.1"))
+    seed("mapping", "estimate.yaml",
+         "rate: 250\nmax_gap: 0.05\nmin_segment: 0.1\nstreams:\n  sensor:\n    file: log_sensor.csv\n"
+         "    time: time\n    clock_offset: estimate\n    max_offset: 0.05\n    columns:\n"
+         "      force_normal: {column: force_normal, scale: 1, offset: 0}\n      force_lateral: force_lateral\n"
+         "      force_vertical: force_vertical\n  mocap:\n    file: log_mocap.csv\n    time: {column: time, unit: s}\n"
+         "    columns: {contact_yaw: contact_yaw, contact_pitch: contact_pitch, roll: roll, pitch: pitch}\n"
+         "  fc:\n    file: log_fc.csv\n    time: {column: time}\n    clock_offset: 0\n"
+         "    columns: {thrust: thrust, torque_roll: torque_roll, torque_pitch: torque_pitch, torque_yaw: torque_yaw}\n")
+    seed("mapping", "formats.yaml",
+         "min_segment: 0.01\nstreams:\n  ft:\n    file: ft.csv\n    format: ati\n"
+         "    columns: {force_normal: {column: Fz, scale: -1}, force_lateral: Fy, force_vertical: Fx}\n"
+         "  body:\n    file: take.csv\n    format: motive\n"
+         "    quaternion: {w: Box/Rotation/W, x: Box/Rotation/X, y: Box/Rotation/Y, z: Box/Rotation/Z, frame: motive,"
+         " wall_yaw: 0.1}\n    columns: {contact_pitch: \"Box:Marker2/Position/X\"}\n"
+         "  att:\n    file: log_vehicle_attitude_0.csv\n    format: ulog2csv\n    clock_offset: -1\n"
+         "    quaternion: {w: \"q[0]\", x: \"q[1]\", y: \"q[2]\", z: \"q[3]\", frame: frd}\n"
+         "    columns: {thrust: rollspeed, torque_roll: rollspeed, torque_pitch: rollspeed,"
+         " torque_yaw: rollspeed}\n")
+    seed("canonical_log", "rows.csv", HEADER + canonical_rows(60, 0.01))
+    seed("canonical_log", "gap.csv", HEADER + canonical_rows(20, 0.01) + canonical_rows(20, 0.01, 5.0))
+    crlf = ("\"t\",roll,pitch,contact_yaw,contact_pitch,thrust,torque_roll,torque_pitch,torque_yaw,"
+            "force_normal,force_lateral,force_vertical,\"note, with comma\"\r\n")
+    for k in range(20):
+        crlf += f"{k * 0.01:g},0,0.4,0,0,15,0,0,0,7,0,0,\"a,b\"\r\n"
+    seed("canonical_log", "crlf-quoted.csv", crlf)
+    seed("ati", "ft.csv", ati(40, 1000000))
+    seed("ati", "colon-meta.csv", ati(30, 1000, colon_meta=True))
+    seed("motive", "take.csv", motive(40))
+    seed("motive", "take-metres.csv", motive(20, occluded=(0, 0), units="Meters"))
+    seed("ulog2csv", "attitude.csv", ulog(40))
+
+    fx = os.path.join(FUZZ, "fixtures")
+    log = os.path.join(SCEN, "identification-log")
+    for name in ("log_sensor.csv", "log_mocap.csv", "log_fc.csv"):
+        write(os.path.join(fx, name), head(os.path.join(log, name), 0.6))
+    write(os.path.join(fx, "ft.csv"), ati(120, 1000000))
+    write(os.path.join(fx, "take.csv"), motive(60))
+    write(os.path.join(fx, "log_vehicle_attitude_0.csv"), ulog(60))
+
+
+if __name__ == "__main__":
+    main()

@@ -286,6 +286,38 @@ TEST(Formats, AtiHexadecimalCellsAreWholeWordsOfAtMost64Bits) {
   EXPECT_EQ(s.t.size(), 4u);
 }
 
+TEST(Formats, AtiSequenceJumpBeyondAnyIntegerIsCountedNotCast) {
+  // Fuzz finding (UBSan float-cast-overflow): a gap in RDT Sequence was cast to size_t.
+  TempDir d;
+  d.write("ft.csv", "RDT Sample Rate,1000\nStatus (hex),RDT Sequence,F/T Sequence,Fx,Fy,Fz,Tx,Ty,Tz,Time\n"
+                    "0x0,1,1,0,0,-7,0,0,0,0\n0x0,2,2,0,0,-7,0,0,0,0\n0x0,1e69,3,0,0,-7,0,0,0,0\n");
+  const std::string map = d.write("map.yaml", "streams:\n  ft:\n    file: ft.csv\n    format: ati\n"
+                                              "    columns: {force_normal: {column: Fz, scale: -1}}\n");
+  const Mapping m = load_mapping(map);
+  const StreamData s = read_stream(m, m.streams[0]);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0], "1e+69 lost packet(s) (gaps in RDT Sequence)");
+}
+
+TEST(Formats, HeaderRowsWithoutDataAreAnInputError) {
+  // Fuzz finding (UBSan): with counts per unit (ATI) or millimetres (Motive) and no data row,
+  // the unit conversion indexed columns that had never been created.
+  TempDir d;
+  d.write("ft.csv", "Counts per Unit Force,1000\nStatus (hex),RDT Sequence,F/T Sequence,Fx,Fy,Fz,Tx,Ty,Tz,Time\n");
+  d.write("take.csv", "Format Version,1.23,Length Units,Millimeters\n\n,Type,Rigid Body\n,Name,Box\n,,Position\n"
+                      "Frame,Time (Seconds),X\n");
+  const std::string map = d.write("map.yaml", "streams:\n  ft:\n    file: ft.csv\n    format: ati\n"
+                                              "    columns: {force_normal: Fz}\n"
+                                              "  mocap:\n    file: take.csv\n    format: motive\n"
+                                              "    columns: {ee_y: Box/Position/X}\n");
+  const Mapping m = load_mapping(map);
+  for (const auto& s : m.streams) {
+    const InputError e = expect_input_error([&] { read_stream(m, s); });
+    EXPECT_EQ(e.file(), s.file);
+    EXPECT_NE(std::string(e.what()).find("no data rows"), std::string::npos) << e.what();
+  }
+}
+
 // ---- mapping errors ---------------------------------------------------------------------------
 
 TEST(Mapping, NamingAMissingColumnGivesTheMappingLine) {

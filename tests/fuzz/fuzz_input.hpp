@@ -22,12 +22,17 @@
 namespace wallpush::fuzz {
 
 /// The scratch folder of this process (created on first use, removed at exit). Every target
-/// writes its input and fixed companion files (vehicle, scenario, streams) here.
+/// writes its input and fixed companion files (vehicle, scenario, streams) here. In /dev/shm
+/// when there is one: rewriting a file on ext4 starts a write-back at each close (auto_da_alloc),
+/// which made the targets wait for the disk (13 instead of hundreds of executions per second).
 inline const std::filesystem::path& scratch() {
   struct Dir {
     std::filesystem::path path;
     Dir() {
-      path = std::filesystem::temp_directory_path() / ("wallpush-fuzz-" + std::to_string(::getpid()));
+      std::error_code ec;
+      const std::filesystem::path base =
+          std::filesystem::is_directory("/dev/shm", ec) ? "/dev/shm" : std::filesystem::temp_directory_path();
+      path = base / ("wallpush-fuzz-" + std::to_string(::getpid()));
       std::filesystem::remove_all(path);
       std::filesystem::create_directories(path);
     }

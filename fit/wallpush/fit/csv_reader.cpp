@@ -75,12 +75,14 @@ void read_csv_records(const std::string& path,
   rb.sink = &on_record;
   // Feed one physical line at a time so every record knows its line number; libcsv keeps
   // quoted fields that span lines intact across calls.
-  std::vector<char> chunk(1 << 20);
-  std::string carry;
+  // 64 KiB, not zero-filled: a 1 MiB zeroed buffer per file cost more than reading a small file
+  // (70 % of the time of the fuzz targets, in memset and page faults).
+  constexpr std::size_t kChunk = 1 << 16;
+  const auto chunk = std::make_unique_for_overwrite<char[]>(kChunk);
   rb.line = 1;
   std::size_t got = 0;
-  while (!rb.stop && (got = std::fread(chunk.data(), 1, chunk.size(), f.get())) > 0) {
-    const char* s = chunk.data();
+  while (!rb.stop && (got = std::fread(chunk.get(), 1, kChunk, f.get())) > 0) {
+    const char* s = chunk.get();
     const char* end = s + got;
     while (s < end && !rb.stop) {
       const char* nl = static_cast<const char*>(std::memchr(s, '\n', static_cast<std::size_t>(end - s)));

@@ -143,6 +143,7 @@ RawTable read_ati(const std::string& file) {
     return true;
   });
   if (!header) throw InputError(file, 0, "Status (hex)", "no ATI header row (a row starting with 'Status') was found");
+  t.cols.resize(t.keys.size());  // one (maybe empty) column per key, also without data rows
   const auto find_meta = [&](const std::string& needle) -> std::optional<double> {
     for (const auto& [k, v] : meta)
       if (k.find(needle) != std::string::npos) return v;
@@ -160,10 +161,11 @@ RawTable read_ati(const std::string& file) {
   const int seq = t.index("RDT Sequence");
   if (seq >= 0 && !t.lines.empty()) {
     const auto& s = t.cols[static_cast<std::size_t>(seq)];
-    std::size_t lost = 0;
+    // Counted in double: a sequence cell can hold any number (a cast of 1e69 to an integer is UB).
+    double lost = 0;
     for (std::size_t r = 1; r < s.size(); ++r)
-      if (s[r] > s[r - 1] + 1) lost += static_cast<std::size_t>(s[r] - s[r - 1] - 1);
-    if (lost) t.notes.push_back(std::to_string(lost) + " lost packet(s) (gaps in RDT Sequence)");
+      if (s[r] > s[r - 1] + 1) lost += s[r] - s[r - 1] - 1;
+    if (lost > 0) t.notes.push_back(num(lost) + " lost packet(s) (gaps in RDT Sequence)");
   }
   // Status non-zero: a fault; drop those rows (they become dropouts). A status that is not a
   // number is an error (it would otherwise count as a fault).
@@ -250,6 +252,7 @@ RawTable read_motive(const std::string& file) {
     return true;
   });
   if (!in_data) throw InputError(file, 0, "Frame", "no Motive component row (starting with 'Frame') was found");
+  t.cols.resize(t.keys.size());  // one (maybe empty) column per key, also without data rows
   for (std::size_t i = 0; i < t.keys.size(); ++i)
     if (t.keys[i].find("/Position/") != std::string::npos && length_scale != 1.0)
       for (double& v : t.cols[i]) v *= length_scale;

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# .ci/sanitizers.sh: run by .ci/run after .ci/test.sh: the sanitizer presets of CMakePresets.json,
+# each configured, built and tested (cmake --preset P, cmake --build --preset P, ctest --preset P):
+#   asan-ubsan  g++ AddressSanitizer + UndefinedBehaviorSanitizer build of everything but the
+#               benchmarks; the whole test suite (build-asan/)
+#   tsan        g++ ThreadSanitizer build of the sweep engine and the program; the sweep tests,
+#               tests/study (build-tsan/)
+#   fuzz        clang libFuzzer + ASan + UBSan fuzz targets; each replays its corpus and
+#               regression inputs, then fuzzes for WALLPUSH_FUZZ_SECONDS (build-fuzz/)
+# Prints each preset's wall time. Needs the packages of .ci/setup.sh (clang, libclang-rt-14-dev).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+for preset in asan-ubsan tsan fuzz; do
+  start=$SECONDS
+  log="build-$preset-configure.log"
+  cmake --preset "$preset" > "$log" 2>&1 || { cat "$log"; exit 1; }
+  rm -f "$log"
+  cmake --build --preset "$preset" -j"$jobs"
+  ctest --preset "$preset" -j"$jobs"
+  echo "sanitizers: preset $preset passed in $((SECONDS - start)) s"
+done

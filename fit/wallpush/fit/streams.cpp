@@ -88,7 +88,7 @@ void add_row(RawTable& t, std::span<const std::string_view> cells, int line, con
   for (std::size_t i = 0; i < t.keys.size(); ++i) {
     double v = kNaN;
     if (first_cell + i < cells.size() && !parse_cell(cells[first_cell + i], &v)) {
-      // Hexadecimal status words ("0x00000000") are numbers too.
+      // Hexadecimal status words ("0x00000000", at most 64 bits) are numbers too.
       const std::string_view c = trim_cell(cells[first_cell + i]);
       std::uint64_t word = 0;
       const auto hex = c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X')
@@ -176,10 +176,12 @@ RawTable read_ati(const std::string& file) {
       if (s[r] > s[r - 1] + 1) lost += s[r] - s[r - 1] - 1;
     if (lost > 0) t.notes.push_back(num(lost) + " lost packet(s) (gaps in RDT Sequence)");
   }
-  // Status non-zero: a fault; drop those rows (they become dropouts).
+  // Status non-zero: a fault; drop those rows (they become dropouts). A status that is not a
+  // number is an error (it would otherwise count as a fault).
   const int st = t.index("Status (hex)") >= 0 ? t.index("Status (hex)") : 0;
   std::size_t faults = 0;
   if (!t.cols.empty()) {
+    t.check_numeric(static_cast<std::size_t>(st), file);
     std::vector<std::size_t> keep;
     for (std::size_t r = 0; r < t.lines.size(); ++r)
       if (t.cols[static_cast<std::size_t>(st)][r] == 0) keep.push_back(r);
@@ -318,7 +320,7 @@ Mapping load_mapping(const std::string& path) {
   m.max_gap = r.number("max_gap", 0, 0, kInf);
   m.min_segment = r.number("min_segment", m.min_segment, 0, kInf);
   const YAML::Node streams = r.node("streams");
-  if (!streams.IsMap() || streams.size() == 0) r.fail("streams", "must be a map of stream name -> {file, time, columns}");
+  if (!streams.IsDefined() || !streams.IsMap() || streams.size() == 0) r.fail("streams", "must be a map of stream name -> {file, time, columns}");
   const fs::path base = fs::path(path).parent_path();
   for (const auto& kv : streams) {
     StreamSpec s;

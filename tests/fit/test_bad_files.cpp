@@ -183,14 +183,9 @@ TEST_F(FitBadFiles, AtiStatusWordThatIsNotHexIsAFaultNotACrash) {
   d.write("ft.csv", text);
   d.write("map.yaml", "streams:\n  s:\n    file: ft.csv\n    format: ati\n    columns: {force_normal: Fz}\n");
   const CliResult r = run_cli("fit --map " + q(d.file("map.yaml")) + " -o " + q(out()) + " -q");
-  // The two rows are sensor faults (left out); the one stream then lacks the other columns.
-  EXPECT_EQ(refusal_problem(r, "no stream maps the required column 'roll'", out()), "");
-  const Mapping m = load_mapping(d.file("map.yaml"));
-  const StreamData s = read_stream(m, m.streams[0]);
-  EXPECT_EQ(s.t.size(), 298u);
-  bool noted = false;
-  for (const auto& w : s.warnings) noted = noted || w.find("2 sample(s) with a non-zero status") != std::string::npos;
-  EXPECT_TRUE(noted);
+  // A status word that is not a number is an error naming the file, its line and the key.
+  EXPECT_EQ(refusal_problem(r, "'0xZZ' is not a number", out()), "");
+  EXPECT_NE(r.err.find("ft.csv:8: key 'Status (hex)'"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
+#include <memory>
 #include <thread>
 
 #include "wallpush/interrupt.hpp"
@@ -38,47 +39,25 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-/// A file written under a temporary sibling name and renamed onto its name by commit(), streamed
-/// (nothing of it is kept in memory); removed when destroyed uncommitted.
+/// A streamed OutputFile (temporary name, renamed by commit(); removed by discard() or when
+/// destroyed uncommitted) that counts the lines written: nothing of it is kept in memory.
 class AtomicFile {
  public:
-  explicit AtomicFile(const fs::path& file) : file_(file), tmp_(file) {
-    static std::atomic<int> counter{0};
-    tmp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    o_.open(tmp_, std::ios::binary);
-    if (!o_) throw std::runtime_error("cannot write '" + tmp_.string() + "'");
-  }
-  ~AtomicFile() { discard(); }
-  /// Closes and removes the temporary file (nothing when committed).
-  void discard() {
-    if (committed_) return;
-    o_.close();
-    std::error_code ec;
-    fs::remove(tmp_, ec);
-  }
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  /// Appends text; counts its newlines.
+  explicit AtomicFile(const fs::path& file) : file_(std::make_unique<OutputFile>(file)) {}
+  /// Removes the temporary file (nothing when committed).
+  void discard() { file_.reset(); }
+  /// Appends text (throws std::runtime_error with the reason when the write fails); counts its newlines.
   void write(const std::string& text) {
-    o_ << text;
+    file_->write(text);
     lines_ += static_cast<std::uint64_t>(std::count(text.begin(), text.end(), '\n'));
   }
   std::uint64_t lines() const { return lines_; }
   /// Closes and renames into place; throws std::runtime_error when writing or renaming failed.
-  void commit() {
-    o_.close();
-    if (!o_) throw std::runtime_error("writing '" + tmp_.string() + "' failed (disk full?)");
-    std::error_code ec;
-    fs::rename(tmp_, file_, ec);
-    if (ec) throw std::runtime_error("cannot rename '" + tmp_.string() + "' to '" + file_.string() + "': " + ec.message());
-    committed_ = true;
-  }
+  void commit() { file_->commit(); }
 
  private:
-  fs::path file_, tmp_;
-  std::ofstream o_;
+  std::unique_ptr<OutputFile> file_;
   std::uint64_t lines_ = 0;
-  bool committed_ = false;
 };
 
 /// Writes `text` to `file` atomically: a temporary sibling, then rename (removed on failure).

@@ -52,6 +52,14 @@ std::string vehicle_problem(const VehicleParams& v) {
   for (auto [x, k] : {std::pair{&v.inertia.roll, "roll"}, {&v.inertia.pitch, "pitch"}, {&v.inertia.yaw, "yaw"},
                       {&v.inertia.contact_yaw, "contact_yaw"}, {&v.inertia.contact_pitch, "contact_pitch"}})
     if (auto p = check(*x, k); !p.empty()) return p;
+  // The inertias the section 3 formulas derive from valid masses and lengths can still under-
+  // or overflow (arm_length 1e-200 m gives a roll inertia of 0, and a division by it).
+  const Inertias I = inertias(v);
+  for (auto [x, k] : {std::pair{I.roll, "roll"}, {I.pitch, "pitch"}, {I.yaw, "yaw"}, {I.contact_yaw, "contact_yaw"},
+                      {I.contact_pitch, "contact_pitch"}})
+    if (!positive(x))
+      return std::string("inertia.") + k + ": the " + k + " inertia derived from the masses and lengths is " +
+             std::to_string(x) + " kg m^2, not a positive finite number: give inertia." + k + " or other masses and lengths";
   if (v.friction) {
     const auto& f = *v.friction;
     if (!(std::isfinite(f.static_coefficient) && f.static_coefficient >= 0))

@@ -56,5 +56,26 @@ TEST(ScenarioLoader, VehicleNameTooLongForTheFileSystemIsNotAFile) {
   }
 }
 
+TEST(VehicleLoader, DerivedInertiaThatUnderflowsIsRejected) {
+  // Fuzz finding: arm_length 2.3e-320 m (positive, so valid) gave roll, pitch and yaw inertias
+  // of exactly 0 kg m^2, then 1/I in the model: the vehicle was accepted.
+  const YamlOrigin origin{"v.yaml", {}};
+  const auto parse = [&](const std::string& text) {
+    return parse_scenario(load_yaml_text("vehicle:\n" + text, "text"), origin, "");
+  };
+  try {
+    parse("  arm_length: 2.3e-320\n");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "vehicle.inertia");
+    EXPECT_NE(e.problem().find("roll inertia derived from the masses and lengths is 0.000000 kg m^2"), std::string::npos)
+        << e.problem();
+  }
+  // Given inertias need no derivation: the same arm is accepted with them.
+  const Scenario s = parse("  arm_length: 2.3e-320\n  inertia: {roll: 0.03, pitch: 0.03, yaw: 0.05}\n");
+  EXPECT_EQ(inertias(s.vehicle).roll, 0.03);
+  EXPECT_TRUE(vehicle_problem(VehicleParams{}).empty());
+}
+
 }  // namespace
 }  // namespace wallpush

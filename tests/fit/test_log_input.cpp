@@ -390,6 +390,38 @@ TEST(ClockOffset, CrossCorrelationFindsAKnownShift) {
   for (int k = 0; k < 4000; ++k) tb.push_back(k * 5e-3), b.push_back(f(k * 5e-3 + 0.0374) * 2.0 + 1.0);
   // sig(tb) = f(tb + 0.0374): its clock is 37.4 ms behind: add 0.0374 s.
   EXPECT_NEAR(estimate_clock_offset(ta, a, tb, b, 0.5, 1e-3), 0.0374, 1e-3);
+  // A search range beyond both spans is the spans: the lag grid stays finite (it was sized
+  // from max_offset / step, 2e303 lags here: UB in the cast, then std::length_error).
+  EXPECT_NEAR(estimate_clock_offset(ta, a, tb, b, 1e300, 1e-3), 0.0374, 1e-3);
+}
+
+TEST(Mapping, HugeCommonTimeBaseAndSegmentLengthAreRefusedByName) {
+  // A common time base of 1e15 samples was a std::length_error from reserve(); min_segment
+  // 1e300 s overflowed the cast to a sample count (UB).
+  TempDir d;
+  std::ostringstream a, b;
+  a << "t,thrust,torque_roll,torque_pitch,torque_yaw,force_normal,force_lateral,force_vertical\n";
+  b << "t,roll,pitch,contact_yaw,contact_pitch\n";
+  for (int k = 0; k < 4; ++k) {
+    a << k * 4e11 << ",15,0,0,0,7,0,0\n";
+    b << k * 4e11 << ",0,0.4,0,0\n";
+  }
+  d.write("a.csv", a.str());
+  d.write("b.csv", b.str());
+  const std::string streams = "streams:\n  a:\n    file: a.csv\n    columns: {thrust: thrust, torque_roll: torque_roll,"
+                              " torque_pitch: torque_pitch, torque_yaw: torque_yaw, force_normal: force_normal,"
+                              " force_lateral: force_lateral, force_vertical: force_vertical}\n"
+                              "  b:\n    file: b.csv\n    columns: {roll: roll, pitch: pitch, contact_yaw: contact_yaw,"
+                              " contact_pitch: contact_pitch}\n";
+  const std::string fine = d.write("fine.yaml", "rate: 1000\n" + streams);
+  InputError e = expect_input_error([&] { read_mapped_log(load_mapping(fine)); });
+  EXPECT_EQ(e.file(), fine);
+  EXPECT_EQ(e.key(), "rate");
+  EXPECT_NE(std::string(e.what()).find("1.2e+15 samples"), std::string::npos) << e.what();
+  const std::string longest = d.write("long.yaml", "rate: 1e-11\nmin_segment: 1e300\n" + streams);
+  e = expect_input_error([&] { read_mapped_log(load_mapping(longest)); });
+  EXPECT_EQ(e.key(), "streams");
+  EXPECT_NE(std::string(e.what()).find("no gap-free segment of at least 1e+300 s"), std::string::npos) << e.what();
 }
 
 }  // namespace

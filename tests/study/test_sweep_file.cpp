@@ -25,4 +25,32 @@ TEST(SweepFile, ScenarioPathTooLongForTheFileSystemDoesNotExist) {
   }
 }
 
+TEST(SweepFile, AxisRangeThatOverflowsIsAnInputError) {
+  // from + f (to - from) with to - from = inf gave NaN and infinite axis values.
+  try {
+    study::parse_sweep(YAML::Load("scenario: {duration: 1}\naxes:\n  - {key: setpoints.force, from: -1e308, to: 1e308, steps: 3}\n"),
+                       "sweep.yaml", "/tmp");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "axes[0].to");
+    EXPECT_NE(e.problem().find("overflows"), std::string::npos) << e.problem();
+  }
+}
+
+TEST(SweepFile, TinyBoundaryToleranceIsTheLargestBisectionCount) {
+  // log2(range / 1e-320) is infinite: its cast to int was UB (INT_MIN on x86, clamped to 0
+  // bisections) before the clamp moved in front of the cast.
+  const auto s = study::parse_sweep(
+      YAML::Load("scenario: {duration: 1}\naxes: [{key: setpoints.force, from: 2, to: 10, steps: 3}]\n"
+                 "boundary: {axis: setpoints.force, tolerance: 1e-320}\n"),
+      "sweep.yaml", "/tmp");
+  EXPECT_EQ(s.boundary.iterations, 60);
+  const auto t = study::parse_sweep(
+      YAML::Load("scenario: {duration: 1}\naxes: [{key: setpoints.force, from: 2, to: 10, steps: 3}]\n"
+                 "boundary: {axis: setpoints.force, tolerance: 1}\n"),
+      "sweep.yaml", "/tmp");
+  EXPECT_EQ(t.boundary.iterations, 3);  // ceil(log2(8 / 1))
+}
+
 }  // namespace

@@ -23,6 +23,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Longest common time base or correlation grid, samples (8 GB a column): beyond it the size
+/// no longer fits an integer or memory, so the mapping is refused with the count.
+constexpr double kMaxSamples = 1e9;
 
 std::string lower(std::string_view s) {
   std::string o(s);
@@ -531,6 +534,9 @@ double estimate_clock_offset(const std::vector<double>& t_ref, const std::vector
                              const std::vector<double>& t_sig, const std::vector<double>& sig, double max_offset,
                              double step) {
   const double t0 = t_ref.front(), t1 = t_ref.back();
+  // Beyond both spans no lag leaves samples to correlate; a larger max_offset only grew the lag
+  // grid without bound (and its size overflowed the integer cast).
+  max_offset = std::min(max_offset, (t1 - t0) + (t_sig.back() - t_sig.front()));
   // Coarse search on a grid of ~max_offset/100, then fine around the best lag.
   const double coarse = std::max(step, max_offset / 100.0);
   double best = 0;
@@ -596,6 +602,10 @@ Log read_mapped_log(const Mapping& m) {
       model[k] = col(*st, "thrust")[k] * std::sin(th) * std::cos(ph);
     }
     const double step = std::min(median_step(data[i].t), median_step(st->t));
+    if (!((st->t.back() - st->t.front()) / step <= kMaxSamples))
+      throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
+                       "the estimate would correlate " + num((st->t.back() - st->t.front()) / step) +
+                           " samples (more than " + num(kMaxSamples) + "): the streams' steps are too fine for their span");
     const double off = estimate_clock_offset(st->t, model, data[i].t, col(data[i], "force_normal"), s.max_offset, step);
     for (double& v : data[i].t) v += off;
     log.warnings.push_back("clock offset of stream '" + s.name + "' estimated by cross-correlation: " + num(off) + " s");
@@ -609,7 +619,12 @@ Log read_mapped_log(const Mapping& m) {
   }
   if (!(t1 > t0)) throw InputError(m.file, 0, "streams", "the streams do not overlap in time (check clock_offset)");
   const double h = m.rate > 0 ? 1.0 / m.rate : fastest;
-  const auto n = static_cast<std::size_t>(std::floor((t1 - t0) / h + 1e-9)) + 1;
+  const double samples = std::floor((t1 - t0) / h + 1e-9) + 1;
+  if (!(samples <= kMaxSamples))
+    throw InputError(m.file, 0, m.rate > 0 ? "rate" : "streams",
+                     "the common time base would have " + num(samples) + " samples (more than " + num(kMaxSamples) +
+                         "): give a lower rate");
+  const auto n = static_cast<std::size_t>(samples);
   // Columns: each canonical name from the first stream that has it.
   struct Source {
     const StreamData* d;
@@ -646,7 +661,8 @@ Log read_mapped_log(const Mapping& m) {
     log.t.push_back(x);
     for (std::size_t c = 0; c < sources.size(); ++c) log.values[c].push_back(row[c]);
   }
-  const auto min_samples = static_cast<std::size_t>(std::max(10.0, m.min_segment / h));
+  // Clamped before the cast: min_segment may be any finite number of seconds.
+  const auto min_samples = static_cast<std::size_t>(std::clamp(m.min_segment / h, 10.0, kMaxSamples + 1));
   log.segments = split_at_gaps(log.t, 1.5 * h, min_samples, &log.warnings);
   if (log.segments.empty()) throw InputError(m.file, 0, "streams", "no gap-free segment of at least " + num(m.min_segment) + " s");
   return log;

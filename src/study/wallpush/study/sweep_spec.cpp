@@ -46,6 +46,7 @@ Axis parse_axis(const YAML::Node& n, const YamlOrigin& origin, std::size_t i) {
     const auto steps = r.integer("steps", 1, std::numeric_limits<std::int64_t>::min(), 1000000);
     if (steps < 1) r.fail("steps", "must be >= 1 (the number of values), not " + std::to_string(steps));
     if (steps > 1 && from == to) r.fail("to", "empty range: from and to are both " + number_text(from));
+    if (!std::isfinite(to - from)) r.fail("to", "the range from " + number_text(from) + " to " + number_text(to) + " overflows");
     if (a.log_scale && (from <= 0 || to <= 0)) r.fail("scale", "log scale needs from and to > 0");
     for (std::int64_t k = 0; k < steps; ++k) {
       const double f = steps == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(steps - 1);
@@ -165,7 +166,9 @@ SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std
     if (!(a.hi > a.lo)) b.fail("axis", "the boundary axis needs a range (from < to)");
     bs.tolerance = b.number("tolerance", (a.hi - a.lo) / 64, 0, kInf);
     if (!(bs.tolerance > 0)) b.fail("tolerance", "must be > 0");
-    bs.iterations = std::clamp(static_cast<int>(std::ceil(std::log2((a.hi - a.lo) / bs.tolerance))), 0, 60);
+    // Clamped as a double, then cast: a tiny tolerance makes the ratio infinite (UB in the cast).
+    const double bisections = std::ceil(std::log2((a.hi - a.lo) / bs.tolerance));
+    bs.iterations = bisections > 0 ? static_cast<int>(std::min(bisections, 60.0)) : 0;
     if (s.latin_hypercube) b.fail("axis", "a boundary search needs design: grid (it bisects for each grid value of the other axes)");
     b.finish();
   } else r.node("boundary");

@@ -1,0 +1,1 @@
+arm_length: 2.3e-320

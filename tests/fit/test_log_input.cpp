@@ -318,6 +318,41 @@ TEST(Formats, HeaderRowsWithoutDataAreAnInputError) {
   }
 }
 
+TEST(Formats, ScaledValuesThatOverflowAndZeroQuaternionsAreErrors) {
+  // Fuzz finding: "thrust: {column: q[0], scale: 10}" on a cell of 1e308 put an infinity into
+  // the stream (dropped later without a word). Found with it: a zero quaternion was read as
+  // the identity, and components of 1e200 overflowed the norm (read as the identity too).
+  TempDir d;
+  const std::string map = d.write("map.yaml", "streams:\n  att:\n    file: att.csv\n    format: ulog2csv\n"
+                                              "    quaternion: {w: \"q[0]\", x: \"q[1]\", y: \"q[2]\", z: \"q[3]\", frame: frd}\n"
+                                              "    columns: {thrust: {column: \"q[0]\", scale: 10}}\n");
+  const Mapping m = load_mapping(map);
+  const auto rows = [](const std::string& third) {
+    std::ostringstream o;
+    o << "timestamp,q[0],q[1],q[2],q[3]\n";
+    for (int k = 0; k < 4; ++k) o << 1000 + 4000 * k << "," << (k == 2 ? third : "0.995004165278,0,0.099833416647,0") << "\n";
+    return o.str();
+  };
+  d.write("att.csv", rows("1e308,0,0,0"));
+  InputError e = expect_input_error([&] { read_stream(m, m.streams[0]); });
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_EQ(e.key(), "q[0]");
+  EXPECT_NE(std::string(e.what()).find("overflows"), std::string::npos) << e.what();
+  d.write("att.csv", rows("0,0,0,0"));
+  e = expect_input_error([&] { read_stream(m, m.streams[0]); });
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_NE(std::string(e.what()).find("quaternion is zero"), std::string::npos) << e.what();
+  // The same attitude (FRD pitch +0.2 rad, wallpush pitch -0.2 rad) with components of 1e200
+  // (thrust mapped from a small column instead).
+  const std::string map2 = d.write("map2.yaml", "streams:\n  att:\n    file: att.csv\n    format: ulog2csv\n"
+                                                "    quaternion: {w: \"q[0]\", x: \"q[1]\", y: \"q[2]\", z: \"q[3]\", frame: frd}\n");
+  const Mapping m2 = load_mapping(map2);
+  d.write("att.csv", rows("0.995004165278e200,0,0.099833416647e200,0"));
+  const StreamData s = read_stream(m2, m2.streams[0]);
+  EXPECT_NEAR(s.values[1][2], -0.2, 1e-9);
+  EXPECT_NEAR(s.values[1][1], -0.2, 1e-9);
+}
+
 // ---- mapping errors ---------------------------------------------------------------------------
 
 TEST(Mapping, NamingAMissingColumnGivesTheMappingLine) {

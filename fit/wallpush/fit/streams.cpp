@@ -300,7 +300,10 @@ double time_unit(const MapReader& r, const std::string& key, const std::string& 
 /// given frame convention.
 void quaternion_to_euler(const QuaternionMap& q, double w, double x, double y, double z, double* roll,
                          double* pitch, double* yaw) {
-  Eigen::Matrix3d R = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  // Divided by the largest component first: the squared norm of 1e200 (or 1e-200) components
+  // overflows (underflows) and normalized() would return them unchanged.
+  const double m = std::max({std::abs(w), std::abs(x), std::abs(y), std::abs(z)});
+  Eigen::Matrix3d R = Eigen::Quaterniond(w / m, x / m, y / m, z / m).normalized().toRotationMatrix();
   Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
   if (q.frame == "frd") A = Eigen::Vector3d(1, -1, -1).asDiagonal();  // NED/FRD -> x, -y, -z
   else if (q.frame == "motive") A << 1, 0, 0, 0, 0, -1, 0, 1, 0;      // x = X, y = -Z, z = Y (up)
@@ -464,10 +467,22 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
     if (!d.t.empty() && !(t[r] + s.clock_offset > d.t.back()))
       throw InputError(s.file, line, s.time_column, "time does not increase: " + num(t[r]) + " after " +
                                                         num(d.t.back() - s.clock_offset));
+    // Finite cells can still overflow once shifted or scaled (1e308 * 10): never an infinity in
+    // the stream (the resampling would drop those rows without a word).
+    if (!std::isfinite(t[r] + s.clock_offset))
+      throw InputError(s.file, line, s.time_column, "time " + num(t[r]) + " s + clock_offset overflows");
     d.t.push_back(t[r] + s.clock_offset);
-    for (std::size_t c = 0; c < src.size(); ++c)
-      d.values[c].push_back(s.columns[c].scale * (*src[c])[r] + s.columns[c].offset);
+    for (std::size_t c = 0; c < src.size(); ++c) {
+      const double v = s.columns[c].scale * (*src[c])[r] + s.columns[c].offset;
+      if (!std::isfinite(v))
+        throw InputError(s.file, line, s.columns[c].column,
+                         "scale * " + num((*src[c])[r]) + " + offset overflows (column mapped to " + s.columns[c].canonical + ")");
+      d.values[c].push_back(v);
+    }
     if (s.quaternion) {
+      const double qmax = std::max({std::abs((*quat[0])[r]), std::abs((*quat[1])[r]), std::abs((*quat[2])[r]),
+                                    std::abs((*quat[3])[r])});
+      if (!(qmax > 0)) throw InputError(s.file, line, s.quaternion->w, "the quaternion is zero (no attitude)");
       double roll, pitch, yaw;
       quaternion_to_euler(*s.quaternion, (*quat[0])[r], (*quat[1])[r], (*quat[2])[r], (*quat[3])[r], &roll, &pitch, &yaw);
       const std::size_t b = src.size();

@@ -5,8 +5,8 @@
 #               benchmarks; the whole test suite (build-asan/)
 #   tsan        g++ ThreadSanitizer build of the sweep engine and the program; the sweep tests,
 #               tests/study (build-tsan/)
-#   fuzz        clang libFuzzer + ASan + UBSan fuzz targets; each replays its corpus and
-#               regression inputs, then fuzzes for WALLPUSH_FUZZ_SECONDS (build-fuzz/)
+#   fuzz        clang libFuzzer + ASan + UBSan fuzz targets; each executes its corpus and
+#               regression inputs once (-runs=0; no live fuzzing in CI) (build-fuzz/)
 # Prints each preset's wall time. Needs the packages of .ci/setup.sh (clang, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -2,9 +2,11 @@
 # four lab-log formats), one .cpp each (README.md). Normal build: each target is also a plain
 # program (replay_main.cpp) and ctest replays its corpus/ and regressions/ inputs (label fuzz).
 # WALLPUSH_LIBFUZZER=ON (the `fuzz` preset, clang): libFuzzer programs; ctest runs each over its
-# corpus and regressions (every input executed first) and then fuzzes for WALLPUSH_FUZZ_SECONDS.
+# corpus and regressions (every input executed once: -runs=0, deterministic, what CI does) or,
+# with WALLPUSH_FUZZ_SECONDS > 0, then fuzzes for that many seconds (by hand; README.md).
 option(WALLPUSH_LIBFUZZER "Build the fuzz targets as libFuzzer programs (clang, -fsanitize=fuzzer)" OFF)
-set(WALLPUSH_FUZZ_SECONDS 10 CACHE STRING "Seconds of fuzzing per target in the libFuzzer ctest run")
+set(WALLPUSH_FUZZ_SECONDS 0 CACHE STRING
+  "Seconds of live fuzzing per target in the libFuzzer ctest run, after the replay (0: replay only)")
 
 set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 foreach(name IN ITEMS scenario vehicle sweep mapping canonical_log ati motive ulog2csv)
@@ -28,7 +30,12 @@ foreach(name IN ITEMS scenario vehicle sweep mapping canonical_log ati motive ul
     # New inputs go to the first folder (in the build tree), crash files to artifacts/.
     set(found ${CMAKE_CURRENT_BINARY_DIR}/found/${name})
     file(MAKE_DIRECTORY ${found} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
-    add_test(NAME ${t} COMMAND ${t} -max_total_time=${WALLPUSH_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+    if(WALLPUSH_FUZZ_SECONDS GREATER 0)
+      set(budget -max_total_time=${WALLPUSH_FUZZ_SECONDS})
+    else()
+      set(budget -runs=0)
+    endif()
+    add_test(NAME ${t} COMMAND ${t} ${budget} -timeout=10 -rss_limit_mb=2048
       -dict=${_fuzz_dir}/dict/${name}.dict -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
       -print_final_stats=1 ${found} ${inputs})
   else()

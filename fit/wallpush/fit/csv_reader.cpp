@@ -3,6 +3,7 @@
 
 #include <csv.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -99,6 +100,10 @@ void read_csv_records(const std::string& path,
         throw InputError(path, rb.ends.empty() ? rb.line : rb.record_line, "",
                          "a record longer than " + bytes_text(kMaxCsvRecordBytes) +
                              " (the limit on one CSV row): not a CSV lab log");
+      // libcsv grows a cell's buffer by blk_size bytes at a time (128 by default), a copy per
+      // block: quadratic in the cell's length (a 16 MB cell took over ten minutes under ASan,
+      // whose realloc always copies). Blocks as large as the record so far: geometric growth.
+      csv_set_blk_size(&p, std::max(kChunk, rb.pending));
       if (csv_parse(&p, s, n, on_cell, on_record_end, &rb) != n)
         throw InputError(path, rb.line, "", std::string("not valid CSV: ") + csv_strerror(csv_error(&p)));
       if (nl) {

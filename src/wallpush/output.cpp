@@ -91,10 +91,11 @@ OutputFile::~OutputFile() {
   if ((f_ || closed_) && !direct_) fs::remove(tmp_, ec);
 }
 
-void OutputFile::fail(const std::string& what) {
-  const std::string why = what + std::strerror(errno);
-  std::fclose(f_);
+void OutputFile::fail() {
+  const std::string why = write_failure(tmp_);  // before fclose and remove change errno
+  if (f_) std::fclose(f_);
   f_ = nullptr;
+  closed_ = false;
   std::error_code ec;
   if (!direct_) fs::remove(tmp_, ec);
   throw std::runtime_error(why);
@@ -102,21 +103,16 @@ void OutputFile::fail(const std::string& what) {
 
 void OutputFile::write(const std::string& text) {
   if (!f_) throw std::logic_error("OutputFile::write after commit");
-  if (std::fwrite(text.data(), 1, text.size(), f_) != text.size()) fail("writing '" + tmp_.string() + "' failed: ");
+  if (std::fwrite(text.data(), 1, text.size(), f_) != text.size()) fail();
 }
 
 void OutputFile::close() {
   if (!f_) return;
-  if (std::fflush(f_) != 0) fail("writing '" + tmp_.string() + "' failed: ");
+  if (std::fflush(f_) != 0) fail();
   const int rc = std::fclose(f_);
   f_ = nullptr;
   closed_ = true;
-  if (rc != 0) {
-    const std::string why = "writing '" + tmp_.string() + "' failed: " + std::strerror(errno);
-    std::error_code ec;
-    if (!direct_) fs::remove(tmp_, ec);
-    throw std::runtime_error(why);
-  }
+  if (rc != 0) fail();
 }
 
 void OutputFile::commit() {

@@ -65,7 +65,8 @@ class OutputFile {
   std::filesystem::path target_, tmp_;
   std::FILE* f_ = nullptr;
   bool direct_ = false, closed_ = false;  ///< closed_: closed and not yet renamed
-  void fail(const std::string& what);
+  /// Throws write_failure(tmp_) after closing and removing the temporary file.
+  void fail();
 };
 
 /// Writes `text` to `file` through an OutputFile (temporary name, then rename).

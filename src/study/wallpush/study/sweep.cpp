@@ -60,9 +60,6 @@ class AtomicFile {
   std::uint64_t lines_ = 0;
 };
 
-/// Writes `text` to `file` atomically: a temporary sibling, then rename (removed on failure).
-void write_atomic(const fs::path& file, const std::string& text) { write_file_atomic(file, text); }
-
 fs::path block_file(const fs::path& dir, std::uint64_t point) {
   char name[40];
   std::snprintf(name, sizeof name, "p%08llu.csv", static_cast<unsigned long long>(point));
@@ -273,7 +270,7 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
       bc += "," + std::to_string(L.evaluations) + "," + L.limit_lo + "," + L.limit_hi + "\n";
       blines.push_back({L.values, L.value, L.status});
     }
-    write_atomic(out / "boundary.csv", bc);
+    write_file_atomic(out / "boundary.csv", bc);
   }
 
   json j;
@@ -417,7 +414,7 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
   pj["sweep"] = spec.canonical;
   pj["scenario_base_dir"] = fs::absolute(spec.scenario_base_dir.empty() ? "." : spec.scenario_base_dir).string();
   pj["complete"] = false;
-  write_atomic(part, pj.dump(2) + "\n");
+  write_json(part, pj);
 
   const auto points = design_points(spec);
   const auto lines = boundary_lines(spec);
@@ -447,7 +444,7 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
     const auto rows = run_point(spec, p, run, opt.lockstep);
     // A run cut short by SIGINT/SIGTERM is not a result: its block is not written.
     if (interrupt_requested()) throw Interrupted();
-    write_atomic(f, block_text(rows));
+    write_file_atomic(f, block_text(rows));
     std::int64_t st = 0;
     for (const auto& r : rows) st += r.steps;
     steps += st;
@@ -554,7 +551,7 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
     fs::remove_all(dir / "blocks", ec);
     fs::remove(part, ec);
   } else {
-    write_atomic(part, pj.dump(2) + "\n");
+    write_json(part, pj);
   }
   return rep;
 }

@@ -54,6 +54,10 @@ inline std::vector<std::string> read_lines(const std::filesystem::path& p) {
 
 inline void write_file(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 
+/// A path in single quotes, for the shell-quoted argument strings of run_cli (test paths hold
+/// no single quote).
+inline std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
 /// Runs `wallpush ARGS` (a shell-quoted argument string) and captures exit code and streams.
 inline CliResult run_cli(const std::string& args) {
   const auto dir = scratch("cli");

@@ -14,8 +14,6 @@ namespace {
 /// The comments of a YAML file and its document marker, nothing else.
 const char* kYamlHeaderOnly = "# a scenario written by hand, not finished\n---\n";
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
 class BadFiles : public ::testing::Test {
  protected:
   void SetUp() override { dir = scratch("badfiles"); }

@@ -14,8 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
 /// A short run with rows at 1 kHz: about 170 kB of time series.
 const char* kScenario = "duration: 0.5\noutput:\n  rate: 1000\n  plots: false\ndisturbance:\n  power_dbw: 10\n";
 

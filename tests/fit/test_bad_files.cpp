@@ -18,12 +18,11 @@ namespace {
 using test::TempDir;
 using wallpush::test::CliResult;
 using wallpush::test::damaged_versions;
+using wallpush::test::q;
 using wallpush::test::read_file;
 using wallpush::test::refusal_problem;
 using wallpush::test::run_cli;
 namespace fs = std::filesystem;
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 const std::string kHeader =
     "t,roll,pitch,contact_yaw,contact_pitch,thrust,torque_roll,torque_pitch,torque_yaw,force_normal,force_lateral,"

@@ -21,12 +21,11 @@ using test::TempDir;
 using wallpush::test::CliResult;
 using wallpush::test::entries_starting;
 using wallpush::test::lines;
+using wallpush::test::q;
 using wallpush::test::refusal_problem;
 using wallpush::test::run_cli;
 using wallpush::test::run_cli_limited;
 namespace fs = std::filesystem;
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 /// The shipped three-stream lab log (30 s), fitted in about 0.3 s.
 std::string shipped_map() { return std::string(WALLPUSH_SCENARIOS) + "/identification-log/log.yaml"; }

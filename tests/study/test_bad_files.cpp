@@ -11,8 +11,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace wallpush::test;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
 class SweepBadFiles : public ::testing::Test {
  protected:
   void SetUp() override { dir = scratch("sweepbad"); }

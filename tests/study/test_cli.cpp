@@ -14,12 +14,11 @@
 namespace {
 
 namespace fs = std::filesystem;
+using wallpush::test::q;
 using wallpush::test::read_file;
 using wallpush::test::run_cli;
 using wallpush::test::scratch;
 using wallpush::test::write_file;
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 /// A small rigid-plant sweep with a grid and a boundary search (both shardable units).
 const char* kSweep = R"(name: small

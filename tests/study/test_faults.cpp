@@ -15,8 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace wallpush::test;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
 /// 16 x 2 grid points and two boundary lines, 5 seeds, 10 s runs through the scalar loop
 /// (--no-lockstep) on one job: about 300 runs, slow enough to be interrupted between blocks.
 const char* kSweep = R"(name: faults

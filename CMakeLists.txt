@@ -21,7 +21,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_compile_options(-Wall -Wextra)
+# -ffp-contract=off: no multiply-add contraction, so the scalar loop and the lock-step kernel
+# (compiled for a wider instruction set with FMA) compute the same bits (fast_math.hpp).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 add_subdirectory(src)
 # The plant, identification and study modules (each depends on the core only), then the

@@ -7,6 +7,7 @@ add_library(wallpush_core
   wallpush/vehicle.cpp
   wallpush/rigid_plant.cpp
   wallpush/mixer.cpp
+  wallpush/noise.cpp
   wallpush/contact_controller.cpp
   wallpush/baseline_controller.cpp
   wallpush/lqr.cpp
@@ -21,6 +22,10 @@ add_library(wallpush_core
   wallpush/limits.cpp
 )
 add_library(wallpush::core ALIAS wallpush_core)
+# The noise block draw vectorises only without errno and trap semantics (-fno-math-errno,
+# -fno-trapping-math, as the lock-step kernel): neither changes a result (sqrt's argument is
+# never negative; the selects of fast_sincos become blends).
+set_source_files_properties(wallpush/noise.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 set_target_properties(wallpush_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(wallpush_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -6,30 +6,26 @@
 
 namespace wallpush {
 
-namespace {
-/// Smallest C_theta C_phi used in the feed-forward division (tilt of about 84 deg): beyond it
-/// the vehicle cannot hold altitude anyway, and the division would blow up.
-constexpr double kMinTiltCosine = 0.1;
-}  // namespace
-
-ContactController::ContactController(const VehicleParams& model, const ContactGains& gains, double period)
-    : model_(model), g_(gains), period_(period) {}
-
-double ContactController::thrust(const Measurement& y, const Setpoints& sp) const {
-  const double tilt = std::max(std::cos(y.pitch) * std::cos(y.roll), kMinTiltCosine);
-  return (model_.mass * kGravity + g_.altitude_kp * (sp.altitude - y.z) - g_.altitude_kd * y.vz) / tilt;
+ContactLaw contact_law_of(const VehicleParams& model, const ContactGains& g) {
+  ContactLaw law{};
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 4; ++j) law.K[i][j] = g.K(i, j);
+    for (int j = 0; j < 2; ++j) law.N[i][j] = g.N(i, j);
+  }
+  law.pitch_kp = g.pitch_kp;
+  law.pitch_kd = g.pitch_kd;
+  law.altitude_kp = g.altitude_kp;
+  law.altitude_kd = g.altitude_kd;
+  law.model_weight = model.mass * kGravity;
+  return law;
 }
 
+ContactController::ContactController(const VehicleParams& model, const ContactGains& gains, double period)
+    : model_(model), g_(gains), law_(contact_law_of(model, gains)), period_(period) {}
+
 Command ContactController::update(double, const Measurement& y, const Setpoints& sp) {
-  const Eigen::Vector4d x(y.contact_yaw, y.contact_yaw_rate, y.roll, y.roll_rate);
-  const Eigen::Vector2d tau = g_.N * Eigen::Vector2d(sp.contact_yaw, sp.contact_yaw) - g_.K * x;  // eq. 19
-  const double theta_sp = pitch_for_force(model_, sp.force);                                  // eq. 11
-  Command c;
-  c.thrust = thrust(y, sp);
-  c.torque_roll = tau[0];
-  c.torque_yaw = tau[1];
-  c.torque_pitch = g_.pitch_kp * (theta_sp - y.pitch) - g_.pitch_kd * y.pitch_rate;  // eq. 27
-  return c;
+  return contact_law(law_, y.contact_yaw, y.contact_yaw_rate, y.roll, y.roll_rate, y.pitch, y.pitch_rate, y.z, y.vz,
+                     pitch_for_force(model_, sp.force), sp.contact_yaw, sp.altitude);
 }
 
 ContactRateController::ContactRateController(const VehicleParams& model, const ContactGains& gains,
@@ -53,7 +49,9 @@ Command ContactRateController::update(double, const Measurement& y, const Setpoi
     yaw_rate_sp_ = (n_sp[1] - K(1, 0) * y.contact_yaw - K(1, 2) * y.roll -
                     K(1, 3) * y.roll_rate) / K(1, 1);
     pitch_rate_sp_ = g_.pitch_kp * (pitch_for_force(model_, sp.force) - y.pitch) / g_.pitch_kd;
-    thrust_ = thrust(y, sp);
+    thrust_ = contact_law(law_, y.contact_yaw, y.contact_yaw_rate, y.roll, y.roll_rate, y.pitch, y.pitch_rate, y.z,
+                          y.vz, 0.0, sp.contact_yaw, sp.altitude)
+                  .thrust;  // the torque form's thrust (its feed-forward), eq. 28 leaves it
   }
   Command c;  // inner proportional rate loops (fig. 13)
   c.thrust = thrust_;

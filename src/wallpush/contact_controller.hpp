@@ -1,6 +1,7 @@
 // wallpush/contact_controller.hpp: the report's full 3-D contact controller (section 5,
 // fig. 9), in torque form and in the rate-setpoint form of section 7.1.
 //
+// The torque form is contact_law() of contact_law.hpp (one source with the lock-step kernel).
 // Contact-yaw controller, eq. 19 (LQR gains K 2x4, N 2x2 from the design step):
 //   [tau_phi, tau_psi]^T = N [Psi_sp, Psi_sp]^T - K [Psi, Psi', phi, phi']^T
 // Pitch controller (force), eqs. 11 and 27:
@@ -22,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include "wallpush/contact_law.hpp"
 #include "wallpush/controller.hpp"
 #include "wallpush/vehicle.hpp"
 
@@ -49,6 +51,9 @@ struct RateLoopGains {
   double pitch_rate = 0.0;  ///< N m s/rad; 0 means pitch_kd
 };
 
+/// The contact law's plain constants for gains g and the controller's vehicle model.
+ContactLaw contact_law_of(const VehicleParams& model, const ContactGains& g);
+
 /// Torque-form contact controller (fig. 9), updated every `period` seconds.
 class ContactController : public Controller {
  public:
@@ -60,9 +65,9 @@ class ContactController : public Controller {
   const ContactGains& gains() const { return g_; }
 
  protected:
-  double thrust(const Measurement& y, const Setpoints& sp) const;
   VehicleParams model_;
   ContactGains g_;
+  ContactLaw law_;  ///< g_ as contact_law() takes it
   double period_;
 };
 

@@ -5,12 +5,15 @@
 // "Power P dBW per sample" (MATLAB wgn): variance sigma^2 = 10^(P/10) (rad/s^2)^2, so 20 dBW is
 // sigma = 10 rad/s^2 at the report's 1 ms step. The same noise as a continuous density is
 // S = sigma^2 h ((rad/s^2)^2/Hz): give `density` to keep it when the step changes.
-// The engine is passed in by the caller (seeded per run), never global.
+// The samples come from the run's NormalStream (noise.hpp), seeded per run, never global: the
+// same seed gives the same disturbance on every path (scalar loop, lock-step kernel).
 #pragma once
 
 #include <array>
 #include <cmath>
-#include <random>
+#include <cstdint>
+
+#include "wallpush/noise.hpp"
 
 #include "wallpush/types.hpp"
 
@@ -27,22 +30,21 @@ inline double sigma_from_dbw(double power_dbw) { return std::sqrt(std::pow(10.0,
 /// sigma per sample of step h for a continuous density S ((rad/s^2)^2/Hz): sqrt(S / h).
 inline double sigma_from_density(double density, double h) { return std::sqrt(density / h); }
 
-/// Draws one disturbance sample per call from the engine passed in.
+/// The disturbance of a run: one sample per plant step from the run's seeded noise stream.
 class DisturbanceSource {
  public:
-  explicit DisturbanceSource(const DisturbanceSigma& s) : s_(s) {}
-  template <class Engine>
-  AngularDisturbance sample(Engine& rng) {
+  DisturbanceSource(const DisturbanceSigma& s, std::uint64_t seed) : s_(s), stream_(seed) {}
+  /// The next step's sample (zero, with no draw, when no axis is disturbed).
+  AngularDisturbance sample() {
     if (!s_.any()) return {};
-    // Always draw four numbers so the stream does not depend on which axes are active.
-    const double a = n_(rng), b = n_(rng), c = n_(rng), d = n_(rng);
-    return {s_.contact_yaw * a, s_.contact_pitch * b, s_.roll * c, s_.pitch * d};
+    const auto n = stream_.next4();  // four draws whichever axes are active
+    return {s_.contact_yaw * n[0], s_.contact_pitch * n[1], s_.roll * n[2], s_.pitch * n[3]};
   }
   const DisturbanceSigma& sigma() const { return s_; }
 
  private:
   DisturbanceSigma s_;
-  std::normal_distribution<double> n_{0.0, 1.0};
+  NormalStream stream_;
 };
 
 }  // namespace wallpush

@@ -5,8 +5,6 @@
 
 namespace wallpush {
 
-std::string_view integrator_name(Integrator i) { return i == Integrator::euler ? "euler" : "rk4"; }
-
 RigidPlant::RigidPlant(const VehicleParams& vehicle, Integrator integrator)
     : coeff_(rigid_coefficients(vehicle)), integrator_(integrator) {}
 
@@ -22,17 +20,10 @@ Measurement RigidPlant::measure(const State& x) const {
   y.pitch_rate = x[kPitchRate];
   y.yaw = x[kContactYaw];
   y.yaw_rate = x[kContactYawRate];
-  const double r = coeff_.contact_distance;
-  const double cP = std::cos(x[kContactYaw]), sP = std::sin(x[kContactYaw]);
-  const double cT = std::cos(x[kContactPitch]), sT = std::sin(x[kContactPitch]);
-  const double dP = x[kContactYawRate], dT = x[kContactPitchRate];
-  // p = -r [cT cP, cT sP, -sT];  p' = -r (u_P Psi' + u_T Theta')
-  y.x = -r * cT * cP;
-  y.y = -r * cT * sP;
-  y.z = r * sT;
-  y.vx = -r * (-cT * sP * dP - sT * cP * dT);
-  y.vy = -r * (cT * cP * dP - sT * sP * dT);
-  y.vz = r * cT * dT;
+  double p[3], v[3];
+  rigid_com_state(x, coeff_.contact_distance, p, v);
+  y.x = p[0], y.y = p[1], y.z = p[2];
+  y.vx = v[0], y.vy = v[1], y.vz = v[2];
   return y;
 }
 

@@ -5,8 +5,8 @@
 //   [Psi, Psi', Theta, Theta', phi, phi', theta, theta']   rad, rad/s
 // The derivative is rigid_accelerations() of rigid_model.hpp plus the disturbance:
 //   x' = [Psi', Psi''+w_Psi, Theta', Theta''+w_Theta, phi', phi''+w_phi, theta', theta''+w_theta]
-// Euler:  x+ = x + h f(x)
-// RK4:    x+ = x + h/6 (k1 + 2 k2 + 2 k3 + k4), input and disturbance held over the step.
+// integrated by integrate_step (integrator.hpp: Euler or RK4, input and disturbance held over
+// the step): the same templates as the lock-step kernel's, so both give the same bits.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,30 +14,12 @@
 #include <span>
 #include <string_view>
 
+#include "wallpush/integrator.hpp"
 #include "wallpush/rigid_model.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
 
 namespace wallpush {
-
-/// Fixed-step integration method.
-enum class Integrator { euler, rk4 };
-
-/// Name as used in scenarios ("euler", "rk4").
-std::string_view integrator_name(Integrator i);
-
-/// Index of each entry of the rigid state vector.
-enum RigidIndex : int {
-  kContactYaw = 0,
-  kContactYawRate,
-  kContactPitch,
-  kContactPitchRate,
-  kRoll,
-  kRollRate,
-  kPitch,
-  kPitchRate,
-  kRigidStateSize
-};
 
 /// The rigid plant's state: [Psi, Psi', Theta, Theta', phi, phi', theta, theta'], rad and rad/s.
 using RigidState = Eigen::Matrix<double, kRigidStateSize, 1>;
@@ -56,22 +38,13 @@ class RigidPlant {
 
   /// Time derivative of the state under input u and disturbance w.
   State derivative(const State& x, const Command& u, const AngularDisturbance& w) const {
-    const auto a = rigid_accelerations(x[kRoll], x[kPitch], x[kContactPitch], u.thrust, u.torque_roll,
-                                       u.torque_pitch, u.torque_yaw, coeff_);
-    State d;
-    d << x[kContactYawRate], a.contact_yaw + w.contact_yaw, x[kContactPitchRate],
-        a.contact_pitch + w.contact_pitch, x[kRollRate], a.roll + w.roll, x[kPitchRate], a.pitch + w.pitch;
-    return d;
+    return State(derivative_of(to_array(x), u, w).data());
   }
 
   /// One step of length h (s) with u and w held constant.
   State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
-    if (integrator_ == Integrator::euler) return x + h * derivative(x, u, w);
-    const State k1 = derivative(x, u, w);
-    const State k2 = derivative(x + 0.5 * h * k1, u, w);
-    const State k3 = derivative(x + 0.5 * h * k2, u, w);
-    const State k4 = derivative(x + h * k3, u, w);
-    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    const auto f = [&](const Array& xs) { return derivative_of(xs, u, w); };
+    return State(integrate_step(integrator_, to_array(x), f, h).data());
   }
 
   /// What a controller measures: the angles and rates, body yaw = contact yaw (the arm is fixed
@@ -95,6 +68,19 @@ class RigidPlant {
   Integrator integrator() const { return integrator_; }
 
  private:
+  using Array = std::array<double, kRigidStateSize>;
+  static Array to_array(const State& x) {
+    Array a;
+    for (int i = 0; i < kRigidStateSize; ++i) a[i] = x[i];
+    return a;
+  }
+  [[gnu::always_inline]] Array derivative_of(const Array& x, const Command& u, const AngularDisturbance& w) const {
+    const double wa[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
+    Array d;
+    rigid_derivative(x, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, wa, coeff_,
+                     [&d](int i, double v) { d[i] = v; });
+    return d;
+  }
   RigidCoefficients<double> coeff_;
   Integrator integrator_;
 };

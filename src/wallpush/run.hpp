@@ -5,7 +5,6 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <random>
 
 #include "wallpush/controller.hpp"
 #include "wallpush/interrupt.hpp"
@@ -18,9 +17,6 @@ namespace wallpush {
 /// The scenario's controller (gains must be resolved first, see resolve_gains).
 std::unique_ptr<Controller> make_controller(const Scenario& s);
 
-/// The random engine of a run: mt19937_64 seeded with the scenario's seed.
-inline std::mt19937_64 run_engine(std::uint64_t seed) { return std::mt19937_64(seed); }
-
 /// Runs the scenario on `plant` from state x0. Optional controller override (a user's own).
 /// Polls interrupt_requested(): an interrupted run returns with `interrupted` set.
 template <Plant P>
@@ -32,11 +28,10 @@ RunSummary run_scenario(const Scenario& s, const P& plant, typename P::State x0,
     controller = own.get();
   }
   const Mixer mixer(s.vehicle, s.saturation);
-  DisturbanceSource dist(s.disturbance.sigma);
-  auto rng = run_engine(s.seed);
+  DisturbanceSource dist(s.disturbance.sigma, s.seed);
   LoopConfig cfg = s.loop();
   cfg.stop = &interrupt_requested();
-  return simulate(plant, std::move(x0), *controller, mixer, s.setpoints, dist, rng, cfg, sink);
+  return simulate(plant, std::move(x0), *controller, mixer, s.setpoints, dist, cfg, sink);
 }
 
 /// Runs on the rigid plant.

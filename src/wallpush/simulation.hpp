@@ -4,8 +4,9 @@
 //   every n_c = period/h steps: y = measure(x), sp = setpoints(t_k), u_cmd = controller(t_k, y, sp),
 //                              u = mixer.deliver(u_cmd)   (zero-order hold until the next update)
 //   w = disturbance sample;  x <- plant.step(x, u, w, h)
-//   divergence check: non-finite state, or |Psi|, |Theta|, |phi| > divergence_angle, or
-//                     |theta| > pi/2  ->  stop, stable = false, diverged_at = t (a result, not an error)
+//   divergence check: non-finite state (a failure, below), or divergence_of (divergence.hpp:
+//                     |Psi|, |Theta|, |phi| > divergence_angle, or |theta| > pi/2)
+//                     ->  stop, stable = false, diverged_at = t (a result, not an error)
 //   every n_o steps a row goes to the sink (state, delivered command, wall force, setpoints,
 //   plant-specific columns); the row at the end of the run is the one a longer run writes at
 //   that time (a controller update due then is made for it), so a run's rows are a prefix of
@@ -34,7 +35,6 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <span>
 #include <string>
 #include <utility>
@@ -42,6 +42,7 @@
 
 #include "wallpush/controller.hpp"
 #include "wallpush/disturbance.hpp"
+#include "wallpush/divergence.hpp"
 #include "wallpush/mixer.hpp"
 #include "wallpush/schedule.hpp"
 #include "wallpush/types.hpp"
@@ -149,10 +150,10 @@ std::vector<std::string> common_columns();
 
 /// Runs one simulation. The controller is reset first. Throws std::invalid_argument when the
 /// periods are not whole multiples of the time step (the scenario parser checks this first).
-template <Plant P, class Engine>
+template <Plant P>
 RunSummary simulate(const P& plant, typename P::State x, Controller& controller, const Mixer& mixer,
-                    const SetpointSchedules& sp, DisturbanceSource& disturbance, Engine& rng,
-                    const LoopConfig& cfg, SampleSink* sink = nullptr) {
+                    const SetpointSchedules& sp, DisturbanceSource& disturbance, const LoopConfig& cfg,
+                    SampleSink* sink = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
   const double h = cfg.time_step;
   const auto ratio = [h](double period) -> std::int64_t {
@@ -235,9 +236,14 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     s.divergence_reason = "failure";
   };
   std::int64_t k = 0;
+  // Steps until the next controller update and the next row (counters, not k % n: a division
+  // per step is a tenth of a rigid step's cost).
+  std::int64_t to_update = 0, to_row = 0;
   for (; k < n_steps; ++k) {
     const double t = static_cast<double>(k) * h;
-    const bool update = k % n_ctrl == 0, record = sink && n_out && k % n_out == 0;
+    const bool update = to_update == 0, record = sink && n_out && to_row == 0;
+    to_update = update ? n_ctrl - 1 : to_update - 1;
+    if (n_out) to_row = to_row == 0 ? n_out - 1 : to_row - 1;
     if (cfg.stop && (k & 1023) == 0 && cfg.stop->load(std::memory_order_relaxed)) {
       s.interrupted = true;
       break;
@@ -278,7 +284,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
           break;
         }
     }
-    const AngularDisturbance w = disturbance.sample(rng);
+    const AngularDisturbance w = disturbance.sample();
     x = plant.step(x, u, w, h);
     const double t1 = static_cast<double>(k + 1) * h;
     metrics.observe(plant, x, t1, h);
@@ -294,15 +300,11 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
       ++k;
       break;
     }
-    const char* reason = nullptr;
-    if (a_yaw > cfg.divergence_angle) reason = "contact_yaw";
-    else if (a_cp > cfg.divergence_angle) reason = "contact_pitch";
-    else if (a_roll > cfg.divergence_angle) reason = "roll";
-    else if (std::abs(a.pitch) > std::numbers::pi / 2) reason = "pitch";
-    if (reason) {
+    if (const Divergence d = divergence_of(a.contact_yaw, a.contact_pitch, a.roll, a.pitch, cfg.divergence_angle);
+        d != Divergence::none) {
       s.stable = false;
       s.diverged_at = t1;
-      s.divergence_reason = reason;
+      s.divergence_reason = divergence_name(d);
       ++k;
       break;
     }

@@ -13,13 +13,16 @@
 namespace wallpush {
 
 /// What the motors deliver (or what a controller asks for): collective thrust along body z and
-/// body torques. SI: N and N m.
-struct Command {
-  double thrust = 0.0;        ///< T, N
-  double torque_roll = 0.0;   ///< tau_phi about body x, N m
-  double torque_pitch = 0.0;  ///< tau_theta about body y, N m
-  double torque_yaw = 0.0;    ///< tau_psi about body z, N m
+/// body torques, on scalar T (double for Command; the lock-step kernel's lanes). SI: N and N m.
+template <class T>
+struct CommandOf {
+  T thrust = T(0);        ///< T, N
+  T torque_roll = T(0);   ///< tau_phi about body x, N m
+  T torque_pitch = T(0);  ///< tau_theta about body y, N m
+  T torque_yaw = T(0);    ///< tau_psi about body z, N m
 };
+/// A command in doubles: what flows between controller, mixer and plant.
+using Command = CommandOf<double>;
 
 /// Angular-acceleration disturbance added to the four equations of motion during one plant
 /// step (report section 6.1), rad/s^2. Modelled as an external force at the centre of mass

@@ -76,9 +76,8 @@ TEST(Failures, StopFlagEndsTheRunEarly) {
   const RigidPlant plant(s.vehicle, s.integrator);
   auto c = make_controller(s);
   const Mixer m(s.vehicle, true);
-  DisturbanceSource d({});
-  std::mt19937_64 rng(1);
-  const RunSummary r = simulate(plant, s.initial, *c, m, s.setpoints, d, rng, cfg);
+  DisturbanceSource d({}, 1);
+  const RunSummary r = simulate(plant, s.initial, *c, m, s.setpoints, d, cfg);
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.steps, 0);
 }

@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 /// Contact-yaw LQR (eq. 19) with integral action, pitch PD (eq. 27), thrust feed-forward.
 class MyController : public wallpush::Controller {
@@ -48,11 +47,10 @@ int main() {
   wallpush::RigidState x0 = wallpush::RigidState::Zero();
   x0[wallpush::kPitch] = wallpush::pitch_for_force(v, 5.0);
   const wallpush::Mixer mixer(v, true);
-  wallpush::DisturbanceSource noise({1, 1, 1, 1});  // rad/s^2 per sample
-  std::mt19937_64 rng(7);
+  wallpush::DisturbanceSource noise({1, 1, 1, 1}, 7);  // rad/s^2 per sample, seed 7
   wallpush::LoopConfig cfg;
   cfg.duration = 8;
-  const auto r = wallpush::simulate(plant, x0, c, mixer, sp, noise, rng, cfg);
+  const auto r = wallpush::simulate(plant, x0, c, mixer, sp, noise, cfg);
   std::printf("hello wall: stable %d, force %.3f N, settling %.3f s\n", r.stable, r.force_mean,
               r.settling_time_contact_yaw.value_or(-1));
   const bool ok = r.stable && std::abs(r.force_mean - 5.0) < 0.2 && r.max_abs_contact_yaw < 0.13;

@@ -46,6 +46,21 @@ class SweepCli : public ::testing::Test {
   fs::path dir, sweep;
 };
 
+TEST_F(SweepCli, TheScalarLoopGivesTheLockstepFilesByteForByte) {
+  // One source for the physics, the control law and the noise (20 dBW here): --no-lockstep
+  // runs every repeat through the scalar loop and writes the same runs, points and boundary.
+  auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "lanes") + " --jobs 2 --no-plots -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "scalar") + " --jobs 2 --no-lockstep --no-plots -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string runs = read_file(dir / "lanes" / "runs.csv");
+  EXPECT_GT(std::count(runs.begin(), runs.end(), '\n'), 40);
+  EXPECT_NE(runs.find("saturated"), std::string::npos);  // not only held runs
+  EXPECT_EQ(read_file(dir / "scalar" / "runs.csv"), runs);
+  EXPECT_EQ(read_file(dir / "scalar" / "points.csv"), read_file(dir / "lanes" / "points.csv"));
+  EXPECT_EQ(read_file(dir / "scalar" / "boundary.csv"), read_file(dir / "lanes" / "boundary.csv"));
+}
+
 TEST_F(SweepCli, ShardsMergedEqualTheUnshardedSweepByteForByte) {
   auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "all") + " --jobs 1 -q");
   ASSERT_EQ(r.code, 0) << r.err;

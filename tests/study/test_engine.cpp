@@ -120,57 +120,45 @@ axes: [{key: setpoints.force, values: [2, 8]}])");
   }
 }
 
-TEST(Lockstep, EqualsTheScalarLoopWithoutDisturbance) {
+TEST(Lockstep, EqualsTheScalarLoopBitForBitWithNoise) {
+  // One source for the physics, the control law and the noise: a lane of the kernel and the
+  // scalar loop with the same seed give the same summary, every field to the bit, with the
+  // report's 20 dBW disturbance on or off, Euler or RK4, holding (4 N), saturating (27 N) and
+  // diverging (33 N, motors limited).
   for (const char* integ : {"euler", "rk4"}) {
-    for (double force : {4.0, 14.0, 33.0}) {
-      const auto s = spec_from(std::string("scenario: {duration: 3.0, integrator: ") + integ +
-                               ", setpoints: {contact_yaw: [[0, 0], [0.5, 0.2]]}, initial: {roll: 0.05}}\n"
-                               "axes: [{key: setpoints.force, values: [" + number_text(force) + "]}]\n");
-      const Scenario sc = point_scenario(s, {force});
-      ASSERT_TRUE(lockstep_supported(sc));
-      const RunSummary ref = run_rigid(sc, nullptr);
-      const std::uint64_t seeds[] = {1, 2, 3};
-      const auto ev = run_lockstep(sc, seeds);
-      const RunSummary& m = ev[1].summary;
-      SCOPED_TRACE(std::string(integ) + " " + number_text(force));
-      EXPECT_EQ(m.stable, ref.stable);
-      EXPECT_EQ(m.steps, ref.steps);
-      EXPECT_EQ(m.divergence_reason, ref.divergence_reason);
-      EXPECT_NEAR(m.max_abs_contact_yaw, ref.max_abs_contact_yaw, 1e-9);
-      EXPECT_NEAR(m.max_abs_roll, ref.max_abs_roll, 1e-9);
-      EXPECT_NEAR(m.max_abs_contact_pitch, ref.max_abs_contact_pitch, 1e-9);
-      EXPECT_NEAR(m.force_mean, ref.force_mean, 1e-9);
-      EXPECT_NEAR(m.force_min, ref.force_min, 1e-9);
-      EXPECT_EQ(m.saturated_updates, ref.saturated_updates);
-      EXPECT_EQ(m.settling_time_contact_yaw.has_value(), ref.settling_time_contact_yaw.has_value());
-      if (ref.settling_time_contact_yaw) {
-        EXPECT_NEAR(*m.settling_time_contact_yaw, *ref.settling_time_contact_yaw, 1e-9);
+    for (const char* noise : {"", ", disturbance: {power_dbw: 20}"}) {
+      for (double force : {4.0, 27.0, 33.0}) {
+        const auto s = spec_from(std::string("scenario: {duration: 3.0, integrator: ") + integ + noise +
+                                 ", setpoints: {contact_yaw: [[0, 0], [0.5, 0.2]]}, initial: {roll: 0.05}}\n"
+                                 "axes: [{key: setpoints.force, values: [" + number_text(force) + "]}]\n");
+        Scenario sc = point_scenario(s, {force});
+        ASSERT_TRUE(lockstep_supported(sc));
+        const std::uint64_t seeds[] = {11, 12, 13};
+        const auto ev = run_lockstep(sc, seeds);
+        sc.seed = seeds[1];
+        const RunSummary ref = run_rigid(sc, nullptr);
+        const RunSummary& m = ev[1].summary;
+        SCOPED_TRACE(std::string(integ) + noise + " " + number_text(force));
+        EXPECT_EQ(m.stable, ref.stable);
+        EXPECT_EQ(m.steps, ref.steps);
+        EXPECT_EQ(m.diverged_at, ref.diverged_at);
+        EXPECT_EQ(m.divergence_reason, ref.divergence_reason);
+        EXPECT_EQ(m.max_abs_contact_yaw, ref.max_abs_contact_yaw);
+        EXPECT_EQ(m.max_abs_roll, ref.max_abs_roll);
+        EXPECT_EQ(m.max_abs_contact_pitch, ref.max_abs_contact_pitch);
+        EXPECT_EQ(m.force_mean, ref.force_mean);
+        EXPECT_EQ(m.force_min, ref.force_min);
+        EXPECT_EQ(m.force_max, ref.force_max);
+        EXPECT_EQ(m.force_samples, ref.force_samples);
+        EXPECT_EQ(m.controller_updates, ref.controller_updates);
+        EXPECT_EQ(m.saturated_updates, ref.saturated_updates);
+        EXPECT_EQ(m.saturation_fraction, ref.saturation_fraction);
+        EXPECT_EQ(ev[1].first_saturation, ref.first_saturation_at);
+        EXPECT_EQ(m.settling_time_contact_yaw, ref.settling_time_contact_yaw);
+        EXPECT_EQ(m.simulated_time, ref.simulated_time);
       }
     }
   }
-}
-
-TEST(Lockstep, KernelSinCosWithinTwoUlpOfTheLibrary) {
-  // The kernel's own sin and cos (Cody-Waite reduction + Taylor series) against std::sin and
-  // std::cos on [-20, 20] rad, across every quadrant; NaN and infinity give NaN.
-  if (!kernel::cpu_supported()) GTEST_SKIP() << "the kernel's instruction set is not on this CPU";
-  std::vector<double> x;
-  for (int i = -200000; i <= 200000; ++i) x.push_back(i * 1e-4 + 1e-9 * (i % 7));
-  x.push_back(std::numbers::pi / 4);
-  x.push_back(-3 * std::numbers::pi / 4);
-  std::vector<double> s(x.size()), c(x.size());
-  kernel::sincos(x.data(), s.data(), c.data(), static_cast<int>(x.size()));
-  double worst = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    worst = std::max(worst, std::abs(s[i] - std::sin(x[i])));
-    worst = std::max(worst, std::abs(c[i] - std::cos(x[i])));
-  }
-  EXPECT_LT(worst, 4.5e-16);  // 2 ulp of 1
-  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                        -std::numeric_limits<double>::infinity()};
-  double bs[3], bc[3];
-  kernel::sincos(bad, bs, bc, 3);
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isnan(bs[i]) && std::isnan(bc[i])) << bad[i];
 }
 
 TEST(Lockstep, ARunDoesNotDependOnItsBatch) {
@@ -184,16 +172,12 @@ TEST(Lockstep, ARunDoesNotDependOnItsBatch) {
   const auto single = run_lockstep(sc, one);
   EXPECT_EQ(all[9].summary.max_abs_contact_yaw, single[0].summary.max_abs_contact_yaw);
   EXPECT_EQ(all[9].summary.force_mean, single[0].summary.force_mean);
-  // And the disturbance has the scalar loop's statistics (sigma 10 rad/s^2 per sample): the
-  // mean of max |contact yaw| over seeds agrees with the scalar path within 15 %.
-  double a = 0, b = 0;
+  // And every run is the scalar loop's with the same seed.
   Scenario sc2 = sc;
   for (std::size_t k = 0; k < many.size(); ++k) {
-    a += all[k].summary.max_abs_contact_yaw;
     sc2.seed = many[k];
-    b += run_rigid(sc2, nullptr).max_abs_contact_yaw;
+    EXPECT_EQ(all[k].summary.max_abs_contact_yaw, run_rigid(sc2, nullptr).max_abs_contact_yaw) << k;
   }
-  EXPECT_NEAR(a / b, 1.0, 0.15);
 }
 
 TEST(Boundary, LandsWithinToleranceOfTheActuatorBoundOfEq10) {

@@ -6,16 +6,13 @@
 #include <chrono>
 #include <cmath>
 
+#include "wallpush/contact_controller.hpp"
+#include "wallpush/mixer.hpp"
 #include "wallpush/study/lockstep_kernel.hpp"
 
 namespace wallpush::study {
 
 static_assert(kLanes == kernel::kWidth);
-// The kernel keeps its own copy of the state order (it must not include Eigen): same indices.
-constexpr bool same_index(int kernel_index, int core_index) { return kernel_index == core_index; }
-static_assert(same_index(kernel::kContactYaw, kContactYaw) && same_index(kernel::kContactPitch, kContactPitch) &&
-              same_index(kernel::kRoll, kRoll) && same_index(kernel::kPitch, kPitch) &&
-              same_index(kernel::kPitchRate, kPitchRate) && same_index(kernel::kRigidStateSize, kRigidStateSize));
 
 bool lockstep_supported(const Scenario& s) {
   static const bool cpu = kernel::cpu_supported();
@@ -25,10 +22,7 @@ bool lockstep_supported(const Scenario& s) {
 std::vector<RunEvents> run_lockstep(const Scenario& s, std::span<const std::uint64_t> seeds) {
   const auto t0 = std::chrono::steady_clock::now();
   kernel::Params P{};
-  const auto c = rigid_coefficients(s.vehicle);
-  P.mass = c.mass, P.contact_distance = c.contact_distance, P.gravity = c.gravity;
-  P.inertia_roll = c.inertia_roll, P.inertia_pitch = c.inertia_pitch;
-  P.inertia_contact_yaw = c.inertia_contact_yaw, P.inertia_contact_pitch = c.inertia_contact_pitch;
+  P.model = rigid_coefficients(s.vehicle);
   P.h = s.time_step;
   P.n_ctrl = std::max<std::int64_t>(1, std::llround(1.0 / s.controller.rate / s.time_step));
   P.n_steps = static_cast<std::int64_t>(std::llround(s.duration / s.time_step));
@@ -49,21 +43,12 @@ std::vector<RunEvents> run_lockstep(const Scenario& s, std::span<const std::uint
   }
   P.theta_sp = theta.data(), P.yaw_sp = yaw.data(), P.altitude_sp = alt.data();
   P.n_table = static_cast<std::int64_t>(theta.size());
-  P.model_mg = s.controller.model.mass * kGravity;
-  const ContactGains& g = s.controller.gains;
-  for (int i = 0; i < 2; ++i) {
-    for (int j = 0; j < 4; ++j) P.K[i][j] = g.K(i, j);
-    for (int j = 0; j < 2; ++j) P.N[i][j] = g.N(i, j);
-  }
-  P.pitch_kp = g.pitch_kp, P.pitch_kd = g.pitch_kd, P.altitude_kp = g.altitude_kp, P.altitude_kd = g.altitude_kd;
-  P.saturation = s.saturation;
-  P.mix_a = s.vehicle.arm_length / std::sqrt(2.0);
-  P.mix_c = s.vehicle.yaw_moment_coefficient;
-  P.f_max = s.vehicle.max_motor_thrust;
+  P.law = contact_law_of(s.controller.model, s.controller.gains);
+  P.mixer = Mixer(s.vehicle, s.saturation).coefficients();
   const DisturbanceSigma& d = s.disturbance.sigma;
   P.noise = d.any();
   P.sigma[0] = d.contact_yaw, P.sigma[1] = d.contact_pitch, P.sigma[2] = d.roll, P.sigma[3] = d.pitch;
-  P.rk4 = s.integrator == Integrator::rk4;
+  P.integrator = s.integrator;
   P.divergence_angle = s.divergence_angle;
   P.t_change = s.setpoints.contact_yaw.last_change_time();
   const auto [yb, ya] = s.setpoints.contact_yaw.last_change();
@@ -72,7 +57,6 @@ std::vector<RunEvents> run_lockstep(const Scenario& s, std::span<const std::uint
   P.track_settling = P.band > 0;
   for (int k = 0; k < kRigidStateSize; ++k) P.initial[k] = s.initial[k];
 
-  static const char* const kReason[] = {"non-finite state", "contact_yaw", "contact_pitch", "roll", "pitch"};
   std::vector<RunEvents> out(seeds.size());
   for (std::size_t base = 0; base < seeds.size(); base += kLanes) {
     // A partial batch is padded with its first seed: the same code for every run.
@@ -89,7 +73,9 @@ std::vector<RunEvents> run_lockstep(const Scenario& s, std::span<const std::uint
       m.simulated_time = static_cast<double>(o.steps) * s.time_step;
       if (!o.stable) {
         m.diverged_at = m.simulated_time;
-        m.divergence_reason = kReason[o.reason];
+        // As the scalar loop: a non-finite state is a failure of the plant, else the rule's reason.
+        m.divergence_reason = o.finite ? divergence_name(o.reason) : "failure";
+        if (!o.finite) m.failure = RunFailure{"state", m.simulated_time, "plant rigid"};
       }
       m.max_abs_contact_yaw = o.max_yaw;
       m.max_abs_roll = o.max_roll;

@@ -2,11 +2,12 @@
 // kLanes states at once in structure-of-arrays form, so the compiler vectorises the plant step,
 // the disturbance and the monitoring over the lanes (libmvec's vector sin/cos/log).
 //
-// Same equations as the scalar loop (simulation.hpp): the rigid model of rigid_model.hpp, the
-// torque-form contact controller (eqs. 11, 19, 27 and the altitude PD), the X mixer with motor
-// clipping, the divergence rules and the summary statistics. The disturbance differs in its
-// stream only: per lane a xoshiro256++ engine seeded by splitmix64 from the run's seed, and a
-// Box-Muller normal transform (four normals per plant step, one per axis).
+// One source with the scalar loop (simulation.hpp): the kernel evaluates the core's own
+// templates, the rigid model (rigid_model.hpp), the integrators (integrator.hpp), the torque-form
+// contact law (contact_law.hpp), the X mixer with motor clipping (mixer.hpp), the divergence rule
+// (divergence.hpp) and the noise stream (noise.hpp), so a lane gives the scalar loop's summary
+// with the same seed, to the bit (tests Lockstep.EqualsTheScalarLoopBitForBitWithNoise and
+// SweepCli.TheScalarLoopGivesTheLockstepFilesByteForByte): --no-lockstep changes no file.
 // A partial batch is padded with copies of its first seed, so every run goes through the same
 // code and a run's result depends only on its seed, never on the batch it ran in.
 #pragma once

@@ -1,0 +1,121 @@
+// wallpush/fast_math.hpp: the sin, cos and log that every simulation path evaluates (the scalar
+// loop, the lock-step kernel and the noise generator), branch-free so that loops over lanes
+// vectorise, and written once so that every path computes the same bits.
+//
+// sincos (x in rad): x = k pi/2 + r, |r| <= pi/4 (k by the round-to-nearest shift 1.5 * 2^52,
+//   which vectorises where nearbyint does not; pi/2 in two parts, the first of 33 bits so that
+//   k pi/2 is exact), then
+//   sin r = r + r z (s3 + s5 z + ... + s15 z^6),  cos r = 1 + z (c2 + c4 z + ... + c16 z^7),
+//   z = r^2, the polynomials by Estrin's scheme, s_n = (-1)^((n-1)/2) / n!, c_n = (-1)^(n/2) / n! (truncation below 5e-17), and the
+//   quadrant k mod 4 swaps and signs them. Within 2 ulp of glibc's on [-20, 20] rad (test
+//   FastMath.SinCosWithinTwoUlpOfTheLibrary; the simulation's angles are within the divergence
+//   limit, 3.2 rad, and Box-Muller's within 2 pi); the two-part reduction loses accuracy beyond
+//   (1.4e-12 at 1e5 rad). NaN or infinite x gives NaN.
+// log (x > 0): x = 2^e m, m in [sqrt(1/2), sqrt(2)) from the bits, then
+//   log x = e ln 2 + 2 atanh(s),  s = (m - 1) / (m + 1),  |s| <= 0.1716,
+//   2 atanh(s) = 2 (s + s^3/3 + s^5/5 + ... + s^23/23)  (truncation below 2e-18),
+//   ln 2 in two parts. Within 2 ulp of glibc's on normal numbers (test FastMath.LogWithinTwoUlp).
+//   Used only on (0, 1] by the noise generator (no zero, subnormal, negative or NaN input).
+// No -ffast-math anywhere and no contraction to FMA (-ffp-contract=off, CMakeLists.txt): the
+// same operations in the same order give the same bits on every instruction set.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace wallpush {
+
+/// sin and cos of x (rad), branch-free; see the formula block above.
+[[gnu::always_inline]] inline void fast_sincos(double x, double& s, double& c) {
+  constexpr double two_over_pi = 0.63661977236758134308;
+  // pi/2 = pio2_hi + pio2_lo to about 2^-86: pio2_hi has 33 significant bits, so k pio2_hi is
+  // exact for |k| < 2^20 and x - k pio2_hi loses nothing (no FMA needed).
+  constexpr double pio2_hi = std::bit_cast<double>(0x3FF921FB54400000ULL), pio2_lo = 6.07710050650619224932e-11;
+  constexpr double round_shift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const double k = (x * two_over_pi + round_shift) - round_shift;
+  const double r = (x - k * pio2_hi) - k * pio2_lo;
+  const double z = r * r;
+  constexpr auto fact = [](int n) {
+    double f = 1;
+    for (int i = 2; i <= n; ++i) f *= i;
+    return f;
+  };
+  constexpr double s3 = -1 / fact(3), s5 = 1 / fact(5), s7 = -1 / fact(7), s9 = 1 / fact(9), s11 = -1 / fact(11),
+                   s13 = 1 / fact(13), s15 = -1 / fact(15);
+  constexpr double c2 = -1 / fact(2), c4 = 1 / fact(4), c6 = -1 / fact(6), c8 = 1 / fact(8), c10 = -1 / fact(10),
+                   c12 = 1 / fact(12), c14 = -1 / fact(14), c16 = 1 / fact(16);
+  // Estrin's scheme in z (powers z2 = z^2, z4 = z^4): the terms are independent, so the
+  // latency is three levels of multiply-add instead of Horner's seven.
+  const double z2 = z * z, z4 = z2 * z2;
+  const double ps = ((s3 + z * s5) + z2 * (s7 + z * s9)) + z4 * ((s11 + z * s13) + z2 * s15);
+  const double pc = ((c2 + z * c4) + z2 * (c6 + z * c8)) + z4 * ((c10 + z * c12) + z2 * (c14 + z * c16));
+  const double sr = r + r * z * ps;
+  const double cr = 1.0 + z * pc;
+  const double q = k - 4.0 * std::floor(k * 0.25);  // k mod 4, in {0, 1, 2, 3}
+  // Single comparisons only (GCC does not vectorise a loop body with | of bools here).
+  const double odd = q >= 2.0 ? q - 2.0 : q;  // 1 in quadrants 1 and 3
+  const double s0 = odd == 1.0 ? cr : sr, c0 = odd == 1.0 ? sr : cr;
+  s = q >= 2.0 ? -s0 : s0;                     // quadrants 2, 3
+  c = (q - 0.5) * (q - 2.5) < 0.0 ? -c0 : c0;  // quadrants 1, 2
+}
+
+/// sin x (rad), fast_sincos's.
+[[gnu::always_inline]] inline double fast_sin(double x) {
+  double s, c;
+  fast_sincos(x, s, c);
+  return s;
+}
+
+/// cos x (rad), fast_sincos's.
+[[gnu::always_inline]] inline double fast_cos(double x) {
+  double s, c;
+  fast_sincos(x, s, c);
+  return c;
+}
+
+/// Natural logarithm of a positive normal x; see the formula block above.
+[[gnu::always_inline]] inline double fast_log(double x) {
+  constexpr double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+  const std::int64_t bits = std::bit_cast<std::int64_t>(x);
+  // Exponent e such that m = x / 2^e lies in [sqrt(1/2), sqrt(2)): the bits less those of
+  // sqrt(1/2), shifted arithmetically (floor), give it; m keeps x's mantissa bits.
+  constexpr std::int64_t kSqrtHalf = 0x3FE6A09E667F3BCDLL;
+  const std::int64_t e = (bits - kSqrtHalf) >> 52;
+  const double m = std::bit_cast<double>(bits - e * (std::int64_t{1} << 52));
+  const double s = (m - 1.0) / (m + 1.0), z = s * s;
+  // z (1/3 + z/5 + ... + z^10/23) by Estrin's scheme (z2 = z^2, z4, z8).
+  const double z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double q0 = (1.0 / 3 + z * (1.0 / 5)) + z2 * (1.0 / 7 + z * (1.0 / 9));
+  const double q1 = (1.0 / 11 + z * (1.0 / 13)) + z2 * (1.0 / 15 + z * (1.0 / 17));
+  const double q2 = (1.0 / 19 + z * (1.0 / 21)) + z2 * (1.0 / 23);
+  const double p = z * ((q0 + z4 * q1) + z8 * q2);
+  // e as a double by the 1.5 * 2^52 trick (|e| < 2^51): vectorises where int64 -> double does not.
+  constexpr std::int64_t kMagic = 0x4338000000000000LL;
+  const double ed = std::bit_cast<double>(kMagic + e) - 6755399441055744.0;
+  return ed * ln2_hi + (2.0 * s + (2.0 * s * p + ed * ln2_lo));
+}
+
+/// sin and cos of x through fast_sincos for double, the type's own sin and cos (found by ADL,
+/// e.g. ceres::sin for jets) for every other scalar. The models call these so that a double
+/// run, the lock-step kernel and a jet evaluation see the same equations.
+[[gnu::always_inline]] inline double model_sin(double x) { return fast_sin(x); }
+[[gnu::always_inline]] inline double model_cos(double x) { return fast_cos(x); }
+[[gnu::always_inline]] inline void model_sincos(double x, double& s, double& c) { fast_sincos(x, s, c); }
+template <class T>
+T model_sin(const T& x) {
+  using std::sin;
+  return sin(x);
+}
+template <class T>
+T model_cos(const T& x) {
+  using std::cos;
+  return cos(x);
+}
+template <class T>
+void model_sincos(const T& x, T& s, T& c) {
+  s = model_sin(x);
+  c = model_cos(x);
+}
+
+}  // namespace wallpush

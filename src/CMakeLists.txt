@@ -16,6 +16,7 @@ add_library(wallpush_core
   wallpush/yaml_reader.cpp
   wallpush/scenario.cpp
   wallpush/output.cpp
+  wallpush/process.cpp
   wallpush/run.cpp
   wallpush/interrupt.cpp
   wallpush/limits.cpp

@@ -145,13 +145,13 @@ TEST(LongRuns, PlotsOfALongRunComeFromTheBoundedEnvelope) {
   const auto env = read_lines(dir / "out" / "plots.csv");
   EXPECT_GT(env.size(), 2048u);
   EXPECT_LE(env.size(), 1 + 2 * 4096u);
-  EXPECT_NE(read_file(dir / "out" / "plots.gp").find("\"plots.csv\" using"), std::string::npos);
+  EXPECT_NE(read_file(dir / "out" / "plots.gp").find("'plots.csv' using"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "out" / "force.png"));
   // A short run plots its time series itself.
   const auto s = run_cli("run '" + scenario("report-step-response") + "' -q -o '" + (dir / "short").string() + "'");
   ASSERT_EQ(s.code, 0) << s.err;
   EXPECT_FALSE(fs::exists(dir / "short" / "plots.csv"));
-  EXPECT_NE(read_file(dir / "short" / "plots.gp").find("\"timeseries.csv\" using"), std::string::npos);
+  EXPECT_NE(read_file(dir / "short" / "plots.gp").find("'timeseries.csv' using"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -2,7 +2,6 @@
 #include "wallpush/study/maps.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <algorithm>
 #include <map>
@@ -14,18 +13,7 @@ namespace wallpush::study {
 namespace fs = std::filesystem;
 
 namespace {
-std::string q(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) o += c == '\'' ? std::string("''") : std::string(1, c);
-  return o + "'";
-}
 std::string num(double v) { return number_text(v); }
-/// A gnuplot double-quoted string (\n is a line break there).
-std::string dq(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) o += c == '"' ? std::string("\\\"") : std::string(1, c);
-  return o + "\"";
-}
 
 /// Pooled counts over the axes beyond the first two.
 struct Pool {
@@ -99,9 +87,9 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
     << "set key outside bottom center horizontal\nset grid front\n";
   if (s.axes[0].log_scale) g << "set logscale x\n";
   if (two && s.axes[1].log_scale) g << "set logscale y\n";
-  g << "set xlabel " << q(xk) << "\n";
+  g << "set xlabel " << gnuplot_string(xk) << "\n";
   if (two) {
-    g << "set ylabel " << q(yk) << "\n";
+    g << "set ylabel " << gnuplot_string(yk) << "\n";
     // The analytic bounds: zero contours of the static margins.
     g << "set contour base\nset cntrparam levels discrete 0\nunset surface\nset view map\n"
       << "set table 'actuator_bound.dat'\nsplot 'map.dat' using 1:2:8 with lines\nunset table\n"
@@ -112,9 +100,9 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
     const bool image = !s.latin_hypercube && even(s.axes[0]) && even(s.axes[1]);
     int col = 3;
     for (const auto& m : kMaps) {
-      g << "set output " << q(std::string("map_") + m[0] + ".png") << "\n";
-      g << "set title " << dq(s.name + ": share of runs " + m[1] + " (" + std::to_string(s.seeds) + " per point)\\n" + bounds) << "\n";
-      g << "set cblabel " << q(m[0]) << "\n";
+      g << "set output " << gnuplot_string(std::string("map_") + m[0] + ".png") << "\n";
+      g << "set title " << gnuplot_lines({s.name + ": share of runs " + m[1] + " (" + std::to_string(s.seeds) + " per point)", bounds}) << "\n";
+      g << "set cblabel " << gnuplot_string(m[0]) << "\n";
       // Blue where the vehicle holds, red where it does not, whichever way the metric runs.
       const bool good_high = col <= 4;
       g << "set palette defined (0 '" << (good_high ? "#b2182b" : "#2166ac") << "', 0.5 '#f7f7f7', 1 '"
@@ -122,14 +110,16 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
       g << "plot 'map.dat' using 1:2:" << col << (image ? " with image pixels notitle" : " with points pt 5 ps 4 palette notitle");
       g << ", 'actuator_bound.dat' using 1:2 with lines lw 3 dt 2 lc rgb '#000000' title 'actuator bound (eq. 10)'";
       g << ", 'friction_bound.dat' using 1:2 with lines lw 3 dt 3 lc rgb '#7b3294' title 'static friction bound'";
-      g << ", 'boundary.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1b7837' title 'simulated boundary (" << metric_name(s.boundary.metric)
-        << " = " << num(s.boundary.threshold) << ")'\n";
+      g << ", 'boundary.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1b7837' title "
+        << gnuplot_string("simulated boundary (" + std::string(metric_name(s.boundary.metric)) + " = " +
+                          num(s.boundary.threshold) + ")")
+        << "\n";
       g << "unset output\n";
       col = col == 3 ? 4 : col + 1;
     }
   } else {
     g << "set output 'probabilities.png'\nset yrange [-0.02:1.02]\nset ylabel 'share of runs (Wilson 95 % bars)'\n"
-      << "set title " << dq(s.name + " (" + std::to_string(s.seeds) + " runs per point)\\n" + bounds) << "\n";
+      << "set title " << gnuplot_lines({s.name + " (" + std::to_string(s.seeds) + " runs per point)", bounds}) << "\n";
     if (xk == "setpoints.force") g << "set arrow from " << num(actuator_force) << ", graph 0 to " << num(actuator_force) << ", graph 1 nohead lw 2 dt 2 lc rgb '#000000'\n";
     for (const auto& l : boundary)
       if (l.status == "found") g << "set arrow from " << num(l.value) << ", graph 0 to " << num(l.value) << ", graph 1 nohead lw 2 lc rgb '#1b7837'\n";
@@ -139,9 +129,8 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
       << "unset output\n";
   }
   g.close();
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot maps.gp > maps.log 2>&1";
   std::error_code ec;
-  if (std::system(cmd.c_str()) != 0) {
+  if (!run_gnuplot(dir, "maps.gp", "maps.log")) {
     // No map cut off by a full disk is left.
     for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
       if (const std::string n = it->path().filename().string(); n.rfind("map_", 0) == 0 || n == "probabilities.png")

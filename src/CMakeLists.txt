@@ -15,7 +15,10 @@ add_library(wallpush_core
   wallpush/simulation.cpp
   wallpush/yaml_reader.cpp
   wallpush/scenario.cpp
-  wallpush/output.cpp
+  wallpush/output_files.cpp
+  wallpush/csv_sink.cpp
+  wallpush/plot_envelope.cpp
+  wallpush/plots.cpp
   wallpush/process.cpp
   wallpush/run.cpp
   wallpush/interrupt.cpp

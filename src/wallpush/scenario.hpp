@@ -69,8 +69,7 @@ struct Spring2dConfig {
   double stiffness = 1.0e5;       ///< axial arm stiffness k, N/m (eq. 34): 0.15 mm at 15 N
   double damping = 60.0;          ///< axial damping, N s/m
   double bending_stiffness = 0;   ///< optional yaw stiffness of the arm about the wrist, N m/rad (0 = rigid in yaw)
-  Schedule friction_static{0.8};  ///< mu_s(t)
-  Schedule friction_kinetic{0.6}; ///< mu_k(t) <= mu_s(t)
+  Schedule friction_static{kDefaultStaticFriction}, friction_kinetic{kDefaultKineticFriction};  ///< mu_s(t), mu_k(t) <= mu_s(t)
   double stick_velocity = 1e-3;   ///< sliding speed below which the contact sticks again, m/s
   int velocity_iterations = 30;   ///< Box2D solver iterations (see sim2d/README)
   int position_iterations = 10;

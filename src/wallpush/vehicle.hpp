@@ -28,11 +28,17 @@ struct InertiaOverrides {
   std::optional<double> contact_pitch;  ///< I_Theta about the contact point, kg m^2
 };
 
+/// The default Coulomb friction coefficients of the end effector against the wall
+/// (dimensionless): static mu_s (the tangential force stays below mu_s F_n while it sticks) and
+/// kinetic mu_k <= mu_s (while it slips). Used by the vehicle, the scenarios' friction
+/// schedules and the initial values of `wallpush fit`.
+inline constexpr double kDefaultStaticFriction = 0.8, kDefaultKineticFriction = 0.6;
+
 /// End-effector friction against the wall, for plants that model slip (sim2d) and for the
 /// vehicle files written by `wallpush fit`. Dimensionless Coulomb coefficients.
 struct FrictionCoefficients {
-  double static_coefficient = 0.8;   ///< mu_s
-  double kinetic_coefficient = 0.6;  ///< mu_k <= mu_s
+  double static_coefficient = kDefaultStaticFriction;    ///< mu_s
+  double kinetic_coefficient = kDefaultKineticFriction;  ///< mu_k <= mu_s
 };
 
 /// Plain parameters of the vehicle; defaults are the report's quadrotor (section 3).

@@ -19,7 +19,7 @@ double force_at(double t) { return 15.0 + 20.0 * t / 60.0; }  // the ramp of ass
 
 TEST(Assumptions, MotorsSaturateBeforeEq10AndTheVehicleIsLostNearIt) {
   const VehicleParams v;
-  const double f_eq10 = v.mass * kGravity * std::tan(max_pitch(v));  // 31.2 N
+  const double f_eq10 = v.mass * kGravity * std::tan(max_pitch(v));  // 31.10 N
   for (int seed : {5, 6, 7}) {
     SCOPED_TRACE(seed);
     const RunSummary r = run_file("assumption-motor-saturation", {"seed=" + std::to_string(seed)});

@@ -18,8 +18,9 @@
 // Plain least squares on e (filtering both sides) is biased in closed loop: F[g] contains the
 // commands of k..k+m, which react to the disturbance that is also inside D2[y] (tests/fit shows
 // the bias). Instruments that are predetermined w.r.t. that window are uncorrelated with it:
-//   z_a(k) = [F[g_a(s0)](k - L), F[G_aj](k - L) for each free scale j],  L = 2m + 5
-// (they end before sample k-m-1). Moment conditions and GMM objective:
+//   z_a(k) = [F[g_a(s0)](k - L), F[G_aj](k - L) for each free scale j],  L = 2(m + 1) + 1
+// (twice the filters' reach m + 1, plus one, i.e. 2m + 3: F[.](k - L) reads samples up to
+// k-m-3, so they end before sample k-m-1). Moment conditions and GMM objective:
 //   mbar = sum_k z_a(k) e_a(k)   (stacked over axes),   min  mbar^T S^-1 mbar
 // S = sum_b (m_b - mean)(m_b - mean)^T over blocks b of `block` seconds (HAC: e is correlated
 // over the filter width): two steps, S from the first step's estimate. The Ceres residual is

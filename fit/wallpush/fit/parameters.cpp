@@ -32,8 +32,8 @@ FitParameters default_parameters(const VehicleParams& v) {
   f[kInertiaPitch].initial = I.pitch;
   f[kInertiaContactYaw].initial = I.contact_yaw;
   f[kInertiaContactPitch].initial = I.contact_pitch;
-  f[kMuStatic].initial = 0.8;
-  f[kMuKinetic].initial = 0.6;
+  f[kMuStatic].initial = kDefaultStaticFriction;
+  f[kMuKinetic].initial = kDefaultKineticFriction;
   for (int s = kThrustScale; s <= kTorqueYawScale; ++s) f[s] = {1.0, true};
   return f;
 }

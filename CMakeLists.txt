@@ -16,6 +16,8 @@ option(WALLPUSH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WALLPUSH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindLibCSV.cmake
+include(wallpushInstall)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -39,11 +41,11 @@ if(WALLPUSH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# find_package(wallpush) for users who link their own controller.
+# find_package(wallpush [COMPONENTS sim2d fit study]) for users who link their own controller
+# or use the modules (each module installs its own export set, see cmake/wallpushInstall.cmake).
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/wallpushConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wallpushConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)
-install(EXPORT wallpushTargets NAMESPACE wallpush:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)
+  cmake/FindLibCSV.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)

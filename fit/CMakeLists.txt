@@ -1,8 +1,7 @@
 # fit/: identification of the rigid model's inertias and the wall friction from lab logs
 # (wallpush::fit). Depends on the core only; Ceres for the least squares, libcsv for CSV.
 find_package(Ceres REQUIRED)
-find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
-find_library(CSV_LIBRARY csv REQUIRED)
+find_package(LibCSV REQUIRED)  # cmake/FindLibCSV.cmake
 
 add_library(wallpush_fit
   wallpush/fit/csv_reader.cpp
@@ -17,5 +16,6 @@ add_library(wallpush_fit
 add_library(wallpush::fit ALIAS wallpush_fit)
 set_target_properties(wallpush_fit PROPERTIES EXPORT_NAME fit POSITION_INDEPENDENT_CODE ON)
 target_include_directories(wallpush_fit PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  PRIVATE ${CSV_INCLUDE_DIR})
-target_link_libraries(wallpush_fit PUBLIC wallpush::core Ceres::ceres PRIVATE ${CSV_LIBRARY})
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(wallpush_fit PUBLIC wallpush::core Ceres::ceres PRIVATE LibCSV::csv)
+wallpush_install_module(wallpush_fit wallpushFitTargets)

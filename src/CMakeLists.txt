@@ -29,7 +29,5 @@ target_include_directories(wallpush_core PUBLIC
 target_link_libraries(wallpush_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_features(wallpush_core PUBLIC cxx_std_20)
 
-install(TARGETS wallpush_core EXPORT wallpushTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY wallpush/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wallpush FILES_MATCHING PATTERN "*.hpp")
+wallpush_install_module(wallpush_core wallpushCoreTargets)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/wallpush/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wallpush)

@@ -18,10 +18,12 @@ add_subdirectory(fit)
 add_subdirectory(study)
 add_subdirectory(fuzz)
 
-# The hello-wall example, built against an installed wallpush (find_package) and run, with this
-# build's compiler and flags (a sanitizer build's static libraries need the sanitizer runtime).
+# The examples (hello_wall: core; hello_spring: sim2d, fit, study), built against an installed
+# wallpush (find_package) and run, with this build's compiler and flags (a sanitizer build's
+# static libraries need the sanitizer runtime).
 add_test(NAME example_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/example
+          -DSCENARIOS=${PROJECT_SOURCE_DIR}/scenarios
           -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example-check -P ${CMAKE_CURRENT_SOURCE_DIR}/example/check.cmake)
 set_tests_properties(example_find_package PROPERTIES TIMEOUT 600)

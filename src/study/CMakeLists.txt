@@ -13,8 +13,10 @@ add_library(wallpush_study
 )
 add_library(wallpush::study ALIAS wallpush_study)
 set_target_properties(wallpush_study PROPERTIES EXPORT_NAME study POSITION_INDEPENDENT_CODE ON)
-target_include_directories(wallpush_study PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_include_directories(wallpush_study PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(wallpush_study PUBLIC wallpush::core Threads::Threads)
+wallpush_install_module(wallpush_study wallpushStudyTargets)
 
 # The lock-step kernel alone: -O3 -fno-math-errno, vectorised over the lanes with glibc's
 # libmvec (SIMD sin/cos/log declared in the kernel). No -ffast-math: the divergence test needs

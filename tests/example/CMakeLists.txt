@@ -1,7 +1,13 @@
-# tests/example/: a user's project that finds an installed wallpush and links its own
-# controller (built and run by the ctest `example_find_package`).
+# tests/example/: a user's projects against an installed wallpush (built and run by the ctest
+# `example_find_package`): hello_wall needs only the core, hello_spring the modules.
 cmake_minimum_required(VERSION 3.25)
-project(hello_wall LANGUAGES CXX)
-find_package(wallpush REQUIRED)
+project(wallpush_examples LANGUAGES CXX)
+
+find_package(wallpush REQUIRED)  # wallpush::core alone
 add_executable(hello_wall hello_wall.cpp)
 target_link_libraries(hello_wall PRIVATE wallpush::core)
+
+find_package(wallpush REQUIRED COMPONENTS sim2d fit study)
+add_executable(hello_spring hello_spring.cpp)
+# fit and study are linked only to load and check their installed targets and dependencies.
+target_link_libraries(hello_spring PRIVATE wallpush::sim2d wallpush::fit wallpush::study)

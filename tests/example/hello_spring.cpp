@@ -1,0 +1,27 @@
+// tests/example/hello_spring.cpp: a scenario run on a module's plant from an installed wallpush
+// (find_package(wallpush REQUIRED COMPONENTS sim2d fit study)), and a test. Loads the scenario
+// given as argument 1 (spring-step-response.yaml) with the overrides that follow (e.g.
+// duration=3), designs its gains and runs it on the Box2D spring plant; exits 0 when the run is
+// stable and the mean wall force is within 2 % of the force setpoint.
+#include <wallpush/scenario.hpp>
+#include <wallpush/sim2d/spring_plant.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) try {
+  if (argc < 2) return std::printf("usage: hello_spring SCENARIO.yaml [KEY=VALUE...]\n"), 2;
+  wallpush::Scenario s = wallpush::load_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
+  wallpush::resolve_gains(s);
+  const auto r = wallpush::sim2d::run_spring2d(s, nullptr);
+  const double setpoint = s.setpoints.force(s.duration);
+  std::printf("hello spring: stable %d, force %.3f N (setpoint %.3f N), %lld steps\n", r.stable, r.force_mean,
+              setpoint, static_cast<long long>(r.steps));
+  const bool ok = r.stable && r.steps > 0 && std::abs(r.force_mean - setpoint) < 0.02 * setpoint;
+  return ok ? 0 : 1;
+} catch (const std::exception& e) {
+  return std::printf("hello spring: %s\n", e.what()), 1;
+}

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "plants.hpp"
 #include "wallpush/limits.hpp"
+#include "wallpush/study/merge.hpp"
 #include "wallpush/study/sweep.hpp"
 
 namespace wallpush::app {

@@ -6,7 +6,12 @@ find_package(Threads REQUIRED)
 add_library(wallpush_study
   wallpush/study/sweep_spec.cpp
   wallpush/study/records.cpp
+  wallpush/study/block_store.cpp
+  wallpush/study/boundary.cpp
+  wallpush/study/bounds.cpp
+  wallpush/study/sweep_writers.cpp
   wallpush/study/sweep.cpp
+  wallpush/study/merge.cpp
   wallpush/study/maps.cpp
   wallpush/study/lockstep.cpp
   wallpush/study/lockstep_rigid.cpp

@@ -6,7 +6,8 @@
 // block is written atomically (temporary file, then rename) to DIR/blocks/p<point>.csv, so an
 // interrupted shard resumes (--resume) by reading the blocks it has and running the rest.
 // An unsharded sweep (N = 1) ends with its results in DIR: runs.csv, points.csv, boundary.csv
-// (if searched), sweep.json and the maps; a shard leaves its blocks and part.json for merge().
+// (if searched), sweep.json and the maps (sweep_writers); a shard leaves its blocks
+// (block_store) and part.json for merge_parts() (merge.hpp). Boundary lines: boundary.hpp.
 // The run function is injected (the program passes its plant dispatch); printing belongs to
 // the caller (progress callback). Nothing here prints or exits.
 #pragma once
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "wallpush/simulation.hpp"
+#include "wallpush/study/bounds.hpp"
 #include "wallpush/study/records.hpp"
 #include "wallpush/study/sweep_spec.hpp"
 
@@ -79,25 +81,7 @@ struct SweepReport {
 /// failure hits the final files are removed again), so `--resume` continues either way.
 SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt);
 
-/// Merges the shard folders of one sweep into `out` (written under a temporary name, renamed
-/// when complete). Refuses (InputError) parts of different sweeps (inputs_hash), a missing or
-/// doubled shard, an incomplete part, or a sweep beyond `limits`.
-SweepReport merge_parts(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out, bool plots,
-                        const SweepLimits& limits = {});
-
 /// Runs one point's repeats (the block of runs.csv rows for it), lock-step where possible.
 std::vector<RunRecord> run_point(const SweepSpec& spec, const Point& p, const RunFunction& run, bool lockstep);
-
-/// Analytic static bounds at a scenario's operating point (pitch at eq. 11's setpoint for the
-/// largest force, zero roll, contact yaw at its final setpoint, thrust carrying the weight):
-///   actuator margin = max_pitch (eq. 10) - arctan(F_sp / (m g)), rad (< 0: the motors cannot);
-///   friction margin = mu_s F_normal - sqrt(F_lateral^2 + F_vertical^2), N (< 0: it slips).
-struct StaticBounds {
-  double actuator_margin = 0, friction_margin = 0;
-  double max_pitch = 0;       ///< eq. 10, rad
-  double actuator_force = 0;  ///< m g tan(max_pitch): the largest force the motors can hold, N
-  double mu_static = 0;
-};
-StaticBounds static_bounds(const Scenario& s);
 
 }  // namespace wallpush::study

@@ -1,0 +1,29 @@
+// wallpush/study/bounds.cpp: static_bounds from the rigid model's wall force.
+#include "wallpush/study/bounds.hpp"
+
+#include <cmath>
+
+#include "wallpush/rigid_model.hpp"
+#include "wallpush/vehicle.hpp"
+
+namespace wallpush::study {
+
+StaticBounds static_bounds(const Scenario& s) {
+  StaticBounds b;
+  const VehicleParams& v = s.vehicle;
+  b.max_pitch = max_pitch(v);
+  b.actuator_force = v.mass * kGravity * std::tan(b.max_pitch);
+  const double f_sp = s.setpoints.force.max();
+  const double theta = pitch_for_force(s.controller.model, f_sp);
+  b.actuator_margin = b.max_pitch - theta;
+  const auto c = rigid_coefficients(v);
+  const double psi = s.setpoints.contact_yaw(s.setpoints.contact_yaw.last_change_time());
+  const double thrust = v.mass * kGravity / std::cos(theta);
+  double f[3];
+  rigid_wall_force(psi, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, theta, thrust, c, f);
+  b.mu_static = s.spring2d.friction_static.min();
+  b.friction_margin = b.mu_static * f[0] - std::hypot(f[1], f[2]);
+  return b;
+}
+
+}  // namespace wallpush::study

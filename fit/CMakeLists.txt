@@ -6,6 +6,14 @@ find_package(LibCSV REQUIRED)  # cmake/FindLibCSV.cmake
 add_library(wallpush_fit
   wallpush/fit/csv_reader.cpp
   wallpush/fit/log.cpp
+  wallpush/fit/formats/raw_table.cpp
+  wallpush/fit/formats/ati.cpp
+  wallpush/fit/formats/motive.cpp
+  wallpush/fit/formats/ulog2csv.cpp
+  wallpush/fit/mapping.cpp
+  wallpush/fit/frames.cpp
+  wallpush/fit/resampling.cpp
+  wallpush/fit/clock_offset.cpp
   wallpush/fit/streams.cpp
   wallpush/fit/lab_log_writer.cpp
   wallpush/fit/parameters.cpp

@@ -1,0 +1,70 @@
+// wallpush/fit/formats/raw_table.cpp: rows into a RawTable, column look-up, message helpers.
+#include "wallpush/fit/formats/raw_table.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+
+#include "wallpush/fit/csv_reader.hpp"
+
+namespace wallpush::fit::detail {
+
+std::string lower(std::string_view s) {
+  std::string o(s);
+  for (auto& c : o) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return o;
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(6);
+  o << v;
+  return o.str();
+}
+
+void add_row(RawTable& t, std::span<const std::string_view> cells, int line, const std::string& file,
+             std::size_t first_cell) {
+  t.size_columns();
+  // Short rows (trailing empty cells dropped by some exporters) are padded with NaN.
+  if (cells.size() > first_cell + t.keys.size()) {
+    throw InputError(file, line, "", "row has " + std::to_string(cells.size()) + " cells, the header has " +
+                                         std::to_string(first_cell + t.keys.size()));
+  }
+  for (std::size_t i = 0; i < t.keys.size(); ++i) {
+    double v = std::numeric_limits<double>::quiet_NaN();
+    if (first_cell + i < cells.size() && !parse_cell(cells[first_cell + i], &v)) {
+      // Hexadecimal status words ("0x00000000", at most 64 bits) are numbers too.
+      const std::string_view c = trim_cell(cells[first_cell + i]);
+      std::uint64_t word = 0;
+      const auto hex = c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X')
+                           ? std::from_chars(c.data() + 2, c.data() + c.size(), word, 16)
+                           : std::from_chars_result{c.data(), std::errc::invalid_argument};
+      if (hex.ec == std::errc() && hex.ptr == c.data() + c.size()) {
+        v = static_cast<double>(word);
+      } else {
+        v = std::numeric_limits<double>::quiet_NaN();  // an error only if the mapping uses this column (check_numeric)
+        if (t.bad[i].first == 0) t.bad[i] = {line, std::string(c)};
+      }
+    }
+    t.cols[i].push_back(v);
+  }
+  t.lines.push_back(line);
+}
+
+int find_key(const RawTable& t, const std::string& key) {
+  if (int i = t.index(key); i >= 0) return i;
+  int found = -1;
+  for (std::size_t i = 0; i < t.keys.size(); ++i) {
+    const std::string& k = t.keys[i];
+    const auto slash = k.find('/');
+    if (slash != std::string::npos && k.substr(slash + 1) == key) {
+      if (found >= 0) return -2;  // ambiguous
+      found = static_cast<int>(i);
+    }
+  }
+  return found;
+}
+
+}  // namespace wallpush::fit::detail

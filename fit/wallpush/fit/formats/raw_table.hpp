@@ -1,0 +1,67 @@
+// wallpush/fit/formats/raw_table.hpp: a stream file's columns as read, before mapping, and the
+// helpers the instrument format readers share (internal to the log readers).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "wallpush/error.hpp"
+
+namespace wallpush::fit::detail {
+
+/// A file's columns by key, as read (before mapping). Cells that are empty are NaN.
+struct RawTable {
+  std::vector<std::string> keys;
+  std::vector<std::vector<double>> cols;
+  std::vector<int> lines;           ///< file line of each row
+  std::vector<std::string> notes;   ///< format-specific remarks (lost packets, faults)
+  std::string time_key;             ///< default time column of the format
+  double time_unit = 1.0;           ///< default unit of that column, s
+  std::vector<double> derived_time; ///< a time the format computes itself (ATI sequence / rate)
+  std::vector<std::pair<int, std::string>> bad;  ///< per column: first cell that is not a number
+
+  /// Throws for a column used by the mapping that holds a cell that is not a number.
+  void check_numeric(std::size_t col, const std::string& file) const {
+    if (col < bad.size() && bad[col].first > 0)
+      throw InputError(file, bad[col].first, keys[col], "'" + bad[col].second + "' is not a number");
+  }
+
+  /// One (maybe empty) column per key, also when the file has no data rows (a header-only
+  /// export): the format readers index cols by key.
+  void size_columns() {
+    cols.resize(keys.size());
+    bad.resize(keys.size(), {0, ""});
+  }
+
+  int index(const std::string& key) const {
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i] == key) return static_cast<int>(i);
+    return -1;
+  }
+  std::string key_list() const {
+    std::string s;
+    for (std::size_t i = 0; i < keys.size() && i < 40; ++i) s += (i ? ", " : "") + keys[i];
+    if (keys.size() > 40) s += ", ...";
+    return s;
+  }
+};
+
+/// Appends a data row (cells from `first_cell` on); cells that are not numbers are noted (an
+/// error only when the mapping uses their column), hexadecimal status words are numbers.
+void add_row(RawTable& t, std::span<const std::string_view> cells, int line, const std::string& file,
+             std::size_t first_cell = 0);
+
+/// Looks a mapped column up: its index, -1 when absent, -2 when ambiguous. Motive keys may
+/// leave out the type ("Box/Rotation/X") when that is unambiguous.
+int find_key(const RawTable& t, const std::string& key);
+
+/// Lower-case copy (ASCII).
+std::string lower(std::string_view s);
+/// A number for messages (6 significant digits).
+std::string num(double v);
+
+}  // namespace wallpush::fit::detail

@@ -1,0 +1,14 @@
+// wallpush/fit/formats/ulog2csv.hpp: a CSV with one header row: PX4 ulog2csv's per-topic files
+// (`format: ulog2csv`, time `timestamp` in us) and the plain `format: csv`.
+#pragma once
+
+#include <string>
+
+#include "wallpush/fit/formats/raw_table.hpp"
+
+namespace wallpush::fit::detail {
+
+/// A header row of column names, then data rows (short rows padded with NaN).
+RawTable read_plain(const std::string& file);
+
+}  // namespace wallpush::fit::detail

@@ -1,0 +1,27 @@
+// wallpush/fit/frames.cpp: quaternion_to_euler (Eigen).
+#include "wallpush/fit/frames.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace wallpush::fit {
+
+void quaternion_to_euler(const QuaternionMap& q, double w, double x, double y, double z, double* roll,
+                         double* pitch, double* yaw) {
+  // Divided by the largest component first: the squared norm of 1e200 (or 1e-200) components
+  // overflows (underflows) and normalized() would return them unchanged.
+  const double m = std::max({std::abs(w), std::abs(x), std::abs(y), std::abs(z)});
+  Eigen::Matrix3d R = Eigen::Quaterniond(w / m, x / m, y / m, z / m).normalized().toRotationMatrix();
+  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+  if (q.frame == "frd") A = Eigen::Vector3d(1, -1, -1).asDiagonal();  // NED/FRD -> x, -y, -z
+  else if (q.frame == "motive") A << 1, 0, 0, 0, 0, -1, 0, 1, 0;      // x = X, y = -Z, z = Y (up)
+  R = A * R * A.transpose();
+  *yaw = std::atan2(R(1, 0), R(0, 0)) - q.wall_yaw;
+  *yaw = std::remainder(*yaw, 2 * std::numbers::pi);
+  *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  *roll = std::atan2(R(2, 1), R(2, 2));
+}
+
+}  // namespace wallpush::fit

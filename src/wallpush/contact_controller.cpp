@@ -3,10 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace wallpush {
 
 ContactLaw contact_law_of(const VehicleParams& model, const ContactGains& g) {
+  if (!g.K.allFinite() || !g.N.allFinite())
+    throw std::invalid_argument("the contact controller's gains K and N are unset or not finite: design them "
+                                "(design_contact_yaw, resolve_gains) or give them");
   ContactLaw law{};
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 4; ++j) law.K[i][j] = g.K(i, j);

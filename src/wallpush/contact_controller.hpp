@@ -22,6 +22,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "wallpush/contact_law.hpp"
 #include "wallpush/controller.hpp"
@@ -31,8 +32,11 @@ namespace wallpush {
 
 /// Gains of the contact controller, SI units.
 struct ContactGains {
-  Eigen::Matrix<double, 2, 4> K;  ///< eq. 19: rows tau_phi, tau_psi; N m/rad, N m s/rad
-  Eigen::Matrix2d N;              ///< eq. 25 setpoint scaling, N m/rad
+  /// eq. 19: rows tau_phi, tau_psi; N m/rad, N m s/rad. Unset (NaN) until designed
+  /// (design_contact_yaw, resolve_gains) or given: a controller refuses unset gains.
+  Eigen::Matrix<double, 2, 4> K = Eigen::Matrix<double, 2, 4>::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// eq. 25 setpoint scaling, N m/rad; unset (NaN) like K.
+  Eigen::Matrix2d N = Eigen::Matrix2d::Constant(std::numeric_limits<double>::quiet_NaN());
   double pitch_kp = 12.9;         ///< eq. 27, N m/rad
   double pitch_kd = 2.0;          ///< eq. 27, N m s/rad
   /// Altitude (contact-pitch) PD, N/m and N s/m. Chosen by pole placement on eq. 18
@@ -58,6 +62,7 @@ ContactLaw contact_law_of(const VehicleParams& model, const ContactGains& g);
 class ContactController : public Controller {
  public:
   /// `model`: the controller's idea of the vehicle (mass for eq. 11 and the feed-forward).
+  /// Throws std::invalid_argument when the gains K or N are unset or not finite.
   ContactController(const VehicleParams& model, const ContactGains& gains, double period);
   std::string name() const override { return "contact"; }
   double period() const override { return period_; }

@@ -1,6 +1,8 @@
 // wallpush/run.cpp: controller factory, rigid run, summary JSON and standard plots.
 #include "wallpush/run.hpp"
 
+#include <stdexcept>
+
 #include "wallpush/baseline_controller.hpp"
 #include "wallpush/contact_controller.hpp"
 #include "wallpush/rigid_plant.hpp"
@@ -10,6 +12,8 @@ namespace wallpush {
 std::unique_ptr<Controller> make_controller(const Scenario& s) {
   const auto& c = s.controller;
   const double period = 1.0 / c.rate;
+  if (!c.gains_resolved && c.type != "baseline")
+    throw std::logic_error("make_controller: the scenario's contact gains are not resolved (call resolve_gains)");
   if (c.type == "baseline") return std::make_unique<BaselineController>(c.model, c.baseline, period);
   if (c.type == "contact-rate")
     return std::make_unique<ContactRateController>(c.model, c.gains, period, 1.0 / c.inner_rate, c.rate_loop);

@@ -398,6 +398,8 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
   } else r.node("wall_slide");
   r.finish();
 
+  resolve_gains(s);  // no scenario leaves the parser with unset gains
+
   // Valid but worth a warning: a force the motors cannot hold (eq. 10).
   const double f_max = s.setpoints.force.max();
   if (pitch_for_force(s.controller.model, f_max) >= max_pitch(s.vehicle))
@@ -431,6 +433,7 @@ ContactYawDesign resolve_gains(Scenario& s) {
   }
   cc.gains.K = d.K;
   cc.gains.N = d.N;
+  cc.gains_resolved = true;
   if (cc.type == "contact-rate" && (d.K(0, 3) == 0 || d.K(1, 1) == 0))
     throw InputError(s.file, 0, "controller.K", "the rate form divides by K4 and K6 (eq. 28): they must not be zero");
   return d;

@@ -28,7 +28,8 @@ struct ControllerConfig {
   DesignInputs design;           ///< lqr: {Q, R, A, B, force_range}
   std::optional<Eigen::Matrix<double, 2, 4>> K;  ///< given gains (else designed)
   std::optional<Eigen::Matrix2d> N;              ///< given setpoint scaling (else eq. 25)
-  ContactGains gains;            ///< pitch and altitude gains (K, N filled by resolve)
+  ContactGains gains;            ///< pitch and altitude gains; K, N filled by resolve_gains
+  bool gains_resolved = false;   ///< resolve_gains has filled K and N (parse_scenario calls it)
   RateLoopGains rate_loop;       ///< contact-rate inner loop gains
   BaselineGains baseline;        ///< baseline gains
   bool model_mismatch = false;   ///< true when `model:` gave the controller its own vehicle
@@ -128,6 +129,8 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
 
 /// Designs (or takes the given) contact-yaw gains; throws InputError naming `controller.lqr`
 /// when the Riccati solve fails. Returns the design (K, N filled into the scenario's gains).
+/// parse_scenario and load_scenario call it, so a parsed scenario never holds unset gains; call
+/// it again after changing a parsed scenario's vehicle, controller model or lqr inputs.
 ContactYawDesign resolve_gains(Scenario& s);
 
 /// The timeseries.csv names accepted under `initial:`, in RigidState order.

@@ -2,7 +2,10 @@
 // report's control laws (eqs. 11, 19, 27, 28) by value, and torque form == rate form.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "wallpush/baseline_controller.hpp"
 #include "wallpush/contact_controller.hpp"
@@ -135,4 +138,28 @@ TEST(BaselineController, PushesWithTheForceSetpointAtRest) {
   // The position offset F/(m kp) makes the world-frame x force equal to F_sp.
   EXPECT_NEAR(u.thrust * std::sin(y.pitch), 3.0, 1e-9);
   EXPECT_NEAR(u.thrust * std::cos(y.pitch), v.mass * kGravity, 1e-9);
+}
+
+TEST(ContactController, NoPathRunsOnUnsetGains) {
+  // Issue 11, point 2. A parsed scenario has its gains resolved (the design of its vehicle);
+  // gains never designed nor given are NaN and refused by the controller and by make_controller.
+  const Scenario parsed = load_scenario(std::string(WALLPUSH_SCENARIOS) + "/report-step-response.yaml");
+  EXPECT_TRUE(parsed.controller.gains_resolved);
+  const ContactYawDesign d = design_contact_yaw(parsed.controller.model, parsed.controller.design);
+  EXPECT_EQ(parsed.controller.gains.K, d.K);
+  EXPECT_EQ(parsed.controller.gains.N, d.N);
+  EXPECT_FALSE(ContactGains{}.K.allFinite());
+  EXPECT_THROW(ContactController(VehicleParams{}, ContactGains{}, 0.02), std::invalid_argument);
+  EXPECT_THROW(ContactRateController(VehicleParams{}, ContactGains{}, 0.02, 0.001, RateLoopGains{}),
+               std::invalid_argument);
+  ContactGains nan_k = report_gains();
+  nan_k.K(1, 2) = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(ContactController(VehicleParams{}, nan_k, 0.02), std::invalid_argument);
+  Scenario by_hand;  // built in code, never resolved
+  EXPECT_THROW(make_controller(by_hand), std::logic_error);
+  by_hand.controller.type = "baseline";  // needs no contact gains
+  EXPECT_NE(make_controller(by_hand), nullptr);
+  resolve_gains(by_hand);
+  by_hand.controller.type = "contact";
+  EXPECT_NE(make_controller(by_hand), nullptr);
 }

@@ -35,7 +35,7 @@ void BM_SpringPlantWithController(benchmark::State& st) {
 }
 
 void BM_BareBox2dWorld(benchmark::State& st) {
-  const Spring2dConfig cfg;
+  const sim2d::Spring2dConfig cfg;
   const VehicleParams v;
   std::int64_t steps = 0;
   for (auto _ : st) {

@@ -15,6 +15,7 @@ add_library(wallpush_core
   wallpush/schedule.cpp
   wallpush/simulation.cpp
   wallpush/yaml_reader.cpp
+  wallpush/registry.cpp
   wallpush/scenario.cpp
   wallpush/output_files.cpp
   wallpush/csv_sink.cpp

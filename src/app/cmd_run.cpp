@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "plants.hpp"
 #include "wallpush/output.hpp"
 #include "wallpush/fit/lab_log_writer.hpp"
 #include "wallpush/interrupt.hpp"
@@ -33,7 +32,7 @@ constexpr double kBytesPerCell = 18;
 void check_output_space(const Scenario& s, const std::filesystem::path& dir, std::uint64_t max_output) {
   if (s.output.rate <= 0) return;
   const double rows = std::floor(s.duration * s.output.rate + 1e-9) + 1;
-  const auto cols = static_cast<double>(common_columns().size() + plant_extra_columns(s));
+  const auto cols = static_cast<double>(common_columns().size() + plant_of(s).extra_columns);
   const double need = rows * cols * kBytesPerCell;
   std::error_code ec;
   const std::uint64_t free = max_output > 0 ? max_output : std::filesystem::space(dir, ec).available;
@@ -86,7 +85,7 @@ int do_run(const RunOptions& o) {
   nlohmann::json summary = summary_json(s, r, design, s.plant);
   if (s.output.plots && s.output.rate > 0) {
     auto plots = standard_plots(s);
-    for (auto& p : plant_plots(s)) plots.push_back(p);
+    if (plant_of(s).plots) for (auto& p : plant_of(s).plots(s)) plots.push_back(p);
     // More rows than the envelope's buckets: the plots are drawn from its min/max rows.
     std::string data = "timeseries.csv";
     if (envelope.decimated()) envelope.write(dir.path() / (data = "plots.csv"));

@@ -9,7 +9,6 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "plants.hpp"
 #include "wallpush/limits.hpp"
 #include "wallpush/study/merge.hpp"
 #include "wallpush/study/sweep.hpp"

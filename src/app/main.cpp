@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "modules.hpp"
 
 #include "wallpush/error.hpp"
 #include "wallpush/interrupt.hpp"
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
                "Units are SI throughout: s, m, kg, N, N m, rad, rad/s."};
   app.require_subcommand(1);
   app.set_version_flag("--version", WALLPUSH_VERSION);
+  wallpush::app::register_modules();
   wallpush::app::Commands cmds;
   wallpush::app::register_commands(app, cmds);
   try {

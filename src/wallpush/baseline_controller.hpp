@@ -14,6 +14,7 @@
 #pragma once
 
 #include "wallpush/controller.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/vehicle.hpp"
 
 namespace wallpush {
@@ -41,5 +42,9 @@ class BaselineController : public Controller {
   BaselineGains g_;
   double period_;
 };
+
+/// Registry entry (registry.hpp): `controller.type: baseline`, keys `baseline:` (BaselineGains);
+/// it uses no contact-yaw gains and is not meant to hold a push (section 2).
+ControllerModule baseline_controller_module();
 
 }  // namespace wallpush

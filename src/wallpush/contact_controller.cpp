@@ -1,8 +1,11 @@
 // wallpush/contact_controller.cpp: eqs. 11, 19, 27, 28 and the altitude loop (see header).
 #include "wallpush/contact_controller.hpp"
 
+#include "wallpush/scenario.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace wallpush {
@@ -63,6 +66,58 @@ Command ContactRateController::update(double, const Measurement& y, const Setpoi
   c.torque_yaw = inner_.yaw_rate * (yaw_rate_sp_ - y.yaw_rate);
   c.torque_pitch = inner_.pitch_rate * (pitch_rate_sp_ - y.pitch_rate);
   return c;
+}
+
+}  // namespace wallpush
+
+// ---- registry entries --------------------------------------------------------------------
+
+namespace wallpush {
+
+ControllerModule contact_controller_module() {
+  ControllerModule m;
+  m.name = "contact";
+  m.description = "the report's contact controller, torque form (fig. 9, eq. 19)";
+  m.make = [](const Scenario& s) -> std::unique_ptr<Controller> {
+    return std::make_unique<ContactController>(s.controller.model, s.controller.gains, 1.0 / s.controller.rate);
+  };
+  return m;
+}
+
+ControllerModule contact_rate_controller_module() {
+  ControllerModule m;
+  m.name = "contact-rate";
+  m.description = "the contact controller in rate-setpoint form with inner rate loops (section 7.1, eq. 28)";
+  m.keys = {"inner_rate", "rate_loop"};
+  m.parse = [](const MapReader* c, Scenario& s) -> std::any {
+    ContactRateOptions o;
+    if (!c) return o;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    o.inner_rate = c->positive("inner_rate", o.inner_rate);
+    check_whole_period(*c, "inner_rate", 1.0 / o.inner_rate, s.time_step, "the inner rate loop");
+    const double ratio = o.inner_rate / s.controller.rate;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 1 - 1e-9)
+      c->fail("inner_rate", "must be a whole multiple of rate (" + format_number(s.controller.rate) + " Hz)");
+    if (c->has("rate_loop")) {
+      const MapReader g = c->map("rate_loop");
+      o.rate_loop.roll_rate = g.number("roll_rate", 0, 0, kInf);
+      o.rate_loop.yaw_rate = g.number("yaw_rate", 0, 0, kInf);
+      o.rate_loop.pitch_rate = g.number("pitch_rate", 0, 0, kInf);
+      g.finish();
+    } else c->node("rate_loop");
+    return o;
+  };
+  m.check_gains = [](const Scenario& s) {
+    const auto& K = s.controller.gains.K;
+    if (K(0, 3) == 0 || K(1, 1) == 0)
+      throw InputError(s.file, 0, "controller.K", "the rate form divides by K4 and K6 (eq. 28): they must not be zero");
+  };
+  m.make = [](const Scenario& s) -> std::unique_ptr<Controller> {
+    const auto o = options_or_default<ContactRateOptions>(s.controller.options, "contact-rate");
+    return std::make_unique<ContactRateController>(s.controller.model, s.controller.gains, 1.0 / s.controller.rate,
+                                                   1.0 / o.inner_rate, o.rate_loop);
+  };
+  return m;
 }
 
 }  // namespace wallpush

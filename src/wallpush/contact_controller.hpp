@@ -26,6 +26,7 @@
 
 #include "wallpush/contact_law.hpp"
 #include "wallpush/controller.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/vehicle.hpp"
 
 namespace wallpush {
@@ -53,6 +54,12 @@ struct RateLoopGains {
   double roll_rate = 0.0;   ///< N m s/rad; 0 means K4
   double yaw_rate = 0.0;    ///< N m s/rad; 0 means K6
   double pitch_rate = 0.0;  ///< N m s/rad; 0 means pitch_kd
+};
+
+/// `controller:` keys of type contact-rate (its module's options).
+struct ContactRateOptions {
+  double inner_rate = 1000.0;  ///< inner rate-loop rate, Hz (a whole multiple of `rate`)
+  RateLoopGains rate_loop;     ///< `rate_loop:` gains
 };
 
 /// The contact law's plain constants for gains g and the controller's vehicle model.
@@ -94,5 +101,10 @@ class ContactRateController : public ContactController {
   RateLoopGains inner_;
   double roll_rate_sp_ = 0, yaw_rate_sp_ = 0, pitch_rate_sp_ = 0, thrust_ = 0;
 };
+
+/// Registry entries (registry.hpp): `controller.type: contact` (no keys of its own) and
+/// `contact-rate` (keys inner_rate, rate_loop: ContactRateOptions).
+ControllerModule contact_controller_module();
+ControllerModule contact_rate_controller_module();
 
 }  // namespace wallpush

@@ -1,28 +1,32 @@
-// wallpush/run.cpp: controller factory, rigid run, summary JSON and standard plots.
+// wallpush/run.cpp: controller factory, rigid run and the rigid plant's registry entry, summary JSON and standard plots.
 #include "wallpush/run.hpp"
 
 #include <stdexcept>
 
-#include "wallpush/baseline_controller.hpp"
-#include "wallpush/contact_controller.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/rigid_plant.hpp"
 
 namespace wallpush {
 
 std::unique_ptr<Controller> make_controller(const Scenario& s) {
-  const auto& c = s.controller;
-  const double period = 1.0 / c.rate;
-  if (!c.gains_resolved && c.type != "baseline")
+  const ControllerModule& m = controller_of(s);
+  if (m.uses_contact_gains && !s.controller.gains_resolved)
     throw std::logic_error("make_controller: the scenario's contact gains are not resolved (call resolve_gains)");
-  if (c.type == "baseline") return std::make_unique<BaselineController>(c.model, c.baseline, period);
-  if (c.type == "contact-rate")
-    return std::make_unique<ContactRateController>(c.model, c.gains, period, 1.0 / c.inner_rate, c.rate_loop);
-  return std::make_unique<ContactController>(c.model, c.gains, period);
+  return m.make(s);
 }
 
 RunSummary run_rigid(const Scenario& s, SampleSink* sink, Controller* controller) {
   const RigidPlant plant(s.vehicle, s.integrator);
   return run_scenario(s, plant, s.initial, sink, controller);
+}
+
+PlantModule rigid_plant_module() {
+  PlantModule m;
+  m.name = "rigid";
+  m.description = "the report's rigid model (eqs. 1-18): arm rigidly attached at the contact point";
+  m.run = run_rigid;
+  m.extra_columns = RigidPlant::kExtraColumns.size();
+  return m;
 }
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& M) {

@@ -9,6 +9,7 @@
 #include "wallpush/controller.hpp"
 #include "wallpush/interrupt.hpp"
 #include "wallpush/output.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/scenario.hpp"
 #include "wallpush/simulation.hpp"
 
@@ -36,6 +37,8 @@ RunSummary run_scenario(const Scenario& s, const P& plant, typename P::State x0,
 
 /// Runs on the rigid plant.
 RunSummary run_rigid(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
+/// Registry entry (registry.hpp): `plant: rigid`, no keys of its own, runs run_rigid.
+PlantModule rigid_plant_module();
 
 /// summary.json of a run (the design used, the metrics, timing).
 nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const ContactYawDesign& d,

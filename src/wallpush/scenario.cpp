@@ -1,6 +1,7 @@
 // wallpush/scenario.cpp: strict parsing and validation of scenarios and vehicles.
 #include "wallpush/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -13,14 +14,17 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 namespace fs = std::filesystem;
 
-std::string num(double v) {
+std::string num(double v) { return format_number(v); }
+
+}  // namespace
+
+std::string format_number(double v) {
   std::ostringstream o;
   o.precision(6);
   o << v;
   return o.str();
 }
 
-/// A number, or a list of [t, value] points (times non-decreasing), as a Schedule.
 Schedule read_schedule(const MapReader& r, const std::string& key, double fallback, double lo, double hi) {
   if (!r.has(key)) {
     r.node(key);
@@ -48,6 +52,8 @@ Schedule read_schedule(const MapReader& r, const std::string& key, double fallba
   }
   return Schedule(std::move(pts));
 }
+
+namespace {
 
 /// A square matrix given as a list of n numbers (its diagonal) or n lists of n numbers.
 template <int Rows, int Cols>
@@ -157,10 +163,17 @@ namespace {
 
 void parse_controller(const MapReader& c, Scenario& s, const std::string& base_dir) {
   auto& cc = s.controller;
-  cc.type = c.choice("type", cc.type, {"contact", "contact-rate", "baseline"});
+  cc.type = c.choice("type", cc.type, controller_names());
+  const ControllerModule& own = controller_of(s);
   cc.rate = c.positive("rate", cc.rate);
-  cc.inner_rate = c.positive("inner_rate", cc.inner_rate);
-  if (c.has("inner_rate") && cc.type != "contact-rate") c.fail("inner_rate", "applies only to type: contact-rate");
+  // Another controller's keys: say whose they are.
+  for (const auto& m : registered_controllers())
+    for (const auto& k : m.keys)
+      if (m.name != own.name && c.has(k) && std::find(own.keys.begin(), own.keys.end(), k) == own.keys.end())
+        c.fail(k, "applies only to type: " + m.name);
+  if (!own.uses_contact_gains)
+    for (const char* k : {"lqr", "K", "N", "gains"})
+      if (c.has(k)) c.fail(k, "type: " + own.name + " does not use the contact-yaw gains");
   if (c.has("lqr")) {
     const MapReader l = c.map("lqr");
     if (l.has("Q")) {
@@ -194,41 +207,23 @@ void parse_controller(const MapReader& c, Scenario& s, const std::string& base_d
     G.altitude_kd = g.number("altitude_kd", G.altitude_kd, 0, kInf);
     g.finish();
   } else c.node("gains");
-  if (c.has("rate_loop")) {
-    if (cc.type != "contact-rate") c.fail("rate_loop", "applies only to type: contact-rate");
-    const MapReader g = c.map("rate_loop");
-    cc.rate_loop.roll_rate = g.number("roll_rate", 0, 0, kInf);
-    cc.rate_loop.yaw_rate = g.number("yaw_rate", 0, 0, kInf);
-    cc.rate_loop.pitch_rate = g.number("pitch_rate", 0, 0, kInf);
-    g.finish();
-  } else c.node("rate_loop");
-  if (c.has("baseline")) {
-    if (cc.type != "baseline") c.fail("baseline", "applies only to type: baseline");
-    const MapReader g = c.map("baseline");
-    auto& B = cc.baseline;
-    B.position_kp = g.number("position_kp", B.position_kp, 0, kInf);
-    B.position_kd = g.number("position_kd", B.position_kd, 0, kInf);
-    B.attitude_kp = g.number("attitude_kp", B.attitude_kp, 0, kInf);
-    B.attitude_kd = g.number("attitude_kd", B.attitude_kd, 0, kInf);
-    B.yaw_kp = g.number("yaw_kp", B.yaw_kp, 0, kInf);
-    B.yaw_kd = g.number("yaw_kd", B.yaw_kd, 0, kInf);
-    g.finish();
-  } else c.node("baseline");
   cc.model = s.vehicle;
   if (c.has("model")) {
     cc.model = read_vehicle(c.node("model"), c, "model", base_dir);
     cc.model_mismatch = true;
   } else c.node("model");
+  check_whole_period(c, "rate", 1.0 / cc.rate, s.time_step, "the controller");
+  if (own.parse) cc.options = own.parse(&c, s);
   c.finish();
 }
 
-void check_period(const MapReader& r, const std::string& key, double period, double h, const std::string& what) {
+}  // namespace
+
+void check_whole_period(const MapReader& r, const std::string& key, double period, double h, const std::string& what) {
   const double n = period / h;
   if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 1)
     r.fail(key, what + " period " + num(period) + " s is not a whole multiple of time_step " + num(h) + " s");
 }
-
-}  // namespace
 
 Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const std::string& base_dir) {
   const MapReader r(root, origin, "");
@@ -239,27 +234,20 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
   s.duration = r.positive("duration", s.duration);
   s.time_step = r.number("time_step", s.time_step, 1e-6, 0.1);
   if (s.duration / s.time_step > 1e10) r.fail("duration", "more than 1e10 plant steps: refused");
-  s.plant = r.choice("plant", s.plant, {"rigid", "spring2d"});
+  s.plant = r.choice("plant", s.plant, plant_names());
   s.integrator = r.choice("integrator", "euler", {"euler", "rk4"}) == "rk4" ? Integrator::rk4 : Integrator::euler;
   s.vehicle = read_vehicle(r.node("vehicle"), r, "vehicle", base_dir);
   s.saturation = r.boolean("saturation", s.saturation);
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   s.divergence_angle = r.number("divergence_angle", s.divergence_angle, 1e-3, 3.2);
 
+  const double h = s.time_step;
   if (r.has("controller")) parse_controller(r.map("controller"), s, base_dir);
   else {
     r.node("controller");
     s.controller.model = s.vehicle;
-  }
-  const double h = s.time_step;
-  check_period(r.has("controller") ? r.map("controller") : r, r.has("controller") ? "rate" : "time_step",
-               1.0 / s.controller.rate, h, "the controller");
-  if (s.controller.type == "contact-rate") {
-    const MapReader c = r.map("controller");
-    check_period(c, "inner_rate", 1.0 / s.controller.inner_rate, h, "the inner rate loop");
-    const double ratio = s.controller.inner_rate / s.controller.rate;
-    if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 1 - 1e-9)
-      c.fail("inner_rate", "must be a whole multiple of rate (" + num(s.controller.rate) + " Hz)");
+    check_whole_period(r, "time_step", 1.0 / s.controller.rate, h, "the controller");
+    if (const ControllerModule& own = controller_of(s); own.parse) s.controller.options = own.parse(nullptr, s);
   }
 
   if (r.has("setpoints")) {
@@ -328,74 +316,17 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
     const MapReader o = r.map("output");
     s.output.rate = o.number("rate", s.output.rate, 0, 1.0 / h);
     s.output.plots = o.boolean("plots", s.output.plots);
-    if (s.output.rate > 0) check_period(o, "rate", 1.0 / s.output.rate, h, "the output");
+    if (s.output.rate > 0) check_whole_period(o, "rate", 1.0 / s.output.rate, h, "the output");
     o.finish();
   } else r.node("output");
 
-  // spring2d-only blocks.
-  const bool spring = s.plant == "spring2d";
-  for (const char* k : {"spring", "friction", "box2d", "wall_slide"})
-    if (r.has(k) && !spring) r.fail(k, "applies only to plant: spring2d");
-  auto& sp = s.spring2d;
-  if (s.vehicle.friction) {
-    sp.friction_static = Schedule(s.vehicle.friction->static_coefficient);
-    sp.friction_kinetic = Schedule(s.vehicle.friction->kinetic_coefficient);
-  }
-  if (r.has("spring")) {
-    const MapReader m = r.map("spring");
-    sp.stiffness = m.positive("stiffness", sp.stiffness);
-    sp.damping = m.number("damping", sp.damping, 0, kInf);
-    sp.bending_stiffness = m.number("bending_stiffness", sp.bending_stiffness, 0, kInf);
-    const double k_max = spring2d_max_stiffness(s.vehicle.mass, h);
-    if (sp.stiffness > k_max)
-      m.fail("stiffness", "k = " + num(sp.stiffness) + " N/m is above the limit k_max = min(4 m / h^2, 1 N / 2^-23 m) = " +
-                              num(k_max) + " N/m that a time_step of " + num(h) + " s integrates stably (vehicle mass " +
-                              num(s.vehicle.mass) + " kg)");
-    m.finish();
-  } else r.node("spring");
-  if (spring && sp.stiffness > spring2d_max_stiffness(s.vehicle.mass, h))
-    r.fail("time_step", "the default spring stiffness " + num(sp.stiffness) + " N/m is above the limit " +
-                            num(spring2d_max_stiffness(s.vehicle.mass, h)) +
-                            " N/m (min(4 m / h^2, 1 N / 2^-23 m)): give a smaller time_step or spring.stiffness");
-  if (spring && sp.bending_stiffness > 0 && sp.bending_stiffness < s.setpoints.force.max() * s.vehicle.contact_distance)
-    s.warnings.push_back("spring.bending_stiffness " + num(sp.bending_stiffness) + " N m/rad is below N L = " +
-                         num(s.setpoints.force.max() * s.vehicle.contact_distance) +
-                         " N m/rad: the compressed arm buckles in yaw at the largest force setpoint");
-  if (r.has("friction")) {
-    const MapReader f = r.map("friction");
-    sp.friction_static = read_schedule(f, "static", sp.friction_static(0), 0, 10);
-    sp.friction_kinetic = read_schedule(f, "kinetic", sp.friction_kinetic(0), 0, 10);
-    sp.stick_velocity = f.positive("stick_velocity", sp.stick_velocity);
-    // mu_k <= mu_s at every breakpoint of either schedule.
-    std::vector<double> ts{0.0};
-    for (auto& q : sp.friction_static.points()) ts.push_back(q.first);
-    for (auto& q : sp.friction_kinetic.points()) ts.push_back(q.first);
-    for (double t : ts)
-      if (sp.friction_kinetic(t) > sp.friction_static(t) + 1e-12)
-        f.fail("kinetic", "mu_k (" + num(sp.friction_kinetic(t)) + ") must not exceed mu_s (" +
-                              num(sp.friction_static(t)) + ") at t = " + num(t) + " s");
-    f.finish();
-  } else r.node("friction");
-  if (r.has("box2d")) {
-    const MapReader b = r.map("box2d");
-    sp.velocity_iterations = static_cast<int>(b.integer("velocity_iterations", sp.velocity_iterations, 1, 500));
-    sp.position_iterations = static_cast<int>(b.integer("position_iterations", sp.position_iterations, 1, 500));
-    b.finish();
-  } else r.node("box2d");
-  if (r.has("wall_slide")) {
-    const MapReader w = r.map("wall_slide");
-    auto& g = sp.wall_slide;
-    g.enabled = true;
-    g.release_below = w.number("release_below", g.release_below, 0, 10);
-    g.kp = w.number("kp", g.kp, 0, kInf);
-    g.kd = w.number("kd", g.kd, 0, kInf);
-    g.max_roll = w.number("max_roll", g.max_roll, 0, 0.5);
-    g.roll_kp = w.number("roll_kp", g.roll_kp, 0, kInf);
-    g.roll_kd = w.number("roll_kd", g.roll_kd, 0, kInf);
-    g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
-    g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
-    w.finish();
-  } else r.node("wall_slide");
+  // The plant's own keys, read by its module; another plant's keys say whose they are.
+  const PlantModule& plant = plant_of(s);
+  for (const auto& m : registered_plants())
+    for (const auto& k : m.keys)
+      if (m.name != plant.name && r.has(k) && std::find(plant.keys.begin(), plant.keys.end(), k) == plant.keys.end())
+        r.fail(k, "applies only to plant: " + m.name);
+  if (plant.parse) s.plant_options = plant.parse(r, s);
   r.finish();
 
   resolve_gains(s);  // no scenario leaves the parser with unset gains
@@ -434,8 +365,7 @@ ContactYawDesign resolve_gains(Scenario& s) {
   cc.gains.K = d.K;
   cc.gains.N = d.N;
   cc.gains_resolved = true;
-  if (cc.type == "contact-rate" && (d.K(0, 3) == 0 || d.K(1, 1) == 0))
-    throw InputError(s.file, 0, "controller.K", "the rate form divides by K4 and K6 (eq. 28): they must not be zero");
+  if (const ControllerModule* m = find_controller(cc.type); m && m->check_gains) m->check_gains(s);
   return d;
 }
 

@@ -91,7 +91,7 @@ TEST(ContactController, RateFormEqualsTorqueFormWhenLoopsRunAtThePlantRate) {
   Scenario s;
   s.duration = 4.0;
   s.controller.rate = 1000;  // outer = inner = plant rate
-  s.controller.inner_rate = 1000;
+  s.controller.options = ContactRateOptions{1000.0, {}};
   s.setpoints.contact_yaw = Schedule({{0, 0}, {0.5, 0}, {0.5, 0.2}});
   s.setpoints.force = Schedule(8.0);
   s.initial[kPitch] = pitch_for_force(s.vehicle, 8.0);

@@ -1,8 +1,10 @@
 // tests/example/hello_spring.cpp: a scenario run on a module's plant from an installed wallpush
 // (find_package(wallpush REQUIRED COMPONENTS sim2d fit study)), and a test. Loads the scenario
 // given as argument 1 (spring-step-response.yaml) with the overrides that follow (e.g.
-// duration=3), designs its gains and runs it on the Box2D spring plant; exits 0 when the run is
+// duration=3) and runs it on the Box2D spring plant, registered the way a program registers a
+// module (one line); exits 0 when the run is
 // stable and the mean wall force is within 2 % of the force setpoint.
+#include <wallpush/registry.hpp>
 #include <wallpush/scenario.hpp>
 #include <wallpush/sim2d/spring_plant.hpp>
 
@@ -14,9 +16,9 @@
 
 int main(int argc, char** argv) try {
   if (argc < 2) return std::printf("usage: hello_spring SCENARIO.yaml [KEY=VALUE...]\n"), 2;
-  wallpush::Scenario s = wallpush::load_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
-  wallpush::resolve_gains(s);
-  const auto r = wallpush::sim2d::run_spring2d(s, nullptr);
+  wallpush::register_plant(wallpush::sim2d::spring_plant_module());  // `plant: spring2d` now parses
+  const wallpush::Scenario s = wallpush::load_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
+  const auto r = wallpush::run_on_plant(s, nullptr);
   const double setpoint = s.setpoints.force(s.duration);
   std::printf("hello spring: stable %d, force %.3f N (setpoint %.3f N), %lld steps\n", r.stable, r.force_mean,
               setpoint, static_cast<long long>(r.steps));

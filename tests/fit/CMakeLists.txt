@@ -1,8 +1,8 @@
 # tests/fit/: the identification suite (log input, lab-log writer, Ceres fits, CLI).
 file(GLOB WALLPUSH_FIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(test_fit ${WALLPUSH_FIT_TESTS})
+add_executable(test_fit ${WALLPUSH_FIT_TESTS} ${PROJECT_SOURCE_DIR}/tests/register_modules.cpp)
 target_include_directories(test_fit PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
-target_link_libraries(test_fit PRIVATE wallpush::fit wallpush::sim2d wallpush::core GTest::gtest GTest::gtest_main)
+target_link_libraries(test_fit PRIVATE wallpush_modules wallpush::fit wallpush::sim2d wallpush::core GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_fit PRIVATE
   WALLPUSH_EXE="$<TARGET_FILE:wallpush>"
   WALLPUSH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")

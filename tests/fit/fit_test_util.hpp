@@ -88,8 +88,7 @@ inline Log simulate_lab_log(const TempDir& d, const std::string& scenario, const
   Scenario s = load_scenario(scenario, sets);
   resolve_gains(s);
   LabLogSink lab(d.file(name), model, s.seed, nullptr);
-  if (s.plant == "spring2d") sim2d::run_spring2d(s, &lab);
-  else run_rigid(s, &lab);
+  run_on_plant(s, &lab);
   lab.commit();
   if (out) *out = s;
   return name.ends_with(".csv") ? read_canonical_log(d.file(name)) : read_mapped_log(load_mapping(d.file(name)));

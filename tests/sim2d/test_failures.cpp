@@ -23,7 +23,7 @@ struct FaultySpringPlant : SpringPlant {
   Where where;
   double t_bad;
   FaultySpringPlant(const Scenario& s, Where w, double tb)
-      : SpringPlant(s.vehicle, s.spring2d, s.integrator), where(w), t_bad(tb) {}
+      : SpringPlant(s.vehicle, spring_config(s), s.integrator), where(w), t_bad(tb) {}
   State step(const State& x, const Command& u, const AngularDisturbance& d, double h) const {
     State y = SpringPlant::step(x, u, d, h);
     if (y.t >= t_bad - 1e-12) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "wallpush/run.hpp"
@@ -363,14 +364,132 @@ void SpringPlant::Metrics::write(std::vector<std::pair<std::string, double>>& ou
 }
 
 RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller) {
-  const SpringPlant plant(s.vehicle, s.spring2d, s.integrator);
+  const Spring2dConfig cfg = spring_config(s);
+  const SpringPlant plant(s.vehicle, cfg, s.integrator);
   // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
-  if (!controller && s.spring2d.wall_slide.enabled) {
-    WallSlideController slide(make_controller(s), s.vehicle.contact_distance, s.spring2d.wall_slide,
-                              s.spring2d.friction_static);
+  if (!controller && cfg.wall_slide.enabled) {
+    WallSlideController slide(make_controller(s), s.vehicle.contact_distance, cfg.wall_slide, cfg.friction_static);
     return run_scenario(s, plant, plant.initial_state(s.initial), sink, &slide);
   }
   return run_scenario(s, plant, plant.initial_state(s.initial), sink, controller);
+}
+
+namespace {
+
+/// The defaults, with the vehicle's friction coefficients when it gives them.
+Spring2dConfig spring_defaults(const VehicleParams& v) {
+  Spring2dConfig c;
+  if (v.friction) {
+    c.friction_static = Schedule(v.friction->static_coefficient);
+    c.friction_kinetic = Schedule(v.friction->kinetic_coefficient);
+  }
+  return c;
+}
+
+}  // namespace
+
+Spring2dConfig spring_config(const Scenario& s) {
+  if (!s.plant_options.has_value()) return spring_defaults(s.vehicle);  // a scenario built in code
+  return options_of<Spring2dConfig>(s.plant_options, "plant spring2d");
+}
+
+namespace {
+
+/// The keys spring, friction, box2d and wall_slide of a scenario (README "Scenario reference").
+Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double h = s.time_step;
+  Spring2dConfig sp = spring_defaults(s.vehicle);
+  if (r.has("spring")) {
+    const MapReader m = r.map("spring");
+    sp.stiffness = m.positive("stiffness", sp.stiffness);
+    sp.damping = m.number("damping", sp.damping, 0, kInf);
+    sp.bending_stiffness = m.number("bending_stiffness", sp.bending_stiffness, 0, kInf);
+    const double k_max = spring2d_max_stiffness(s.vehicle.mass, h);
+    if (sp.stiffness > k_max)
+      m.fail("stiffness", "k = " + format_number(sp.stiffness) + " N/m is above the limit k_max = min(4 m / h^2, 1 N / 2^-23 m) = " +
+                              format_number(k_max) + " N/m that a time_step of " + format_number(h) + " s integrates stably (vehicle mass " +
+                              format_number(s.vehicle.mass) + " kg)");
+    m.finish();
+  } else r.node("spring");
+  if (sp.stiffness > spring2d_max_stiffness(s.vehicle.mass, h))
+    r.fail("time_step", "the default spring stiffness " + format_number(sp.stiffness) + " N/m is above the limit " +
+                            format_number(spring2d_max_stiffness(s.vehicle.mass, h)) +
+                            " N/m (min(4 m / h^2, 1 N / 2^-23 m)): give a smaller time_step or spring.stiffness");
+  if (sp.bending_stiffness > 0 && sp.bending_stiffness < s.setpoints.force.max() * s.vehicle.contact_distance)
+    s.warnings.push_back("spring.bending_stiffness " + format_number(sp.bending_stiffness) + " N m/rad is below N L = " +
+                         format_number(s.setpoints.force.max() * s.vehicle.contact_distance) +
+                         " N m/rad: the compressed arm buckles in yaw at the largest force setpoint");
+  if (r.has("friction")) {
+    const MapReader f = r.map("friction");
+    sp.friction_static = read_schedule(f, "static", sp.friction_static(0), 0, 10);
+    sp.friction_kinetic = read_schedule(f, "kinetic", sp.friction_kinetic(0), 0, 10);
+    sp.stick_velocity = f.positive("stick_velocity", sp.stick_velocity);
+    // mu_k <= mu_s at every breakpoint of either schedule.
+    std::vector<double> ts{0.0};
+    for (auto& q : sp.friction_static.points()) ts.push_back(q.first);
+    for (auto& q : sp.friction_kinetic.points()) ts.push_back(q.first);
+    for (double t : ts)
+      if (sp.friction_kinetic(t) > sp.friction_static(t) + 1e-12)
+        f.fail("kinetic", "mu_k (" + format_number(sp.friction_kinetic(t)) + ") must not exceed mu_s (" +
+                              format_number(sp.friction_static(t)) + ") at t = " + format_number(t) + " s");
+    f.finish();
+  } else r.node("friction");
+  if (r.has("box2d")) {
+    const MapReader b = r.map("box2d");
+    sp.velocity_iterations = static_cast<int>(b.integer("velocity_iterations", sp.velocity_iterations, 1, 500));
+    sp.position_iterations = static_cast<int>(b.integer("position_iterations", sp.position_iterations, 1, 500));
+    b.finish();
+  } else r.node("box2d");
+  if (r.has("wall_slide")) {
+    const MapReader w = r.map("wall_slide");
+    auto& g = sp.wall_slide;
+    g.enabled = true;
+    g.release_below = w.number("release_below", g.release_below, 0, 10);
+    g.kp = w.number("kp", g.kp, 0, kInf);
+    g.kd = w.number("kd", g.kd, 0, kInf);
+    g.max_roll = w.number("max_roll", g.max_roll, 0, 0.5);
+    g.roll_kp = w.number("roll_kp", g.roll_kp, 0, kInf);
+    g.roll_kd = w.number("roll_kd", g.roll_kd, 0, kInf);
+    g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
+    g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
+    w.finish();
+  } else r.node("wall_slide");
+  return sp;
+}
+
+/// Slip shading on the end-effector position and the friction use.
+std::vector<PlotSpec> spring_plots(const Scenario& s) {
+  std::vector<PlotSpec> p;
+  PlotSpec pos{"ee_position.png", s.name + ": end-effector along the wall (shaded: slipping)", "position (m)",
+               {{"ee_y", "end-effector y (along the wall)"}, {"ee_x", "end-effector x (wall normal)"}}};
+  pos.shade_column = "stick";
+  pos.shade_title = "slipping";
+  p.push_back(pos);
+  PlotSpec ratio{"force_ratio.png", s.name + ": friction use |lateral/normal| against mu_s and mu_k (shaded: slipping)",
+                 "ratio (-)",
+                 {{"force_ratio", "|F_{lateral} / F_{normal}| (Box2D contact)"},
+                  {"mu_static", "{/Symbol m}_s"},
+                  {"mu_kinetic", "{/Symbol m}_k"}}};
+  ratio.shade_column = "stick";
+  ratio.shade_title = "slipping";
+  p.push_back(ratio);
+  return p;
+}
+
+}  // namespace
+
+PlantModule spring_plant_module() {
+  PlantModule m;
+  m.name = "spring2d";
+  m.description = "centre of mass and end-effector on a spring arm in Box2D, static/kinetic friction (section 10.2)";
+  m.keys = {"spring", "friction", "box2d", "wall_slide"};
+  m.parse = [](const MapReader& r, Scenario& s) -> std::any { return parse_spring2d(r, s); };
+  m.run = run_spring2d;
+  m.extra_columns = SpringPlant::kExtraColumns.size();
+  m.plots = spring_plots;
+  m.min_static_friction = [](const Scenario& s) { return spring_config(s).friction_static.min(); };
+  return m;
 }
 
 }  // namespace wallpush::sim2d

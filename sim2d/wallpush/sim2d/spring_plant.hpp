@@ -52,10 +52,39 @@
 #include "wallpush/scenario.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
+#include "wallpush/sim2d/wall_slide_controller.hpp"
 
 namespace wallpush::sim2d {
 
 struct Box2dWorld;  // the Box2D world of a run (spring_plant.cpp)
+
+/// Largest axial arm stiffness (N/m) the spring plant integrates at step h (s) with a vehicle
+/// of mass m (kg): the smaller of
+///   4 m / h^2     the arm's mode against the wall (omega^2 = k / m) resolved by the step,
+///                 omega h <= 2 (5.6e6 N/m for 1.4 kg at 1 ms); beyond it Box2D's implicit soft
+///                 spring no longer integrates the mode (numerical damping omega h / 2 > 1)
+///   1 N / 2^-23 m one float step of Box2D's positions near 1 m (1.19e-7 m) must stay below the
+///                 deflection of 1 N (8.4e6 N/m); beyond it l - r and the force are float noise.
+/// Measured (1.4 kg, 33 g, 1 ms, 7 N): the normal force within 1e-5 relative up to 2e6 N/m,
+/// 0.5 % off at 1e7, 2 % at 1e8. See sim2d/README.md.
+inline double spring2d_max_stiffness(double vehicle_mass, double h) {
+  const double resolved = 4.0 * vehicle_mass / (h * h), float_resolution = 1.0 / 0x1p-23;
+  return resolved < float_resolution ? resolved : float_resolution;
+}
+
+/// The spring plant's options (`plant: spring2d`: the scenario keys spring, friction, box2d,
+/// wall_slide, read by spring_plant_module's parser); plain data with defaults, SI units.
+struct Spring2dConfig {
+  double stiffness = 1.0e5;       ///< axial arm stiffness k, N/m (eq. 34): 0.15 mm at 15 N
+  double damping = 60.0;          ///< axial damping, N s/m
+  double bending_stiffness = 0;   ///< optional yaw stiffness of the arm about the wrist, N m/rad (0 = rigid in yaw)
+  Schedule friction_static{kDefaultStaticFriction}, friction_kinetic{kDefaultKineticFriction};  ///< mu_s(t), mu_k(t) <= mu_s(t)
+  double stick_velocity = 1e-3;   ///< sliding speed below which the contact sticks again, m/s
+  int velocity_iterations = 30;   ///< Box2D solver iterations (see sim2d/README)
+  int position_iterations = 10;
+  WallSlideConfig wall_slide;     ///< optional wall-slide controller
+};
+
 
 /// Radius of the end-effector's circle, m (its size does not enter the model: it is rigid in
 /// rotation and its centre is the contact point's position).
@@ -143,5 +172,13 @@ class SpringPlant {
 /// Runs a scenario on the spring plant (the scenario's initial angles, its controller unless
 /// one is given; with `wall_slide:` the scenario's controller inside the wall-slide controller).
 RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
+
+/// The spring plant's options in a parsed scenario (its defaults when the scenario was built in
+/// code); throws std::logic_error for a scenario of another plant's options.
+Spring2dConfig spring_config(const Scenario& s);
+
+/// Registry entry (registry.hpp): `plant: spring2d`, keys spring, friction, box2d, wall_slide.
+/// A program registers it with register_plant(sim2d::spring_plant_module()).
+PlantModule spring_plant_module();
 
 }  // namespace wallpush::sim2d

@@ -24,6 +24,22 @@
 
 namespace wallpush::sim2d {
 
+/// `wall_slide:` (plant: spring2d): the gains of the wall-slide controller wrapped around the
+/// contact controller. Released brake = mu_s(t) of the
+/// scenario's friction schedule below `release_below` (the controller plans the brake).
+struct WallSlideConfig {
+  bool enabled = false;       ///< true when the scenario has a `wall_slide:` block
+  double release_below = 0.3; ///< mu_s under which the brake counts as released (slide mode)
+  double kp = 1.5;            ///< roll setpoint per m of lateral tip error, rad/m
+  double kd = 1.0;            ///< roll setpoint per m/s of tip velocity, rad s/m
+  double max_roll = 0.03;     ///< largest |roll setpoint| while sliding, rad
+  double roll_kp = 3.0;       ///< roll PD while sliding, N m/rad
+  double roll_kd = 0.4;       ///< N m s/rad
+  double yaw_kp = 6.0;        ///< contact-yaw hold while sliding, N m/rad (> N r: see the header)
+  double yaw_kd = 0.8;        ///< N m s/rad
+};
+
+
 class WallSlideController : public Controller {
  public:
   /// `inner`: the contact controller to wrap; `arm_length`: r, m; `brake`: mu_s(t).

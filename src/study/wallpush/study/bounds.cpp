@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "wallpush/registry.hpp"
 #include "wallpush/rigid_model.hpp"
 #include "wallpush/vehicle.hpp"
 
@@ -21,7 +22,10 @@ StaticBounds static_bounds(const Scenario& s) {
   const double thrust = v.mass * kGravity / std::cos(theta);
   double f[3];
   rigid_wall_force(psi, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, theta, thrust, c, f);
-  b.mu_static = s.spring2d.friction_static.min();
+  const PlantModule& plant = plant_of(s);
+  b.mu_static = plant.min_static_friction ? plant.min_static_friction(s)
+                : s.vehicle.friction             ? s.vehicle.friction->static_coefficient
+                                                 : kDefaultStaticFriction;
   b.friction_margin = b.mu_static * f[0] - std::hypot(f[1], f[2]);
   return b;
 }

@@ -1,0 +1,19 @@
+// app/modules.cpp: one registration line per module outside the core (the core registers the
+// rigid plant and the contact, contact-rate and baseline controllers itself).
+#include "modules.hpp"
+
+#include <mutex>
+
+#include "wallpush/registry.hpp"
+#include "wallpush/sim2d/spring_plant.hpp"
+
+namespace wallpush::app {
+
+void register_modules() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    register_plant(sim2d::spring_plant_module());
+  });
+}
+
+}  // namespace wallpush::app

@@ -43,7 +43,7 @@ class RigidPlant {
 
   /// One step of length h (s) with u and w held constant.
   State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
-    const auto f = [&](const Array& xs) { return derivative_of(xs, u, w); };
+    const auto f = [&](const Array& xs) __attribute__((always_inline)) { return derivative_of(xs, u, w); };
     return State(integrate_step(integrator_, to_array(x), f, h).data());
   }
 

@@ -31,6 +31,7 @@ add_subdirectory(src)
 # The plant, identification and study modules (each depends on the core only), then the
 # program that composes them.
 add_subdirectory(sim2d)
+add_subdirectory(multibody)
 add_subdirectory(fit)
 add_subdirectory(src/study)
 add_subdirectory(src/app)

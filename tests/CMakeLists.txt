@@ -15,6 +15,7 @@ gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # Module suites live in their own folders with their own CMakeLists.txt.
 add_subdirectory(sim2d)
 add_subdirectory(conformance)
+add_subdirectory(multibody)
 add_subdirectory(fit)
 add_subdirectory(study)
 add_subdirectory(fuzz)

@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "wallpush/registry.hpp"
+#include "wallpush/multibody/multibody_plant.hpp"
 #include "wallpush/sim2d/spring_plant.hpp"
 
 namespace wallpush::app {
@@ -13,6 +14,7 @@ void register_modules() {
   static std::once_flag once;
   std::call_once(once, [] {
     register_plant(sim2d::spring_plant_module());
+    register_plant(multibody::multibody_plant_module());
   });
 }
 

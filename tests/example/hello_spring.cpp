@@ -1,9 +1,10 @@
 // tests/example/hello_spring.cpp: a scenario run on a module's plant from an installed wallpush
-// (find_package(wallpush REQUIRED COMPONENTS sim2d fit study)), and a test. Loads the scenario
+// (find_package(wallpush REQUIRED COMPONENTS sim2d multibody fit study)), and a test. Loads the scenario
 // given as argument 1 (spring-step-response.yaml) with the overrides that follow (e.g.
-// duration=3) and runs it on the Box2D spring plant, registered the way a program registers a
-// module (one line); exits 0 when the run is
+// duration=3) and runs it on the Box2D spring plant and on the exact multibody plant, each
+// registered the way a program registers a module (one line); exits 0 when the run is
 // stable and the mean wall force is within 2 % of the force setpoint.
+#include <wallpush/multibody/multibody_plant.hpp>
 #include <wallpush/registry.hpp>
 #include <wallpush/scenario.hpp>
 #include <wallpush/sim2d/spring_plant.hpp>
@@ -17,12 +18,20 @@
 int main(int argc, char** argv) try {
   if (argc < 2) return std::printf("usage: hello_spring SCENARIO.yaml [KEY=VALUE...]\n"), 2;
   wallpush::register_plant(wallpush::sim2d::spring_plant_module());  // `plant: spring2d` now parses
+  wallpush::register_plant(wallpush::multibody::multibody_plant_module());  // and `plant: multibody`
   const wallpush::Scenario s = wallpush::load_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
   const auto r = wallpush::run_on_plant(s, nullptr);
   const double setpoint = s.setpoints.force(s.duration);
   std::printf("hello spring: stable %d, force %.3f N (setpoint %.3f N), %lld steps\n", r.stable, r.force_mean,
               setpoint, static_cast<long long>(r.steps));
-  const bool ok = r.stable && r.steps > 0 && std::abs(r.force_mean - setpoint) < 0.02 * setpoint;
+  // The same push on the exact multibody plant (the scenario's spring keys do not apply there).
+  wallpush::Scenario m = s;
+  m.plant = "multibody";
+  m.plant_options.reset();
+  const auto rm = wallpush::run_on_plant(m, nullptr);
+  std::printf("hello multibody: stable %d, force %.3f N\n", rm.stable, rm.force_mean);
+  const bool ok = r.stable && r.steps > 0 && std::abs(r.force_mean - setpoint) < 0.02 * setpoint && rm.stable &&
+                  std::abs(rm.force_mean - setpoint) < 0.02 * setpoint;
   return ok ? 0 : 1;
 } catch (const std::exception& e) {
   return std::printf("hello spring: %s\n", e.what()), 1;

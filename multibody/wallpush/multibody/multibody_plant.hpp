@@ -1,0 +1,90 @@
+// wallpush/multibody/multibody_plant.hpp: `plant: multibody`, the exact rigid-body dynamics of
+// the vehicle on its arm (multibody_model.hpp, eqs. M1-M11), beside the report's `rigid` model.
+// Same outputs, setpoints, disturbance convention, saturation, integrators and controllers as
+// the rigid plant; the controllers measure the vehicle's ZYX Euler roll and pitch (M10, M11).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <span>
+#include <string_view>
+
+#include "wallpush/integrator.hpp"
+#include "wallpush/multibody/multibody_model.hpp"
+#include "wallpush/registry.hpp"
+#include "wallpush/rigid_plant.hpp"
+#include "wallpush/types.hpp"
+#include "wallpush/vehicle.hpp"
+
+namespace wallpush {
+struct Scenario;
+}
+
+namespace wallpush::multibody {
+
+/// The state [Psi, Psi', Theta, Theta', rho, rho', s, s'] (MultibodyIndex), rad and rad/s.
+using MultibodyState = Eigen::Matrix<double, kMultibodyStateSize, 1>;
+
+/// The coefficients of a vehicle: mass, r, g and the section 3 principal inertias.
+MultibodyCoefficients<double> multibody_coefficients(const VehicleParams& v);
+
+/// The multibody plant (satisfies wallpush::Plant).
+class MultibodyPlant {
+ public:
+  using State = MultibodyState;
+  /// The two coordinates the rigid model has no name for: the arm's roll about its own axis and
+  /// the servo angle, rad.
+  static constexpr std::array<const char*, 2> kExtraColumns{"arm_roll", "servo_angle"};
+
+  MultibodyPlant(const VehicleParams& vehicle, Integrator integrator);
+  static constexpr std::string_view name() { return "multibody"; }
+
+  /// The state whose measured angles and rates (Euler roll and pitch, contact yaw and pitch)
+  /// are those of a rigid-plant state x0 (RigidIndex order): rho and s solved by Newton's method
+  /// from (M10), their rates from (M11). Throws std::invalid_argument when no such state exists
+  /// (|pitch| >= pi/2).
+  State initial_state(const RigidState& x0) const;
+
+  /// One step of h (s) under the held command and the disturbance (rad/s^2 on contact yaw,
+  /// contact pitch, roll and pitch, applied to Psi, Theta, rho and s: eq. M8).
+  State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
+    const auto f = [&](const Array& xs) __attribute__((always_inline)) {
+      const double wa[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
+      Array d;
+      multibody_derivative(xs, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, wa, coeff_,
+                           [&d](int i, double v) { d[i] = v; });
+      return d;
+    };
+    Array a;
+    for (int i = 0; i < kMultibodyStateSize; ++i) a[i] = x[i];
+    return State(integrate_step(integrator_, a, f, h).data());
+  }
+
+  /// Contact yaw and pitch with their rates, the vehicle's ZYX Euler angles with theirs, the
+  /// centre of mass p and p' in W.
+  Measurement measure(const State& x) const;
+  /// (M9): the force on the wall in W, N.
+  WallForce wall_force(const State& x, const Command& u) const;
+  /// Contact yaw, contact pitch and the Euler roll and pitch.
+  MonitoredAngles angles(const State& x) const;
+  static bool finite(const State& x) { return x.allFinite(); }
+  void extra_values(const State& x, std::span<double> out) const {
+    out[0] = x[kRho];
+    out[1] = x[kServo];
+  }
+  const MultibodyCoefficients<double>& coefficients() const { return coeff_; }
+
+ private:
+  using Array = std::array<double, kMultibodyStateSize>;
+  MultibodyCoefficients<double> coeff_;
+  Integrator integrator_;
+};
+
+/// Runs a scenario on the multibody plant (its controller unless one is given).
+RunSummary run_multibody(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
+
+/// Registry entry: `plant: multibody`, no keys of its own. A program registers it with
+/// register_plant(multibody::multibody_plant_module()).
+PlantModule multibody_plant_module();
+
+}  // namespace wallpush::multibody

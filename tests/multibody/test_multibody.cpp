@@ -127,20 +127,39 @@ TEST(MultibodyPlant, InitialStateMeasuresTheRigidStatesAngles) {
   EXPECT_NEAR(y.pitch_rate, -0.2, 1e-9);
 }
 
-/// Contact yaw of a scenario run (report-step-response with `sets`), one value per ms.
-std::vector<double> contact_yaw_of(const std::vector<std::string>& sets) {
+/// A scenario run (report-step-response with the 0.08 rad contact-yaw step at 0.4 s, RK4, rows
+/// at 1 kHz, and `sets`): its contact yaw and lateral force, one value per ms, and its summary.
+struct StepRun {
+  std::vector<double> yaw, lateral;
+  RunSummary summary;
+};
+StepRun step_run(const std::vector<std::string>& sets, double duration = 4.0) {
   struct Rows : SampleSink {
-    std::vector<double> yaw;
-    void columns(const std::vector<std::string>&) override {}
-    void row(std::span<const double> v) override { yaw.push_back(v[1]); }
+    std::size_t yaw = 0, lateral = 0;
+    StepRun* out = nullptr;
+    void columns(const std::vector<std::string>& names) override {
+      yaw = std::find(names.begin(), names.end(), "contact_yaw") - names.begin();
+      lateral = std::find(names.begin(), names.end(), "force_lateral") - names.begin();
+    }
+    void row(std::span<const double> v) override {
+      out->yaw.push_back(v[yaw]);
+      out->lateral.push_back(v[lateral]);
+    }
   } rows;
-  std::vector<std::string> all{"integrator=rk4", "duration=4", "output.rate=1000",
+  StepRun r;
+  rows.out = &r;
+  std::vector<std::string> all{"integrator=rk4", "duration=" + std::to_string(duration), "output.rate=1000",
                                "setpoints.contact_yaw=[[0, 0], [0.4, 0], [0.4, 0.08]]"};
   all.insert(all.end(), sets.begin(), sets.end());
   const Scenario s = load_scenario(std::string(WALLPUSH_SCENARIOS) + "/report-step-response.yaml", all);
-  const RunSummary r = run_on_plant(s, &rows);
-  EXPECT_TRUE(r.stable);
-  return rows.yaw;
+  r.summary = run_on_plant(s, &rows);
+  return r;
+}
+
+double peak(const std::vector<double>& v, bool absolute = false) {
+  double m = 0;
+  for (double x : v) m = std::max(m, absolute ? std::abs(x) : x);
+  return m;
 }
 
 TEST(MultibodyPlant, AgreesWithTheReportsModelWhenHardlyPitched) {
@@ -149,7 +168,7 @@ TEST(MultibodyPlant, AgreesWithTheReportsModelWhenHardlyPitched) {
   // the two plants agree; at 15 N they do not (issue 12's table: 0.0803 / 0.0955 rad peaks).
   const auto peak_difference = [](double force) {
     const auto f = "setpoints.force=" + std::to_string(force);
-    const auto rigid = contact_yaw_of({f, "plant=rigid"}), exact = contact_yaw_of({f, "plant=multibody"});
+    const auto rigid = step_run({f, "plant=rigid"}).yaw, exact = step_run({f, "plant=multibody"}).yaw;
     EXPECT_EQ(rigid.size(), exact.size());
     double worst = 0, peak_r = 0, peak_m = 0;
     for (std::size_t k = 0; k < std::min(rigid.size(), exact.size()); ++k) {
@@ -165,6 +184,40 @@ TEST(MultibodyPlant, AgreesWithTheReportsModelWhenHardlyPitched) {
   EXPECT_GT(large[0], 0.01);
   EXPECT_NEAR(large[1], 0.0803, 5e-4);  // the rigid plant: the report's model
   EXPECT_NEAR(large[2], 0.0955, 1e-3);  // the exact plant, as the independent MuJoCo model of the issue
+}
+
+TEST(MultibodyPlant, WhatTheReportsModelMisses) {
+  // Issue 12, point 3: the 0.08 rad contact-yaw step under the report's gains (designed on
+  // eq. 17), no motor limits, 6 s, from 2 to 31 N on both plants. Prints the README's table
+  // (ctest -R WhatTheReportsModelMisses -V). The exact plant overshoots more and pushes harder
+  // sideways, increasingly with the force up to 24 N (19 % at 15 N: the issue's MuJoCo figure;
+  // above 20 % from 20 N), settles
+  // later, and no longer settles within 2 % by 6 s from 28 N; both stay stable to 31 N.
+  std::printf("| force (N) | contact-yaw peak, rigid / multibody (rad) | lateral force peak, rigid / multibody (N) | "
+              "settling (2 %%), rigid / multibody (s) |\n|---|---|---|---|\n");
+  double last_ratio = 0;
+  for (double F : {2.0, 6.0, 10.0, 15.0, 20.0, 24.0, 28.0, 31.0}) {
+    const auto f = "setpoints.force=" + std::to_string(F);
+    const StepRun r = step_run({f, "plant=rigid"}, 6.0), m = step_run({f, "plant=multibody"}, 6.0);
+    const auto settle = [](const RunSummary& s) {
+      return s.settling_time_contact_yaw ? std::to_string(*s.settling_time_contact_yaw).substr(0, 4) : std::string("> 5.6");
+    };
+    std::printf("| %.0f | %.4f / %.4f | %.3f / %.3f | %s / %s |\n", F, peak(r.yaw), peak(m.yaw), peak(r.lateral, true),
+                peak(m.lateral, true), settle(r.summary).c_str(), settle(m.summary).c_str());
+    EXPECT_TRUE(r.summary.stable && m.summary.stable) << F;
+    const double ratio = peak(m.lateral, true) / peak(r.lateral, true);
+    if (F >= 6) {
+      EXPECT_GT(peak(m.yaw), peak(r.yaw) + 0.003) << F;
+      if (F <= 24) EXPECT_GT(ratio, last_ratio) << F;  // the lateral force the report misses grows with the force
+      if (F >= 20) EXPECT_GT(ratio, 1.2) << F;          // and stays above 20 % beyond
+    }
+    if (F == 15.0) {
+      EXPECT_NEAR(peak(m.yaw) / peak(r.yaw), 1.19, 0.01);
+      EXPECT_NEAR(ratio, 1.19, 0.01);
+    }
+    if (F >= 28) EXPECT_FALSE(m.summary.settling_time_contact_yaw.has_value()) << F;
+    last_ratio = ratio;
+  }
 }
 
 TEST(MultibodyVsMujoco, OpenLoopRandomTorques) {

@@ -1,5 +1,6 @@
-// app/cmd_design.cpp: `wallpush design [--vehicle FILE] [--force-range LO HI] [--json]`:
+// app/cmd_design.cpp: `wallpush design [--vehicle FILE] [--force-range LO HI] [--model M] [--json]`:
 // the contact-yaw LQR design of section 4.2/5.1 (A, B, Q, R, K, N, closed-loop poles).
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -18,6 +19,7 @@ struct DesignOptions {
   std::vector<double> force_range{2.0, 15.0};
   std::vector<double> q{1, 0, 1, 0}, r{1, 5};
   bool json = false, report_matrices = false;
+  std::string model = "report";
 };
 
 /// The report's printed, rounded matrices: eq. 17's A (eq. 20 has a misprint) and eq. 21's B.
@@ -43,6 +45,15 @@ int do_design(const DesignOptions& o) {
     if (!(x > 0)) throw InputError("", 0, "--R", "diagonal weights must be > 0");
   in.Q = Eigen::Vector4d(o.q[0], o.q[1], o.q[2], o.q[3]).asDiagonal();
   in.R = Eigen::Vector2d(o.r[0], o.r[1]).asDiagonal();
+  const auto models = design_model_names();
+  if (std::find(models.begin(), models.end(), o.model) == models.end()) {
+    std::string list;
+    for (const auto& m : models) list += (list.empty() ? "" : ", ") + m;
+    throw InputError("", 0, "--model", "must be one of " + list + ", not '" + o.model + "'");
+  }
+  in.model = o.model;
+  if (o.report_matrices && o.model != "report")
+    throw InputError("", 0, "--report-matrices", "gives the report's printed matrices: it cannot go with --model " + o.model);
   if (o.report_matrices) report_matrices(&in);
   const ContactYawDesign d = design_contact_yaw(v, in);
   if (!d.ok()) throw InputError(o.vehicle, 0, "", "the contact-yaw LQR design failed: " + d.message);
@@ -71,7 +82,8 @@ int do_design(const DesignOptions& o) {
             << "; model: " << d.model_source << "\n"
             << "theta_bar = " << d.theta_bar << " rad (eq. 12), T = " << d.thrust << " N (eq. 13)\n"
             << "x = [Psi (rad), Psi' (rad/s), phi (rad), phi' (rad/s)], u = [tau_phi, tau_psi] (N m)\n"
-            << "A (eq. 17) =\n" << d.A.format(f) << "\nB (eq. 21) =\n" << d.B.format(f) << "\nQ =\n" << d.Q.format(f)
+            << (o.model == "report" ? "A (eq. 17) =\n" : "A (exact model, linearised) =\n") << d.A.format(f)
+            << (o.model == "report" ? "\nB (eq. 21) =\n" : "\nB (exact model, linearised) =\n") << d.B.format(f) << "\nQ =\n" << d.Q.format(f)
             << "\nR =\n" << d.R.format(f) << "\nK (eq. 24) =\n" << d.K.format(f) << "\nN (eq. 25) =\n"
             << d.N.format(f) << "\nclosed-loop poles (1/s):\n";
   for (int i = 0; i < d.closed_loop_poles.size(); ++i)
@@ -89,6 +101,9 @@ void register_design(CLI::App& app, Commands& cmds) {
   c->add_option("--force-range", o->force_range, "LO HI: force range in N whose pitch extremes are averaged (eq. 12); default 2 15")->expected(2);
   c->add_option("--Q", o->q, "Diagonal of Q for [Psi, Psi', phi, phi'] (default 1 0 1 0)")->expected(4);
   c->add_option("--R", o->r, "Diagonal of R for [tau_phi, tau_psi] (default 1 5)")->expected(2);
+  c->add_option("--model", o->model,
+                 "Model A and B are derived from: report (eq. 17, the rigid plant's) or multibody (the exact dynamics "
+                 "linearised at the design pitch); default report");
   c->add_flag("--report-matrices", o->report_matrices, "Use the report's printed, rounded A (eq. 17) and B (eq. 21) instead of deriving them");
   c->add_flag("--json", o->json, "Print JSON (keys theta_bar, thrust, A, B, Q, R, K, N, closed_loop_poles)");
   c->callback([o, &cmds] { cmds.action = [o] { return do_design(*o); }; });

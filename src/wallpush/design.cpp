@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "wallpush/registry.hpp"
+
 namespace wallpush {
 
 double design_pitch(const VehicleParams& v, double force_lo, double force_hi) {
@@ -27,8 +29,19 @@ ContactYawDesign design_contact_yaw(const VehicleParams& v, const DesignInputs& 
   ContactYawDesign d;
   d.theta_bar = design_pitch(v, in.force_lo, in.force_hi);
   d.thrust = v.mass * kGravity / std::cos(d.theta_bar);
-  contact_yaw_model(v, d.theta_bar, &d.A, &d.B);
-  d.model_source = "derived from the vehicle";
+  if (in.model == "report") {
+    contact_yaw_model(v, d.theta_bar, &d.A, &d.B);
+    d.model_source = "derived from the vehicle";
+  } else {
+    const PlantModule* p = find_plant(in.model);
+    if (!p || !p->contact_yaw_linearisation) {
+      d.status = RiccatiStatus::bad_input;
+      d.message = "no registered plant '" + in.model + "' offers a contact-yaw linearisation";
+      return d;
+    }
+    p->contact_yaw_linearisation(v, d.theta_bar, &d.A, &d.B);
+    d.model_source = "derived from the vehicle, linearised " + in.model + " model";
+  }
   if (in.A || in.B) {
     if (in.A) d.A = *in.A;
     if (in.B) d.B = *in.B;
@@ -36,7 +49,7 @@ ContactYawDesign design_contact_yaw(const VehicleParams& v, const DesignInputs& 
   }
   d.Q = in.Q;
   d.R = in.R;
-  if (d.A.col(0).norm() != 0.0) {
+  if (d.A.col(0).norm() > 1e-12 * d.A.norm()) {
     d.status = RiccatiStatus::bad_input;
     d.message = "the first column of A must be zero (contact yaw is the integral of its rate, eq. 17); "
                 "the setpoint scaling N of eq. 25 relies on it";

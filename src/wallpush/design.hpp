@@ -29,6 +29,9 @@ struct DesignInputs {
   Eigen::Matrix2d R = Eigen::Vector2d(1, 5).asDiagonal();        ///< eq. 23
   std::optional<Eigen::Matrix4d> A;              ///< given A (e.g. the report's eq. 17), else derived
   std::optional<Eigen::Matrix<double, 4, 2>> B;  ///< given B (eq. 21), else derived
+  /// The model A and B are derived from: "report" (eq. 17) or a registered plant's name whose
+  /// module linearises itself (design_model_names(), e.g. "multibody": the exact dynamics).
+  std::string model = "report";
 };
 
 /// Result of the contact-yaw design; `status` from the Riccati solver.
@@ -56,7 +59,7 @@ void contact_yaw_model(const VehicleParams& v, double theta_bar, Eigen::Matrix4d
 /// Eq. 12's theta_bar for a force range, rad.
 double design_pitch(const VehicleParams& v, double force_lo, double force_hi);
 
-/// Runs the design. Never throws; check ok().
+/// Runs the design. Never throws; check ok() (an unknown `model` is status bad_input).
 ContactYawDesign design_contact_yaw(const VehicleParams& v, const DesignInputs& in);
 
 }  // namespace wallpush

@@ -75,6 +75,13 @@ const ControllerModule& controller_of(const Scenario& s) {
   throw std::logic_error("controller '" + s.controller.type + "' is not registered in this program");
 }
 
+std::vector<std::string> design_model_names() {
+  std::vector<std::string> n{"report"};
+  for (const auto& p : modules().plants)
+    if (p.contact_yaw_linearisation && p.name != "rigid") n.push_back(p.name);
+  return n;
+}
+
 RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* controller) {
   return plant_of(s).run(s, sink, controller);
 }

@@ -18,9 +18,12 @@
 #include <typeinfo>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "wallpush/controller.hpp"
 #include "wallpush/plots.hpp"
 #include "wallpush/simulation.hpp"
+#include "wallpush/vehicle.hpp"
 #include "wallpush/yaml_reader.hpp"
 
 namespace wallpush {
@@ -47,6 +50,11 @@ struct PlantModule {
   /// Smallest static friction coefficient over the run, for the sweep's analytic bounds; empty:
   /// the vehicle's `friction.static` (or the default 0.8).
   std::function<double(const Scenario& s)> min_static_friction;
+  /// The contact-yaw subsystem of this plant linearised at design pitch theta_bar (rad), in the
+  /// design's coordinates [Psi, Psi', phi, phi'] with inputs [tau_phi, tau_psi] (design.hpp):
+  /// what `controller.lqr.model: <name>` designs on. Empty: the plant offers none.
+  std::function<void(const VehicleParams& v, double theta_bar, Eigen::Matrix4d* A, Eigen::Matrix<double, 4, 2>* B)>
+      contact_yaw_linearisation;
 };
 
 /// A controller module: what `controller.type: <name>` selects.
@@ -92,6 +100,10 @@ const ControllerModule* find_controller(const std::string& name);
 const PlantModule& plant_of(const Scenario& s);
 /// The scenario's controller module (as plant_of).
 const ControllerModule& controller_of(const Scenario& s);
+
+/// The names `controller.lqr.model` accepts: "report" (eq. 17) and every registered plant other
+/// than the rigid one (whose linearisation eq. 17 is) that offers a contact-yaw linearisation.
+std::vector<std::string> design_model_names();
 
 /// Runs the scenario on the plant it names (controller: a caller's own, else the scenario's).
 RunSummary run_on_plant(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "wallpush/design.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/rigid_plant.hpp"
 
@@ -26,6 +27,7 @@ PlantModule rigid_plant_module() {
   m.description = "the report's rigid model (eqs. 1-18): arm rigidly attached at the contact point";
   m.run = run_rigid;
   m.extra_columns = RigidPlant::kExtraColumns.size();
+  m.contact_yaw_linearisation = contact_yaw_model;  // eq. 17: `lqr.model: report`
   return m;
 }
 

@@ -176,6 +176,7 @@ void parse_controller(const MapReader& c, Scenario& s, const std::string& base_d
       if (c.has(k)) c.fail(k, "type: " + own.name + " does not use the contact-yaw gains");
   if (c.has("lqr")) {
     const MapReader l = c.map("lqr");
+    cc.design.model = l.choice("model", cc.design.model, design_model_names());
     if (l.has("Q")) {
       cc.design.Q = read_matrix<4, 4>(l, "Q", true);
       if (!cc.design.Q.isApprox(cc.design.Q.transpose())) l.fail("Q", "must be symmetric");

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "wallpush/multibody/multibody_linear.hpp"
 #include "wallpush/run.hpp"
 
 namespace wallpush::multibody {
@@ -110,6 +111,7 @@ PlantModule multibody_plant_module() {
   m.description = "the exact rigid-body dynamics of the vehicle on its arm (issue 12; the report's model is `rigid`)";
   m.run = run_multibody;
   m.extra_columns = MultibodyPlant::kExtraColumns.size();
+  m.contact_yaw_linearisation = exact_contact_yaw_model;  // `lqr.model: multibody`
   return m;
 }
 

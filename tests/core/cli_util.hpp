@@ -1,8 +1,10 @@
-// tests/core/cli_util.hpp: helpers to run the built `wallpush` program from tests and read
-// what it wrote (exit code, stderr, files); runs in the background (to signal them) or with
-// a limit on the size of the files they write (a full disk); damaged versions of input files.
+// tests/core/cli_util.hpp: helpers to run the built `wallpush` program from tests (from an
+// argument vector, no shell) and read what it wrote (exit code, stdout, stderr, files); runs in
+// the background (to signal them), in another folder, with a limit on the size of the files
+// they write (a full disk) or their stdout on a given file; damaged versions of input files.
 #pragma once
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -10,8 +12,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <vector>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -54,24 +54,6 @@ inline std::vector<std::string> read_lines(const std::filesystem::path& p) {
 
 inline void write_file(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-/// A path in single quotes, for the shell-quoted argument strings of run_cli (test paths hold
-/// no single quote).
-inline std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
-
-/// Runs `wallpush ARGS` (a shell-quoted argument string) and captures exit code and streams.
-inline CliResult run_cli(const std::string& args) {
-  const auto dir = scratch("cli");
-  const std::string cmd = std::string("'") + WALLPUSH_EXE + "' " + args + " > '" + (dir / "out").string() + "' 2> '" +
-                          (dir / "err").string() + "'";
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(dir / "out");
-  r.err = read_file(dir / "err");
-  std::filesystem::remove_all(dir);
-  return r;
-}
-
 /// A `wallpush` started in the background (stdout and stderr to files in its own folder).
 struct Background {
   pid_t pid = -1;
@@ -79,9 +61,9 @@ struct Background {
   /// Waits for the end; the exit code, or -signal when a signal ended it.
   CliResult wait() {
     int status = 0;
-    ::waitpid(pid, &status, 0);
+    const bool ended = pid > 0 && ::waitpid(pid, &status, 0) == pid;  // pid -1: fork failed
     CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1000;
+    r.code = !ended ? -1000 : WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1000;
     r.out = read_file(dir / "out");
     r.err = read_file(dir / "err");
     std::filesystem::remove_all(dir);
@@ -89,30 +71,63 @@ struct Background {
   }
 };
 
-/// Starts `wallpush ARGS` (shell words). max_file_bytes > 0 limits the size of every file it
-/// writes (RLIMIT_FSIZE, with SIGXFSZ ignored: a write beyond it fails with EFBIG, as on a full
-/// disk); root is not exempt from it, unlike from file permissions.
-inline Background start_cli(const std::string& args, std::uint64_t max_file_bytes = 0) {
+/// How start_cli starts `wallpush`; every field is optional.
+struct CliOptions {
+  std::filesystem::path cwd{};        ///< its working folder ("": the test's own)
+  std::uint64_t max_file_bytes = 0;   ///< > 0: the size limit of every file it writes (see start_cli)
+  std::filesystem::path stdout_to{};  ///< its standard output to this file (e.g. /dev/full) instead of CliResult::out
+};
+
+/// Starts `wallpush ARGS...` in the background with fork and execv, no shell: each argument
+/// arrives as it is. Standard input is /dev/null; standard output and error go to files in the
+/// Background's folder. opts.max_file_bytes > 0 limits the size of every file it writes
+/// (RLIMIT_FSIZE, with SIGXFSZ ignored: a write beyond it fails with EFBIG, as on a full disk);
+/// root is not exempt from it, unlike from file permissions.
+inline Background start_cli(const std::vector<std::string>& args, const CliOptions& opts = {}) {
   Background b;
   b.dir = scratch("bg");
-  const std::string cmd = std::string("exec '") + WALLPUSH_EXE + "' " + args + " > '" + (b.dir / "out").string() +
-                          "' 2> '" + (b.dir / "err").string() + "'";
+  // Everything the child needs is made before fork: it calls only async-signal-safe functions.
+  const std::string out = opts.stdout_to.empty() ? (b.dir / "out").string() : opts.stdout_to.string();
+  const std::string err = (b.dir / "err").string(), cwd = opts.cwd.string();
+  std::vector<char*> argv{const_cast<char*>(WALLPUSH_EXE)};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const char failed[] = "wallpush test: starting the program failed\n";
   b.pid = ::fork();
   if (b.pid == 0) {
-    if (max_file_bytes > 0) {
-      const rlimit lim{max_file_bytes, max_file_bytes};
+    const int in_fd = ::open("/dev/null", O_RDONLY);
+    const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in_fd < 0 || out_fd < 0 || err_fd < 0 || ::dup2(in_fd, STDIN_FILENO) < 0 || ::dup2(out_fd, STDOUT_FILENO) < 0 ||
+        ::dup2(err_fd, STDERR_FILENO) < 0)
+      ::_exit(127);
+    for (const int fd : {in_fd, out_fd, err_fd})
+      if (fd > STDERR_FILENO) ::close(fd);
+    if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) {
+      (void)!::write(STDERR_FILENO, failed, sizeof failed - 1);
+      ::_exit(127);
+    }
+    if (opts.max_file_bytes > 0) {
+      const rlimit lim{opts.max_file_bytes, opts.max_file_bytes};
       ::setrlimit(RLIMIT_FSIZE, &lim);
       ::signal(SIGXFSZ, SIG_IGN);  // stays ignored across exec
     }
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::execv(WALLPUSH_EXE, argv.data());
+    (void)!::write(STDERR_FILENO, failed, sizeof failed - 1);
     ::_exit(127);
   }
   return b;
 }
 
-/// Runs `wallpush ARGS` with every written file limited to max_file_bytes (see start_cli).
-inline CliResult run_cli_limited(const std::string& args, std::uint64_t max_file_bytes) {
-  return start_cli(args, max_file_bytes).wait();
+/// Runs `wallpush ARGS...` (see start_cli) and waits: exit code (or -signal) and both streams.
+inline CliResult run_cli(const std::vector<std::string>& args, const CliOptions& opts = {}) {
+  return start_cli(args, opts).wait();
+}
+
+/// The arguments `a` followed by `b` (e.g. a call's own arguments, then flags common to several).
+inline std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
 }
 
 /// Number of lines of a text (its '\n').

@@ -21,10 +21,10 @@ class BadFiles : public ::testing::Test {
   fs::path dir;
 
   /// `wallpush run FILE` on `bytes`; the refusal contract, naming the file.
-  void expect_run_refused(const std::string& bytes, const std::string& what, const std::string& extra = "") {
+  void expect_run_refused(const std::string& bytes, const std::string& what, const std::vector<std::string>& extra = {}) {
     const fs::path f = dir / "s.yaml", out = dir / "out";
     write_file(f, bytes);
-    const CliResult r = run_cli("run " + q(f) + " -o " + q(out) + " --no-plots " + extra);
+    const CliResult r = run_cli(concat({"run", f.string(), "-o", out.string(), "--no-plots"}, extra));
     EXPECT_EQ(refusal_problem(r, f.string(), out), "") << what;
   }
 };
@@ -34,7 +34,7 @@ TEST_F(BadFiles, ScenarioDamagedFourWays) {
   for (const auto& d : damaged_versions(valid, kYamlHeaderOnly)) expect_run_refused(d.bytes, d.kind);
   // The truncated version is what it says: the cut is refused as such, with its line.
   write_file(dir / "s.yaml", damaged_versions(valid, kYamlHeaderOnly)[0].bytes);
-  const CliResult r = run_cli("run " + q(dir / "s.yaml") + " -o " + q(dir / "out"));
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string()});
   EXPECT_NE(r.err.find("looks truncated"), std::string::npos) << r.err;
 }
 
@@ -45,7 +45,7 @@ TEST_F(BadFiles, ScenarioCutAtAnyByteInsideALineIsRefused) {
   int cuts = 0;
   for (std::size_t cut = 1; cut < valid.size(); cut += 9) {
     if (valid[cut - 1] == '\n' || valid[cut - 1] == ' ') continue;
-    expect_run_refused(valid.substr(0, cut), "cut at byte " + std::to_string(cut), "--set duration=0.01");
+    expect_run_refused(valid.substr(0, cut), "cut at byte " + std::to_string(cut), {"--set", "duration=0.01"});
     ++cuts;
   }
   EXPECT_GT(cuts, 40);
@@ -58,10 +58,10 @@ TEST_F(BadFiles, VehicleFileDamagedFourWays) {
     write_file(v, d.bytes);
     // Named by a scenario...
     write_file(s, "duration: 0.01\nvehicle: v.yaml\n");
-    CliResult r = run_cli("run " + q(s) + " -o " + q(out) + " --no-plots");
+    CliResult r = run_cli({"run", s.string(), "-o", out.string(), "--no-plots"});
     EXPECT_EQ(refusal_problem(r, v.string(), out), "") << d.kind;
     // ... and given to `design`.
-    r = run_cli("design --vehicle " + q(v));
+    r = run_cli({"design", "--vehicle", v.string()});
     EXPECT_EQ(refusal_problem(r, v.string(), out), "") << d.kind;
     EXPECT_EQ(r.out, "") << d.kind;
   }
@@ -72,7 +72,7 @@ TEST_F(BadFiles, MessagesStayOneLineWhateverBytesTheFileHolds) {
   // bell): the message names it with the characters written as \xNN.
   expect_run_refused("duration: 1\n\"bad\\nkey\\e[2J\\a\": 3\n", "control characters");
   write_file(dir / "s.yaml", "duration: 1\n\"bad\\nkey\\e[2J\\a\": 3\n");
-  const CliResult r = run_cli("run " + q(dir / "s.yaml") + " -o " + q(dir / "out"));
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string()});
   EXPECT_NE(r.err.find("s.yaml:2: key 'bad\\x0akey\\x1b[2J\\x07': unknown key"), std::string::npos) << r.err;
 }
 
@@ -81,7 +81,7 @@ TEST_F(BadFiles, YamlLargerThanTheLimitIsRefusedBeforeParsing) {
   const fs::path f = dir / "s.yaml";
   write_file(f, "duration: 1\n");
   fs::resize_file(f, 1000000000);
-  const CliResult r = run_cli("run " + q(f) + " -o " + q(dir / "out"));
+  const CliResult r = run_cli({"run", f.string(), "-o", (dir / "out").string()});
   EXPECT_EQ(refusal_problem(r, f.string(), dir / "out"), "");
   EXPECT_NE(r.err.find("is 1.00 GB, larger than the 16.0 MB limit on YAML inputs"), std::string::npos) << r.err;
 }

@@ -9,7 +9,7 @@
 using namespace wallpush::test;
 
 TEST(CliDesign, JsonHasTheKeysAndReproducesEq24WithTheReportMatrices) {
-  const CliResult r = run_cli("design --report-matrices --json");
+  const CliResult r = run_cli({"design", "--report-matrices", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"theta_bar", "thrust", "A", "B", "Q", "R", "K", "N", "closed_loop_poles"})
@@ -28,14 +28,14 @@ TEST(CliDesign, JsonHasTheKeysAndReproducesEq24WithTheReportMatrices) {
 TEST(CliDesign, VehicleFileAndForceRangeChangeTheOperatingPoint) {
   const auto dir = scratch("design");
   write_file(dir / "heavy.yaml", "name: heavy\nmass: 2.0\nmax_motor_thrust: 10.0\n");
-  const CliResult r = run_cli("design --json --vehicle '" + (dir / "heavy.yaml").string() + "' --force-range 5 20");
+  const CliResult r = run_cli({"design", "--json", "--vehicle", (dir / "heavy.yaml").string(), "--force-range", "5", "20"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const double mg = 2.0 * 9.81;
   EXPECT_NEAR(j["theta_bar"].get<double>(), 0.5 * (std::atan(5 / mg) + std::atan(20 / mg)), 1e-12);
   EXPECT_NEAR(j["thrust"].get<double>(), mg / std::cos(j["theta_bar"].get<double>()), 1e-9);
   write_file(dir / "bad.yaml", "mass: 2.0\nmax_motor_thrust: 4.0\n");
-  const CliResult b = run_cli("design --vehicle '" + (dir / "bad.yaml").string() + "'");
+  const CliResult b = run_cli({"design", "--vehicle", (dir / "bad.yaml").string()});
   EXPECT_EQ(b.code, 2);
   EXPECT_NE(b.err.find("bad.yaml:2: key 'max_motor_thrust'"), std::string::npos) << b.err;
   std::filesystem::remove_all(dir);
@@ -44,7 +44,7 @@ TEST(CliDesign, VehicleFileAndForceRangeChangeTheOperatingPoint) {
 TEST(CliDesign, UnstabilisableScenarioDesignIsRefused) {
   const auto dir = scratch("unstab");
   write_file(dir / "s.yaml", "duration: 1\ncontroller:\n  lqr:\n    B: [[0, 0], [0, 0], [0, 0], [0, 0]]\n");
-  const CliResult r = run_cli("run '" + (dir / "s.yaml").string() + "' -o '" + (dir / "out").string() + "'");
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("key 'controller.lqr': the contact-yaw LQR design failed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not stabilisable"), std::string::npos) << r.err;

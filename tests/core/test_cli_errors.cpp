@@ -2,6 +2,9 @@
 // file, the line and the key, and leaves no output directory behind.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "cli_util.hpp"
 
 using namespace wallpush::test;
@@ -19,11 +22,11 @@ setpoints:
 )";
 
 /// Writes `text` as a scenario, runs it, and checks the error contract; returns stderr.
-std::string expect_bad(const std::string& text, const std::string& must_contain, const std::string& extra = "") {
+std::string expect_bad(const std::string& text, const std::string& must_contain, const std::vector<std::string>& extra = {}) {
   const auto dir = scratch("bad");
   write_file(dir / "s.yaml", text);
   const auto out = dir / "out";
-  const CliResult r = run_cli("run '" + (dir / "s.yaml").string() + "' -o '" + out.string() + "' " + extra);
+  const CliResult r = run_cli(concat({"run", (dir / "s.yaml").string(), "-o", out.string()}, extra));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find(must_contain), std::string::npos) << "stderr: " << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected: " << r.err;
@@ -38,7 +41,7 @@ std::string expect_bad(const std::string& text, const std::string& must_contain,
 TEST(CliErrors, GoodScenarioRuns) {
   const auto dir = scratch("good");
   write_file(dir / "s.yaml", kGood);
-  const CliResult r = run_cli("run '" + (dir / "s.yaml").string() + "' -o '" + (dir / "out").string() + "' --no-plots");
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string(), "--no-plots"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "out" / "timeseries.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
@@ -46,7 +49,7 @@ TEST(CliErrors, GoodScenarioRuns) {
 }
 
 TEST(CliErrors, MissingFile) {
-  const CliResult r = run_cli("run /nonexistent/scenario.yaml -o /tmp/wallpush-never");
+  const CliResult r = run_cli({"run", "/nonexistent/scenario.yaml", "-o", "/tmp/wallpush-never"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("/nonexistent/scenario.yaml: no such file"), std::string::npos) << r.err;
 }
@@ -81,7 +84,7 @@ TEST(CliErrors, NaN) {
 TEST(CliErrors, UnknownKeyFromSetIsNamedAsCommandLine) {
   const auto dir = scratch("set");
   write_file(dir / "s.yaml", kGood);
-  const CliResult r = run_cli("run '" + (dir / "s.yaml").string() + "' -o '" + (dir / "out").string() + "' --set controller.rte=3");
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string(), "--set", "controller.rte=3"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--set: key 'controller.rte': unknown key"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
@@ -100,7 +103,7 @@ TEST(CliErrors, RangeAndChoiceErrors) {
 TEST(CliErrors, ForceBeyondTheMotorsIsAWarningAndTheRunShowsSaturation) {
   const auto dir = scratch("sat");
   write_file(dir / "s.yaml", "duration: 2\nsaturation: true\nsetpoints:\n  force: 40.0\n");
-  const CliResult r = run_cli("run '" + (dir / "s.yaml").string() + "' -o '" + (dir / "out").string() + "' --no-plots");
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string(), "--no-plots"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: force setpoint 40 N needs pitch"), std::string::npos) << r.err;
   const std::string summary = read_file(dir / "out" / "summary.json");
@@ -111,10 +114,10 @@ TEST(CliErrors, ForceBeyondTheMotorsIsAWarningAndTheRunShowsSaturation) {
 }
 
 TEST(CliErrors, BadCommandLine) {
-  const CliResult r = run_cli("run");
+  const CliResult r = run_cli({"run"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("scenario is required"), std::string::npos) << r.err;
-  const CliResult d = run_cli("design --force-range 5 1");
+  const CliResult d = run_cli({"design", "--force-range", "5", "1"});
   EXPECT_EQ(d.code, 2);
   EXPECT_NE(d.err.find("--force-range"), std::string::npos) << d.err;
 }
@@ -125,13 +128,14 @@ TEST(CliErrors, SigtermMidRunLeavesNoOutputAndSaysSo) {
     const auto dir = scratch("term");
     write_file(dir / "long.yaml", "duration: 100000\noutput:\n  rate: 10\n  plots: false\n");
     const auto out = dir / "out";
-    // timeout sends the signal after 0.5 s; --preserve-status returns the program's own exit code.
-    const std::string cmd = std::string("timeout --preserve-status -s ") + name + " 0.5 '" + WALLPUSH_EXE + "' run '" +
-                            (dir / "long.yaml").string() + "' -o '" + out.string() + "' 2> '" + (dir / "err").string() + "'";
-    const int status = std::system(cmd.c_str());
-    ASSERT_TRUE(WIFEXITED(status)) << name;
-    EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << name;
-    EXPECT_EQ(read_file(dir / "err"), "wallpush: interrupted: nothing half-written was left behind\n") << name;
+    // The signal comes 0.5 s after the start; the program's own exit code says how it ended.
+    Background b = start_cli({"run", (dir / "long.yaml").string(), "-o", out.string()});
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ::kill(b.pid, sig);
+    const CliResult r = b.wait();
+    ASSERT_GE(r.code, 0) << name;  // it exited (a signal that ended it gives -signal)
+    EXPECT_EQ(r.code, 128 + sig) << name;
+    EXPECT_EQ(r.err, "wallpush: interrupted: nothing half-written was left behind\n") << name;
     EXPECT_FALSE(fs::exists(out));
     for (const auto& e : fs::directory_iterator(dir))
       EXPECT_EQ(e.path().filename().string().find("out."), std::string::npos) << e.path();

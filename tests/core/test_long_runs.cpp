@@ -17,6 +17,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using wallpush::test::concat;
 using wallpush::test::read_file;
 using wallpush::test::read_lines;
 using wallpush::test::run_cli;
@@ -26,12 +27,12 @@ using wallpush::test::scratch;
 /// Runs SCENARIO for `short_s` and `long_s` seconds (rows at every 1 ms step, no plots) and
 /// checks that every line of the short run's timeseries.csv is the long run's line, byte for byte.
 void expect_prefix(const std::string& name, const std::string& short_s, const std::string& long_s,
-                   std::size_t short_rows, std::size_t long_rows, const std::string& sets = "") {
+                   std::size_t short_rows, std::size_t long_rows, const std::vector<std::string>& sets = {}) {
   const fs::path dir = scratch("long-runs");
-  const std::string common = "run '" + scenario(name) + "' --set output.rate=1000 --no-plots -q " + sets;
-  auto r = run_cli(common + " --set duration=" + short_s + " -o '" + (dir / "short").string() + "'");
+  const auto common = concat({"run", scenario(name), "--set", "output.rate=1000", "--no-plots", "-q"}, sets);
+  auto r = run_cli(concat(common, {"--set", "duration=" + short_s, "-o", (dir / "short").string()}));
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_cli(common + " --set duration=" + long_s + " -o '" + (dir / "long").string() + "'");
+  r = run_cli(concat(common, {"--set", "duration=" + long_s, "-o", (dir / "long").string()}));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto a = read_lines(dir / "short" / "timeseries.csv"), b = read_lines(dir / "long" / "timeseries.csv");
   // Header plus one row per millisecond from t = 0 to the end, both ends included.
@@ -57,7 +58,7 @@ TEST(LongRuns, RigidTimeSeriesIsAPrefixOfALongerRunEndingBetweenUpdates) {
 
 // The contact-yaw step of fig. 10 with the rate-form controller (inner loops at 1 kHz).
 TEST(LongRuns, RateControllerTimeSeriesIsAPrefixOfALongerRun) {
-  expect_prefix("report-step-response", "2", "6", 2001, 6001, "--set controller.type=contact-rate");
+  expect_prefix("report-step-response", "2", "6", 2001, 6001, {"--set", "controller.type=contact-rate"});
 }
 
 /// The signal fed to the envelopes: a slow sine with fast ripple and one spike.
@@ -139,7 +140,7 @@ TEST(PlotEnvelope, AShortSeriesIsNotDecimated) {
 // 2 x 4096 rows; timeseries.csv keeps every row.
 TEST(LongRuns, PlotsOfALongRunComeFromTheBoundedEnvelope) {
   const fs::path dir = scratch("long-plots");
-  const auto r = run_cli("run '" + scenario("report-force-ramp") + "' --set duration=100 -q -o '" + (dir / "out").string() + "'");
+  const auto r = run_cli({"run", scenario("report-force-ramp"), "--set", "duration=100", "-q", "-o", (dir / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(read_lines(dir / "out" / "timeseries.csv").size(), 5002u);  // 50 Hz for 100 s
   const auto env = read_lines(dir / "out" / "plots.csv");
@@ -148,7 +149,7 @@ TEST(LongRuns, PlotsOfALongRunComeFromTheBoundedEnvelope) {
   EXPECT_NE(read_file(dir / "out" / "plots.gp").find("'plots.csv' using"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "out" / "force.png"));
   // A short run plots its time series itself.
-  const auto s = run_cli("run '" + scenario("report-step-response") + "' -q -o '" + (dir / "short").string() + "'");
+  const auto s = run_cli({"run", scenario("report-step-response"), "-q", "-o", (dir / "short").string()});
   ASSERT_EQ(s.code, 0) << s.err;
   EXPECT_FALSE(fs::exists(dir / "short" / "plots.csv"));
   EXPECT_NE(read_file(dir / "short" / "plots.gp").find("'timeseries.csv' using"), std::string::npos);

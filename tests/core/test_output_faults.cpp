@@ -36,7 +36,7 @@ class OutputFaults : public ::testing::Test {
 
 TEST_F(OutputFaults, OutputFolderBelowARegularFileIsRefusedUpFront) {
   write_file(dir / "file", "not a folder\n");
-  const CliResult r = run_cli("run " + q(scen) + " -o " + q(dir / "file" / "out"));
+  const CliResult r = run_cli({"run", scen.string(), "-o", (dir / "file" / "out").string()});
   EXPECT_EQ(refusal_problem(r, "Not a directory", dir / "file" / "out"), "");
   EXPECT_NE(r.err.find("key '-o'"), std::string::npos) << r.err;
   expect_only({"s.yaml", "file"});
@@ -44,18 +44,18 @@ TEST_F(OutputFaults, OutputFolderBelowARegularFileIsRefusedUpFront) {
 
 TEST_F(OutputFaults, AnExistingFileOrForeignFolderIsNeverReplaced) {
   write_file(dir / "notes.txt", "precious\n");
-  CliResult r = run_cli("run " + q(scen) + " -o " + q(dir / "notes.txt"));
+  CliResult r = run_cli({"run", scen.string(), "-o", (dir / "notes.txt").string()});
   EXPECT_EQ(refusal_problem(r, "exists and is not a folder", dir / "none"), "");
   EXPECT_EQ(read_file(dir / "notes.txt"), "precious\n");
   fs::create_directories(dir / "thesis");
   write_file(dir / "thesis" / "chapter1.tex", "precious\n");
-  r = run_cli("run " + q(scen) + " -o " + q(dir / "thesis"));
+  r = run_cli({"run", scen.string(), "-o", (dir / "thesis").string()});
   EXPECT_EQ(refusal_problem(r, "is not a wallpush result (it has no summary.json)", dir / "none"), "");
   EXPECT_EQ(read_file(dir / "thesis" / "chapter1.tex"), "precious\n");
   // An earlier result is replaced, as documented.
-  r = run_cli("run " + q(scen) + " -o " + q(dir / "res") + " -q");
+  r = run_cli({"run", scen.string(), "-o", (dir / "res").string(), "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_cli("run " + q(scen) + " -o " + q(dir / "res") + " -q --seed 5");
+  r = run_cli({"run", scen.string(), "-o", (dir / "res").string(), "-q", "--seed", "5"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(read_file(dir / "res" / "summary.json").find("\"seed\": 5"), std::string::npos);
   expect_only({"s.yaml", "notes.txt", "thesis", "res"});
@@ -63,7 +63,7 @@ TEST_F(OutputFaults, AnExistingFileOrForeignFolderIsNeverReplaced) {
 
 TEST_F(OutputFaults, FullDiskDuringTheRunLeavesNothing) {
   // Files limited to 64 kB: the time series (about 170 kB) fails part way.
-  const CliResult r = run_cli_limited("run " + q(scen) + " -o " + q(dir / "out"), 64000);
+  const CliResult r = run_cli({"run", scen.string(), "-o", (dir / "out").string()}, {.max_file_bytes = 64000});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("wallpush: failed: writing '"), std::string::npos) << r.err;
@@ -75,8 +75,8 @@ TEST_F(OutputFaults, FullDiskDuringTheRunLeavesNothing) {
 TEST_F(OutputFaults, FullDiskWithALabLogLeavesNeitherTheLogNorTheRun) {
   // Both the time series and the lab log (each about 165 kB) pass 100 kB part way.
   for (const char* log : {"lab.csv", "lab.yaml"}) {
-    const CliResult r =
-        run_cli_limited("run " + q(scen) + " -o " + q(dir / "out") + " --lab-log " + q(dir / log), 100000);
+    const CliResult r = run_cli({"run", scen.string(), "-o", (dir / "out").string(), "--lab-log", (dir / log).string()},
+                                {.max_file_bytes = 100000});
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("failed: File too large"), std::string::npos) << r.err;
@@ -86,32 +86,30 @@ TEST_F(OutputFaults, FullDiskWithALabLogLeavesNeitherTheLogNorTheRun) {
 
 TEST_F(OutputFaults, LabLogOntoADeviceOrBelowAFileIsRefused) {
   // A rename onto /dev/full would replace the device node: refused before the run.
-  CliResult r = run_cli("run " + q(scen) + " -o " + q(dir / "out") + " --lab-log /dev/full");
+  CliResult r = run_cli({"run", scen.string(), "-o", (dir / "out").string(), "--lab-log", "/dev/full"});
   EXPECT_EQ(refusal_problem(r, "'/dev/full' exists and is not a regular file", dir / "out"), "");
   struct stat st {};
   ASSERT_EQ(::stat("/dev/full", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));
   write_file(dir / "file", "x\n");
-  r = run_cli("run " + q(scen) + " -o " + q(dir / "out") + " --lab-log " + q(dir / "file" / "lab.csv"));
+  r = run_cli({"run", scen.string(), "-o", (dir / "out").string(), "--lab-log", (dir / "file" / "lab.csv").string()});
   EXPECT_EQ(refusal_problem(r, "--lab-log", dir / "out"), "");
   EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
   expect_only({"s.yaml", "file"});
 }
 
 TEST_F(OutputFaults, AFullStandardOutputIsAFailure) {
-  const auto to_full = [&](const std::string& args) {
-    const std::string cmd = std::string("'") + WALLPUSH_EXE + "' " + args + " > /dev/full 2> " + q(dir / "err");
-    const int status = std::system(cmd.c_str());
-    return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "err")};
+  const auto to_full = [&](const std::vector<std::string>& args) {
+    const CliResult r = run_cli(args, {.stdout_to = "/dev/full"});
+    return std::pair{r.code, r.err};
   };
-  auto [code, err] = to_full("design --json");
+  auto [code, err] = to_full({"design", "--json"});
   EXPECT_EQ(code, 1);
   EXPECT_EQ(err, "wallpush: failed: writing the standard output failed: No space left on device\n");
-  std::tie(code, err) = to_full("run " + q(scen) + " -o " + q(dir / "out"));  // its summary line
+  std::tie(code, err) = to_full({"run", scen.string(), "-o", (dir / "out").string()});  // its summary line
   EXPECT_EQ(code, 1);
   EXPECT_EQ(err, "wallpush: failed: writing the standard output failed: No space left on device\n");
-  fs::remove(dir / "err");
-  const CliResult r = run_cli("design --json");
+  const CliResult r = run_cli({"design", "--json"});
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("\"K\""), std::string::npos);
 }
@@ -119,14 +117,14 @@ TEST_F(OutputFaults, AFullStandardOutputIsAFailure) {
 TEST_F(OutputFaults, TimeSeriesLargerThanMaxOutputIsRefusedNamingBothFigures) {
   // 10 s at 1 kHz: 10,001 rows of 19 columns, about 3.4 MB, against a 1 MB limit.
   write_file(scen, "duration: 10\noutput:\n  rate: 1000\n");
-  CliResult r = run_cli("run " + q(scen) + " -o " + q(dir / "out") + " --max-output 1M");
+  CliResult r = run_cli({"run", scen.string(), "-o", (dir / "out").string(), "--max-output", "1M"});
   EXPECT_EQ(refusal_problem(r, scen.string() + ": key 'output.rate': timeseries.csv would take about 3.42 MB", dir / "out"),
             "");
   EXPECT_NE(r.err.find("10001 rows at output.rate 1000 Hz over duration 10 s, 19 columns"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("more than --max-output 1.00 MB"), std::string::npos) << r.err;
   expect_only({"s.yaml"});
   // Within the limit it runs.
-  r = run_cli("run " + q(scen) + " -o " + q(dir / "out") + " --max-output 4M -q --no-plots");
+  r = run_cli({"run", scen.string(), "-o", (dir / "out").string(), "--max-output", "4M", "-q", "--no-plots"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_LT(fs::file_size(dir / "out" / "timeseries.csv"), 3420000u);
 }
@@ -136,7 +134,7 @@ TEST_F(OutputFaults, TimeSeriesLargerThanTheFreeDiskIsRefusedUpFront) {
   write_file(scen, "duration: 10000000\ntime_step: 0.001\noutput:\n  rate: 1000\n");
   const auto free = fs::space(dir).available;
   if (free > 3.4e12) GTEST_SKIP() << "this file system has more than 3.4 TB free";
-  const CliResult r = run_cli("run " + q(scen) + " -o " + q(dir / "out"));
+  const CliResult r = run_cli({"run", scen.string(), "-o", (dir / "out").string()});
   EXPECT_EQ(refusal_problem(r, "timeseries.csv would take about 3.42 TB", dir / "out"), "");
   EXPECT_NE(r.err.find("free on the file system of '" + dir.string() + "'"), std::string::npos) << r.err;
   expect_only({"s.yaml"});

@@ -148,10 +148,10 @@ TEST(Determinism, SameSeedGivesByteIdenticalTimeseries) {
   const auto dir = scratch("det");
   const std::string sc = scenario("report-disturbance-pitch-sweep");
   for (const char* o : {"a", "b"}) {
-    const CliResult r = run_cli("run '" + sc + "' --no-plots -q --set duration=5 -o '" + (dir / o).string() + "'");
+    const CliResult r = run_cli({"run", sc, "--no-plots", "-q", "--set", "duration=5", "-o", (dir / o).string()});
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  const CliResult c = run_cli("run '" + sc + "' --no-plots -q --set duration=5 --seed 99 -o '" + (dir / "c").string() + "'");
+  const CliResult c = run_cli({"run", sc, "--no-plots", "-q", "--set", "duration=5", "--seed", "99", "-o", (dir / "c").string()});
   ASSERT_EQ(c.code, 0);
   const std::string a = read_file(dir / "a" / "timeseries.csv"), b = read_file(dir / "b" / "timeseries.csv");
   EXPECT_GT(a.size(), 10000u);

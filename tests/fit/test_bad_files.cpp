@@ -17,8 +17,8 @@ namespace {
 
 using test::TempDir;
 using wallpush::test::CliResult;
+using wallpush::test::concat;
 using wallpush::test::damaged_versions;
-using wallpush::test::q;
 using wallpush::test::read_file;
 using wallpush::test::refusal_problem;
 using wallpush::test::run_cli;
@@ -77,8 +77,8 @@ class FitBadFiles : public ::testing::Test {
   fs::path out() const { return d.path() / "out"; }
 
   /// `wallpush fit ARGS -o out`: refused, naming `file`.
-  void expect_fit_refused(const std::string& args, const std::string& file, const std::string& what) {
-    const CliResult r = run_cli("fit " + args + " -o " + q(out()) + " --no-plots -q");
+  void expect_fit_refused(const std::vector<std::string>& args, const std::string& file, const std::string& what) {
+    const CliResult r = run_cli(concat(concat({"fit"}, args), {"-o", out().string(), "--no-plots", "-q"}));
     EXPECT_EQ(refusal_problem(r, file, out()), "") << what;
   }
   /// Each damaged version of `valid` (and its header-only form) as stream file `name` of a
@@ -88,7 +88,7 @@ class FitBadFiles : public ::testing::Test {
     d.write("map.yaml", "streams:\n  s:\n    file: " + name + "\n" + stream);
     for (const auto& dmg : damaged_versions(valid, header_only)) {
       d.write(name, dmg.bytes);
-      expect_fit_refused("--map " + q(d.file("map.yaml")), d.file(name), name + " " + dmg.kind);
+      expect_fit_refused({"--map", d.file("map.yaml")}, d.file(name), name + " " + dmg.kind);
     }
   }
 };
@@ -96,7 +96,7 @@ class FitBadFiles : public ::testing::Test {
 TEST_F(FitBadFiles, CanonicalLogDamagedFourWays) {
   for (const auto& dmg : damaged_versions(canonical(2000), kHeader)) {
     d.write("log.csv", dmg.bytes);
-    expect_fit_refused(q(d.file("log.csv")), d.file("log.csv"), dmg.kind);
+    expect_fit_refused({d.file("log.csv")}, d.file("log.csv"), dmg.kind);
   }
 }
 
@@ -108,7 +108,7 @@ TEST_F(FitBadFiles, CanonicalLogCutAtAnyByteOfItsLastLinesIsRefusedWithTheLine) 
   for (std::size_t cut = last - 300; cut < valid.size() - 1; cut += 7) {
     if (valid[cut - 1] == '\n') continue;
     d.write("log.csv", valid.substr(0, cut));
-    const CliResult r = run_cli("fit " + q(d.file("log.csv")) + " -o " + q(out()) + " --no-plots -q");
+    const CliResult r = run_cli({"fit", d.file("log.csv"), "-o", out().string(), "--no-plots", "-q"});
     const std::string line = std::to_string(wallpush::test::lines(valid.substr(0, cut)) + 1);
     EXPECT_EQ(refusal_problem(r, d.file("log.csv") + ":" + line + ": the last line has no line break", out()), "")
         << "cut at " << cut;
@@ -123,7 +123,7 @@ TEST_F(FitBadFiles, MappingDamagedFourWays) {
   for (std::size_t p; (p = valid.find("file: log_")) != std::string::npos;) valid.replace(p, 6, "file: " + shipped);
   for (const auto& dmg : damaged_versions(valid, "# mapping of the lab's instruments\n---\n")) {
     d.write("map.yaml", dmg.bytes);
-    expect_fit_refused("--map " + q(d.file("map.yaml")), d.file("map.yaml"), dmg.kind);
+    expect_fit_refused({"--map", d.file("map.yaml")}, d.file("map.yaml"), dmg.kind);
   }
 }
 
@@ -155,21 +155,21 @@ TEST_F(FitBadFiles, SensorModelParameterAndVehicleFilesDamagedFourWays) {
   for (const auto& dmg : damaged_versions("sensor: {rate: 1000, force_noise: 0.05}\nmocap: {angle_noise: 0.002}\n",
                                           yaml_header)) {
     d.write("sensors.yaml", dmg.bytes);
-    const CliResult r = run_cli("run " + q(test::identification_scenario()) + " --set duration=1 -o " + q(out()) +
-                                " -q --no-plots --lab-log " + q(d.file("lab.csv")) + " " + q(d.file("sensors.yaml")));
+    const CliResult r = run_cli({"run", test::identification_scenario(), "--set", "duration=1", "-o", out().string(), "-q",
+                                 "--no-plots", "--lab-log", d.file("lab.csv"), d.file("sensors.yaml")});
     EXPECT_EQ(refusal_problem(r, d.file("sensors.yaml"), out()), "") << "sensor model " << dmg.kind;
     EXPECT_FALSE(fs::exists(d.path() / "lab.csv"));
   }
   for (const auto& dmg : damaged_versions("inertia_roll: {initial: 0.03}\ninertia_contact_pitch: {fixed: 0.378}\n",
                                           yaml_header)) {
     d.write("params.yaml", dmg.bytes);
-    expect_fit_refused(q(d.file("log.csv")) + " --params " + q(d.file("params.yaml")), d.file("params.yaml"),
+    expect_fit_refused({d.file("log.csv"), "--params", d.file("params.yaml")}, d.file("params.yaml"),
                        "parameters " + dmg.kind);
   }
   const std::string vehicle = read_file(std::string(WALLPUSH_SCENARIOS) + "/vehicles/report-quadrotor.yaml");
   for (const auto& dmg : damaged_versions(vehicle, yaml_header)) {
     d.write("vehicle.yaml", dmg.bytes);
-    expect_fit_refused(q(d.file("log.csv")) + " --vehicle " + q(d.file("vehicle.yaml")), d.file("vehicle.yaml"),
+    expect_fit_refused({d.file("log.csv"), "--vehicle", d.file("vehicle.yaml")}, d.file("vehicle.yaml"),
                        "vehicle " + dmg.kind);
   }
 }
@@ -181,7 +181,7 @@ TEST_F(FitBadFiles, AtiStatusWordThatIsNotHexIsAFaultNotACrash) {
   text.replace(text.find("0x00000000"), 10, "0x0123456789abcdef0123");
   d.write("ft.csv", text);
   d.write("map.yaml", "streams:\n  s:\n    file: ft.csv\n    format: ati\n    columns: {force_normal: Fz}\n");
-  const CliResult r = run_cli("fit --map " + q(d.file("map.yaml")) + " -o " + q(out()) + " -q");
+  const CliResult r = run_cli({"fit", "--map", d.file("map.yaml"), "-o", out().string(), "-q"});
   // A status word that is not a number is an error naming the file, its line and the key.
   EXPECT_EQ(refusal_problem(r, "'0xZZ' is not a number", out()), "");
   EXPECT_NE(r.err.find("ft.csv:8: key 'Status (hex)'"), std::string::npos) << r.err;

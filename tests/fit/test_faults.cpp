@@ -21,10 +21,8 @@ using test::TempDir;
 using wallpush::test::CliResult;
 using wallpush::test::entries_starting;
 using wallpush::test::lines;
-using wallpush::test::q;
 using wallpush::test::refusal_problem;
 using wallpush::test::run_cli;
-using wallpush::test::run_cli_limited;
 namespace fs = std::filesystem;
 
 /// The shipped three-stream lab log (30 s), fitted in about 0.3 s.
@@ -58,11 +56,11 @@ class FitFaults : public ::testing::Test {
 
 TEST_F(FitFaults, OutputBelowARegularFileOrOntoAForeignFolderIsRefused) {
   d.write("file", "x\n");
-  CliResult r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(d.path() / "file" / "out") + " -q");
+  CliResult r = run_cli({"fit", "--map", shipped_map(), "-o", (d.path() / "file" / "out").string(), "-q"});
   EXPECT_EQ(refusal_problem(r, "Not a directory", d.path() / "file" / "out"), "");
   fs::create_directories(d.path() / "data");
   d.write("data/raw.csv", "precious\n");
-  r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(d.path() / "data") + " -q");
+  r = run_cli({"fit", "--map", shipped_map(), "-o", (d.path() / "data").string(), "-q"});
   EXPECT_EQ(refusal_problem(r, "is not a wallpush result (it has no fit.json)", d.path() / "none"), "");
   EXPECT_EQ(wallpush::test::read_file(d.path() / "data" / "raw.csv"), "precious\n");
   expect_only({"file", "data"});
@@ -72,14 +70,14 @@ TEST_F(FitFaults, VehicleFileThatCannotBeWrittenPublishesNothing) {
   // Before: the fit folder was published first, then the rename of the vehicle file failed
   // (and the vehicle's write itself was never checked).
   d.write("file", "x\n");
-  CliResult r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " -q --no-plots --write-vehicle " +
-                        q(d.path() / "file" / "v.yaml"));
+  CliResult r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "-q", "--no-plots", "--write-vehicle",
+                         (d.path() / "file" / "v.yaml").string()});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
   expect_only({"file"});
   // /dev/full is written directly (a device is never replaced by a rename) and fails.
-  r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " -q --write-vehicle /dev/full");
+  r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "-q", "--write-vehicle", "/dev/full"});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(r.err, "wallpush: failed: writing '/dev/full' failed: No space left on device\n");
   struct stat st {};
@@ -87,7 +85,8 @@ TEST_F(FitFaults, VehicleFileThatCannotBeWrittenPublishesNothing) {
   EXPECT_TRUE(S_ISCHR(st.st_mode));
   expect_only({"file"});
   // A good path gets both.
-  r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " -q --no-plots --write-vehicle " + q(d.path() / "v.yaml"));
+  r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "-q", "--no-plots", "--write-vehicle",
+               (d.path() / "v.yaml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out() / "fit.json"));
   EXPECT_NE(wallpush::test::read_file(d.path() / "v.yaml").find("inertia:"), std::string::npos);
@@ -95,9 +94,9 @@ TEST_F(FitFaults, VehicleFileThatCannotBeWrittenPublishesNothing) {
 
 TEST_F(FitFaults, FullDiskDuringTheFitPublishesNothing) {
   // accelerations.csv (about 500 kB) passes 100 kB.
-  const CliResult r = run_cli_limited("fit --map " + q(shipped_map()) + " -o " + q(out()) + " --no-plots -q --write-vehicle " +
-                                          q(d.path() / "v.yaml"),
-                                      100000);
+  const CliResult r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "--no-plots", "-q", "--write-vehicle",
+                               (d.path() / "v.yaml").string()},
+                              {.max_file_bytes = 100000});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("accelerations.csv' failed: File too large"), std::string::npos) << r.err;
@@ -107,13 +106,13 @@ TEST_F(FitFaults, FullDiskDuringTheFitPublishesNothing) {
 TEST_F(FitFaults, SigtermMidFitPublishesNothing) {
   // A 120 s log at 1 kHz; SIGTERM once the fit has its temporary output folder (the log is read,
   // Ceres is running).
-  ASSERT_EQ(run_cli("run " + q(test::identification_scenario()) + " -o " + q(d.path() / "run") + " -q --no-plots " +
-                    "--lab-log " + q(d.path() / "log.csv"))
+  ASSERT_EQ(run_cli({"run", test::identification_scenario(), "-o", (d.path() / "run").string(), "-q", "--no-plots",
+                     "--lab-log", (d.path() / "log.csv").string()})
                 .code,
             0);
   fs::remove_all(d.path() / "run");
-  wallpush::test::Background b = wallpush::test::start_cli("fit " + q(d.path() / "log.csv") + " -o " + q(out()) +
-                                                           " --no-plots -q --write-vehicle " + q(d.path() / "v.yaml"));
+  wallpush::test::Background b = wallpush::test::start_cli({"fit", (d.path() / "log.csv").string(), "-o", out().string(),
+                                                            "--no-plots", "-q", "--write-vehicle", (d.path() / "v.yaml").string()});
   for (int i = 0; i < 20000 && entries_starting(d.path(), "out.tmp-").empty(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_EQ(::kill(b.pid, SIGTERM), 0);
@@ -126,7 +125,7 @@ TEST_F(FitFaults, SigtermMidFitPublishesNothing) {
 TEST_F(FitFaults, TenGigabyteLogIsRefusedBeforeItIsRead) {
   const std::string f = d.write("big.csv", canonical_head());
   fs::resize_file(f, 10000000000);  // sparse: no disk space used
-  const CliResult r = run_cli("fit " + q(f) + " -o " + q(out()) + " --max-memory 4G -q");
+  const CliResult r = run_cli({"fit", f, "-o", out().string(), "--max-memory", "4G", "-q"});
   EXPECT_EQ(refusal_problem(r, f + ": the log is 10.0 GB, about ", out()), "");
   EXPECT_NE(r.err.find(" rows (from its first MiB); a fit holds about 640 B a row: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("more than the memory budget of 4.00 GB (--max-memory)"), std::string::npos) << r.err;
@@ -137,7 +136,7 @@ TEST_F(FitFaults, DefaultBudgetIsHalfTheMemory) {
   std::error_code ec;
   fs::resize_file(f, 1000000000000, ec);  // 1 TB, sparse
   if (ec) GTEST_SKIP() << "this file system has no 1 TB sparse files: " << ec.message();
-  const CliResult r = run_cli("fit " + q(f) + " -o " + q(out()) + " -q");
+  const CliResult r = run_cli({"fit", f, "-o", out().string(), "-q"});
   EXPECT_EQ(refusal_problem(r, f + ": the log is 1.00 TB", out()), "");
   EXPECT_NE(r.err.find("(half of this machine's "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" of memory; raise it with --max-memory SIZE)"), std::string::npos) << r.err;
@@ -148,7 +147,7 @@ TEST_F(FitFaults, FileOfZerosWithoutLineBreaksStopsAtTheRecordLimit) {
   // after 16 MB instead of being held whole.
   const std::string f = d.write("zeros.csv", "");
   fs::resize_file(f, 10000000000);
-  const CliResult r = run_cli("fit " + q(f) + " -o " + q(out()) + " --max-memory 100G -q");
+  const CliResult r = run_cli({"fit", f, "-o", out().string(), "--max-memory", "100G", "-q"});
   EXPECT_EQ(refusal_problem(r, f + ":1: a record longer than 16.0 MB (the limit on one CSV row)", out()), "");
 }
 
@@ -164,7 +163,7 @@ TEST_F(FitFaults, StreamsWhoseTimeBaseSpansYearsAreRefusedBeforeAllocating) {
     map += "      " + cols.substr(a, b - a) + ": " + cols.substr(a, b - a) + "\n";
   }
   d.write("map.yaml", map);
-  const CliResult r = run_cli("fit --map " + q(d.file("map.yaml")) + " -o " + q(out()) + " -q");
+  const CliResult r = run_cli({"fit", "--map", d.file("map.yaml"), "-o", out().string(), "-q"});
   EXPECT_EQ(refusal_problem(r, d.file("map.yaml") + ": key 'rate': the common time base from 0 s to 1e+08 s at 1000 Hz "
                                                     "has 100000000001 samples",
                             out()),
@@ -173,10 +172,10 @@ TEST_F(FitFaults, StreamsWhoseTimeBaseSpansYearsAreRefusedBeforeAllocating) {
 }
 
 TEST_F(FitFaults, StreamsLargerThanTheBudgetAreRefusedBeforeTheyAreRead) {
-  const CliResult r = run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " --max-memory 1M -q");
+  const CliResult r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "--max-memory", "1M", "-q"});
   EXPECT_EQ(refusal_problem(r, shipped_map() + ": the streams (log_sensor.csv 2.00 MB, log_mocap.csv 2.08 MB, log_fc.csv 616 kB) need about ", out()), "");
   EXPECT_NE(r.err.find("more than the memory budget of 1.00 MB (--max-memory)"), std::string::npos) << r.err;
-  EXPECT_EQ(run_cli("fit --map " + q(shipped_map()) + " -o " + q(out()) + " --max-memory 1G -q --no-plots").code, 0);
+  EXPECT_EQ(run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "--max-memory", "1G", "-q", "--no-plots"}).code, 0);
 }
 
 }  // namespace

@@ -1,13 +1,11 @@
 // tests/fit/test_fit_cli.cpp: the program end to end: `wallpush run --lab-log`, `wallpush fit`
 // with its outputs and --write-vehicle, and bad logs (exit 2, file and row named, nothing written).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "cli_util.hpp"
 #include "fit_test_util.hpp"
 
 namespace wallpush::fit {
@@ -16,17 +14,11 @@ namespace {
 using test::TempDir;
 namespace fs = std::filesystem;
 
-/// Runs the program with `args` (shell words); returns the exit code, stderr into *err.
-int wallpush(const TempDir& d, const std::string& args, std::string* err = nullptr) {
-  const std::string cmd = "cd '" + d.path().string() + "' && '" WALLPUSH_EXE "' " + args + " > out.txt 2> err.txt";
-  const int rc = std::system(cmd.c_str());
-  if (err) {
-    std::ifstream f(d.path() / "err.txt");
-    std::stringstream s;
-    s << f.rdbuf();
-    *err = s.str();
-  }
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+/// Runs the program with `args` in d's folder (see run_cli); returns the exit code, stderr into *err.
+int wallpush(const TempDir& d, const std::vector<std::string>& args, std::string* err = nullptr) {
+  const auto r = wallpush::test::run_cli(args, {.cwd = d.path()});
+  if (err) *err = r.err;
+  return r.code;
 }
 
 const std::string kHeader =
@@ -47,16 +39,17 @@ TEST(FitCli, BadLogsExitWith2NamingFileAndRowAndWriteNothing) {
   d.write("empty.csv", "");
   d.write("ft.csv", "time,Fx\n0,1\n0.001,1\n");
   d.write("map.yaml", "streams:\n  sensor:\n    file: ft.csv\n    time: time\n    columns:\n      force_normal: Fz\n");
-  const std::vector<std::pair<std::string, std::string>> cases{
-      {"missing.csv -o o1", "missing.csv:1: key 'contact_yaw'"},
-      {"backwards.csv -o o2", "backwards.csv:102: key 't'"},
-      {"nan.csv -o o3", "nan.csv:12: key 'pitch'"},
-      {"empty.csv -o o4", "empty.csv"},
-      {"--map map.yaml -o o5", "map.yaml:6: key 'streams.sensor.columns.force_normal'"}};
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"missing.csv", "-o", "o1"}, "missing.csv:1: key 'contact_yaw'"},
+      {{"backwards.csv", "-o", "o2"}, "backwards.csv:102: key 't'"},
+      {{"nan.csv", "-o", "o3"}, "nan.csv:12: key 'pitch'"},
+      {{"empty.csv", "-o", "o4"}, "empty.csv"},
+      {{"--map", "map.yaml", "-o", "o5"}, "map.yaml:6: key 'streams.sensor.columns.force_normal'"}};
   int i = 1;
-  for (const auto& [args, expected] : cases) {
+  for (const auto& [fit_args, expected] : cases) {
+    const std::string args = ::testing::PrintToString(fit_args);  // for the messages
     std::string err;
-    EXPECT_EQ(wallpush(d, "fit " + args, &err), 2) << args;
+    EXPECT_EQ(wallpush(d, wallpush::test::concat({"fit"}, fit_args), &err), 2) << args;
     EXPECT_NE(err.find(expected), std::string::npos) << args << ": " << err;
     EXPECT_FALSE(fs::exists(d.path() / ("o" + std::to_string(i++)))) << args;
   }
@@ -65,10 +58,10 @@ TEST(FitCli, BadLogsExitWith2NamingFileAndRowAndWriteNothing) {
 TEST(FitCli, LabLogThenFitThenVehicleFile) {
   TempDir d;
   const std::string sc = test::identification_scenario();
-  ASSERT_EQ(wallpush(d, "run '" + sc + "' --set duration=40 -o run --no-plots -q --lab-log log.csv"), 0);
+  ASSERT_EQ(wallpush(d, {"run", sc, "--set", "duration=40", "-o", "run", "--no-plots", "-q", "--lab-log", "log.csv"}), 0);
   ASSERT_TRUE(fs::exists(d.path() / "log.csv"));
   std::string err;
-  ASSERT_EQ(wallpush(d, "fit log.csv -o fit --write-vehicle identified.yaml -q", &err), 0) << err;
+  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "-o", "fit", "--write-vehicle", "identified.yaml", "-q"}, &err), 0) << err;
   std::ifstream f(d.path() / "fit" / "fit.json");
   const nlohmann::json j = nlohmann::json::parse(f);
   for (const char* p : {"inertia_roll", "inertia_pitch", "inertia_contact_yaw", "inertia_contact_pitch", "mu_static",
@@ -85,19 +78,21 @@ TEST(FitCli, LabLogThenFitThenVehicleFile) {
   ASSERT_TRUE(v.inertia.contact_yaw.has_value());
   EXPECT_NEAR(*v.inertia.contact_yaw / 0.40611, 1.0, 0.08);
   // identify -> simulate: the vehicle file drives a scenario directly.
-  EXPECT_EQ(wallpush(d, "run '" + sc + "' --set duration=2 --set vehicle=identified.yaml -o run2 --no-plots -q", &err), 0) << err;
+  EXPECT_EQ(wallpush(d, {"run", sc, "--set", "duration=2", "--set", "vehicle=identified.yaml", "-o", "run2", "--no-plots", "-q"}, &err),
+            0)
+      << err;
 }
 
 TEST(FitCli, MultiStreamLabLogAndMapping) {
   TempDir d;
   d.write("sensors.yaml", "seed: 3\nsensor: {rate: 1000, clock_offset: 0.004}\nmocap: {rate: 200}\nfc: {rate: 100}\n");
-  ASSERT_EQ(wallpush(d, "run '" + test::identification_scenario() +
-                            "' --set duration=20 -o run --no-plots -q --lab-log lab/log.yaml sensors.yaml"),
+  ASSERT_EQ(wallpush(d, {"run", test::identification_scenario(), "--set", "duration=20", "-o", "run", "--no-plots", "-q",
+                         "--lab-log", "lab/log.yaml", "sensors.yaml"}),
             0);
   for (const char* f : {"lab/log.yaml", "lab/log_sensor.csv", "lab/log_mocap.csv", "lab/log_fc.csv"})
     EXPECT_TRUE(fs::exists(d.path() / f)) << f;
   std::string err;
-  EXPECT_EQ(wallpush(d, "fit --map lab/log.yaml -o fit -q --no-plots", &err), 0) << err;
+  EXPECT_EQ(wallpush(d, {"fit", "--map", "lab/log.yaml", "-o", "fit", "-q", "--no-plots"}, &err), 0) << err;
 }
 
 TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {
@@ -105,9 +100,12 @@ TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {
   // and the end-effector slides 0.3 m along the wall.
   TempDir d;
   std::string err;
-  const int rc = wallpush(d, "run '" WALLPUSH_SCENARIOS "/wall-slide-brake.yaml' --set output.rate=1000 -o run -q --no-plots --lab-log log.csv", &err);
+  const int rc = wallpush(d,
+                          {"run", WALLPUSH_SCENARIOS "/wall-slide-brake.yaml", "--set", "output.rate=1000", "-o", "run", "-q",
+                           "--no-plots", "--lab-log", "log.csv"},
+                          &err);
   ASSERT_EQ(rc, 0) << err;
-  ASSERT_EQ(wallpush(d, "fit log.csv -o fit -q --no-plots", &err), 0) << err;
+  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "-o", "fit", "-q", "--no-plots"}, &err), 0) << err;
   std::ifstream f(d.path() / "fit" / "fit.json");
   const nlohmann::json j = nlohmann::json::parse(f);
   const auto& p = j["parameters"];
@@ -120,8 +118,9 @@ TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {
 TEST(FitCli, LabLogNeedsRowsAtTheSensorRate) {
   TempDir d;
   std::string err;
-  EXPECT_EQ(wallpush(d, "run '" + test::identification_scenario() +
-                            "' --set duration=2 --set output.rate=100 -o run -q --lab-log log.csv",
+  EXPECT_EQ(wallpush(d,
+                     {"run", test::identification_scenario(), "--set", "duration=2", "--set", "output.rate=100", "-o", "run",
+                      "-q", "--lab-log", "log.csv"},
                      &err),
             2);
   EXPECT_NE(err.find("--lab-log"), std::string::npos) << err;

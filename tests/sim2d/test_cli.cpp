@@ -14,32 +14,21 @@
 #include <sstream>
 #include <string>
 
+#include "../core/cli_util.hpp"
 #include "helpers.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code;
-  std::string err;
-};
+using wallpush::test::CliResult;
+using wallpush::test::concat;
+using wallpush::test::run_cli;
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("wallpush-sim2d-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-Result wallpush(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(WALLPUSH_EXE) + " " + args + " > /dev/null 2> " + err.string();
-  const int rc = std::system(cmd.c_str());
-  std::ifstream f(err);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return {WEXITSTATUS(rc), ss.str()};
 }
 
 std::string read(const fs::path& p) {
@@ -55,7 +44,7 @@ std::string scenario(const std::string& name) { return wallpush::sim2d::test::sc
 
 TEST(Sim2dCli, ShippedScenariosKeepTheirClaims) {
   const fs::path d = temp_dir("shipped");
-  ASSERT_EQ(wallpush("run " + scenario("spring-step-response.yaml") + " -o " + (d / "step").string(), d).code, 0);
+  ASSERT_EQ(run_cli({"run", scenario("spring-step-response.yaml"), "-o", (d / "step").string()}).code, 0);
   auto j = summary(d / "step");
   EXPECT_TRUE(j["stable"].get<bool>());
   EXPECT_EQ(j["plant"], "spring2d");
@@ -66,20 +55,20 @@ TEST(Sim2dCli, ShippedScenariosKeepTheirClaims) {
     }
   }
 
-  ASSERT_EQ(wallpush("run --no-plots " + scenario("spring-force-ramp.yaml") + " -o " + (d / "ramp").string(), d).code, 0);
+  ASSERT_EQ(run_cli({"run", "--no-plots", scenario("spring-force-ramp.yaml"), "-o", (d / "ramp").string()}).code, 0);
   j = summary(d / "ramp");
   EXPECT_TRUE(j["stable"].get<bool>());
   EXPECT_EQ(j["slip_events"].get<double>(), 0.0);
   EXPECT_GT(j["contact_force"]["max"].get<double>(), 14.0);  // the ramp reached 15 N (plus the disturbance)
 
-  ASSERT_EQ(wallpush("run --no-plots " + scenario("slip-low-friction.yaml") + " -o " + (d / "slip").string(), d).code, 0);
+  ASSERT_EQ(run_cli({"run", "--no-plots", scenario("slip-low-friction.yaml"), "-o", (d / "slip").string()}).code, 0);
   j = summary(d / "slip");
   EXPECT_TRUE(j["stable"].get<bool>());
   EXPECT_GE(j["slip_events"].get<double>(), 1.0);
   EXPECT_GT(j["max_slip_distance"].get<double>(), 1e-3);
   EXPECT_GT(j["time_slipping"].get<double>(), 0.0);
 
-  ASSERT_EQ(wallpush("run --no-plots " + scenario("wall-slide-brake.yaml") + " -o " + (d / "slide").string(), d).code, 0);
+  ASSERT_EQ(run_cli({"run", "--no-plots", scenario("wall-slide-brake.yaml"), "-o", (d / "slide").string()}).code, 0);
   j = summary(d / "slide");
   EXPECT_TRUE(j["stable"].get<bool>());
   // The tip ends within 1 cm of 0.3 m and does not move once the brake is on again (t >= 7 s).
@@ -106,8 +95,8 @@ TEST(Sim2dCli, ShippedScenariosKeepTheirClaims) {
 
 TEST(Sim2dCli, ReportScenarioRunsOnTheSpringPlant) {
   const fs::path d = temp_dir("report");
-  const Result r = wallpush("run --no-plots " + scenario("report-step-response.yaml") + " --set plant=spring2d -o " +
-                                (d / "out").string(), d);
+  const CliResult r = run_cli(
+      {"run", "--no-plots", scenario("report-step-response.yaml"), "--set", "plant=spring2d", "-o", (d / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = summary(d / "out");
   EXPECT_TRUE(j["stable"].get<bool>());
@@ -118,16 +107,17 @@ TEST(Sim2dCli, ReportScenarioRunsOnTheSpringPlant) {
 
 TEST(Sim2dCli, BadInputExitsTwoWithOneLine) {
   const fs::path d = temp_dir("bad");
-  const std::array<std::pair<const char*, const char*>, 5> cases{{
-      {"--set friction.static=0.5 --set friction.kinetic=0.6", "friction.kinetic"},
-      {"--set spring.stiffness=-5", "spring.stiffness"},
-      {"--set spring.stiffness=1e8", "k_max"},
-      {"--set vehicle.end_effector_mass=0", "end_effector_mass"},
-      {"--set vehicle.end_effector_mass=-0.01", "end_effector_mass"},
+  const std::array<std::pair<std::vector<std::string>, const char*>, 5> cases{{
+      {{"--set", "friction.static=0.5", "--set", "friction.kinetic=0.6"}, "friction.kinetic"},
+      {{"--set", "spring.stiffness=-5"}, "spring.stiffness"},
+      {{"--set", "spring.stiffness=1e8"}, "k_max"},
+      {{"--set", "vehicle.end_effector_mass=0"}, "end_effector_mass"},
+      {{"--set", "vehicle.end_effector_mass=-0.01"}, "end_effector_mass"},
   }};
-  for (const auto& [sets, needle] : cases) {
-    const Result r = wallpush("run --no-plots " + scenario("spring-step-response.yaml") + " " + sets + " -o " +
-                                  (d / "out").string(), d);
+  for (const auto& [set_args, needle] : cases) {
+    const std::string sets = ::testing::PrintToString(set_args);  // for the messages
+    const CliResult r =
+        run_cli(concat(concat({"run", "--no-plots", scenario("spring-step-response.yaml")}, set_args), {"-o", (d / "out").string()}));
     EXPECT_EQ(r.code, 2) << sets << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << sets << ": " << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << sets << ": " << r.err;
@@ -138,8 +128,10 @@ TEST(Sim2dCli, BadInputExitsTwoWithOneLine) {
 TEST(Sim2dCli, SameSeedTwiceIsByteIdentical) {
   const fs::path d = temp_dir("seed");
   for (const char* o : {"a", "b"})
-    ASSERT_EQ(wallpush("run --no-plots " + scenario("slip-low-friction.yaml") + " --set duration=10 --seed 7 -o " +
-                           (d / o).string(), d).code, 0);
+    ASSERT_EQ(run_cli({"run", "--no-plots", scenario("slip-low-friction.yaml"), "--set", "duration=10", "--seed", "7", "-o",
+                       (d / o).string()})
+                  .code,
+              0);
   EXPECT_EQ(read(d / "a" / "timeseries.csv"), read(d / "b" / "timeseries.csv"));
   auto a = summary(d / "a"), b = summary(d / "b");
   for (auto* j : {&a, &b})

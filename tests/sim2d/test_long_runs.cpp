@@ -14,6 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using wallpush::test::concat;
 using wallpush::test::read_lines;
 using wallpush::test::run_cli;
 using wallpush::test::scenario;
@@ -24,10 +25,10 @@ using wallpush::test::scratch;
 /// Returns how many rows of the T run were slipping (stick = 0).
 int expect_prefix(const std::string& name, int T) {
   const fs::path dir = scratch("sim2d-long-runs");
-  const std::string common = "run '" + scenario(name) + "' --set output.rate=1000 --no-plots -q";
+  const std::vector<std::string> common = {"run", scenario(name), "--set", "output.rate=1000", "--no-plots", "-q"};
   for (int k : {1, 3}) {
-    const auto r = run_cli(common + " --set duration=" + std::to_string(k * T) + " -o '" +
-                           (dir / std::to_string(k)).string() + "'");
+    const auto r =
+        run_cli(concat(common, {"--set", "duration=" + std::to_string(k * T), "-o", (dir / std::to_string(k)).string()}));
     EXPECT_EQ(r.code, 0) << r.err;
     if (r.code != 0) return -1;
   }

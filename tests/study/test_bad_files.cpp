@@ -17,9 +17,9 @@ class SweepBadFiles : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
   fs::path dir;
 
-  CliResult sweep(const std::string& text, const std::string& extra = "") {
+  CliResult sweep(const std::string& text, const std::vector<std::string>& extra = {}) {
     write_file(dir / "sweep.yaml", text);
-    return run_cli("sweep " + q(dir / "sweep.yaml") + " -o " + q(dir / "out") + " -q --no-plots " + extra);
+    return run_cli(concat({"sweep", (dir / "sweep.yaml").string(), "-o", (dir / "out").string(), "-q", "--no-plots"}, extra));
   }
 };
 
@@ -59,7 +59,7 @@ TEST_F(SweepBadFiles, AHundredMillionRunsAreRefusedBeforeAnythingIsCreated) {
   const std::string text =
       "scenario: {duration: 0.1, output: {rate: 0}}\nseeds: 100\n"
       "axes:\n  - {key: setpoints.force, from: 2, to: 10, steps: 1000000}\n";
-  CliResult r = sweep(text, "--max-memory 8G");
+  CliResult r = sweep(text, {"--max-memory", "8G"});
   EXPECT_EQ(refusal_problem(r, (dir / "sweep.yaml").string() + ": key 'axes': the sweep has 100000000 runs (1000000 "
                                                                   "points x 100 seeds)",
                             dir / "out"),
@@ -76,10 +76,10 @@ TEST_F(SweepBadFiles, AHundredMillionRunsAreRefusedBeforeAnythingIsCreated) {
   // A small budget refuses a small sweep; a large enough one lets it run.
   const std::string small = "scenario: {duration: 0.05, output: {rate: 0}}\nseeds: 4\naxes:\n"
                             "  - {key: setpoints.force, values: [5, 6, 7]}\n";
-  r = sweep(small, "--max-memory 10k");
+  r = sweep(small, {"--max-memory", "10k"});
   EXPECT_EQ(refusal_problem(r, "the sweep has 12 runs (3 points x 4 seeds)", dir / "out"), "");
   EXPECT_NE(r.err.find("10.8 kB, more than the memory budget of 10.0 kB (--max-memory)"), std::string::npos) << r.err;
-  EXPECT_EQ(sweep(small, "--max-memory 11k").code, 0);
+  EXPECT_EQ(sweep(small, {"--max-memory", "11k"}).code, 0);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using wallpush::test::q;
+using wallpush::test::concat;
 using wallpush::test::read_file;
 using wallpush::test::run_cli;
 using wallpush::test::scratch;
@@ -49,9 +49,9 @@ class SweepCli : public ::testing::Test {
 TEST_F(SweepCli, TheScalarLoopGivesTheLockstepFilesByteForByte) {
   // One source for the physics, the control law and the noise (20 dBW here): --no-lockstep
   // runs every repeat through the scalar loop and writes the same runs, points and boundary.
-  auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "lanes") + " --jobs 2 --no-plots -q");
+  auto r = run_cli({"sweep", sweep.string(), "-o", (dir / "lanes").string(), "--jobs", "2", "--no-plots", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "scalar") + " --jobs 2 --no-lockstep --no-plots -q");
+  r = run_cli({"sweep", sweep.string(), "-o", (dir / "scalar").string(), "--jobs", "2", "--no-lockstep", "--no-plots", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string runs = read_file(dir / "lanes" / "runs.csv");
   EXPECT_GT(std::count(runs.begin(), runs.end(), '\n'), 40);
@@ -62,21 +62,21 @@ TEST_F(SweepCli, TheScalarLoopGivesTheLockstepFilesByteForByte) {
 }
 
 TEST_F(SweepCli, ShardsMergedEqualTheUnshardedSweepByteForByte) {
-  auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "all") + " --jobs 1 -q");
+  auto r = run_cli({"sweep", sweep.string(), "-o", (dir / "all").string(), "--jobs", "1", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"runs.csv", "points.csv", "boundary.csv", "sweep.json"}) EXPECT_TRUE(fs::exists(dir / "all" / f)) << f;
-  r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "jobs2") + " --jobs 2 --no-plots -q");
+  r = run_cli({"sweep", sweep.string(), "-o", (dir / "jobs2").string(), "--jobs", "2", "--no-plots", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(read_file(dir / "jobs2" / "runs.csv"), read_file(dir / "all" / "runs.csv"));
-  std::string parts;
+  std::vector<std::string> merge = {"merge"};
   for (int i = 0; i < 3; ++i) {
     const fs::path p = dir / ("part-" + std::to_string(i));
-    r = run_cli("sweep " + q(sweep) + " -o " + q(p) + " --shard " + std::to_string(i) + "/3 --jobs 2 -q");
+    r = run_cli({"sweep", sweep.string(), "-o", p.string(), "--shard", std::to_string(i) + "/3", "--jobs", "2", "-q"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_FALSE(fs::exists(p / "runs.csv"));
-    parts += " " + q(p);
+    merge.push_back(p.string());
   }
-  r = run_cli("merge" + parts + " -o " + q(dir / "merged") + " -q");
+  r = run_cli(concat(merge, {"-o", (dir / "merged").string(), "-q"}));
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string all = read_file(dir / "all" / "runs.csv");
   EXPECT_GT(std::count(all.begin(), all.end(), '\n'), 40);
@@ -90,14 +90,15 @@ TEST_F(SweepCli, ShardsMergedEqualTheUnshardedSweepByteForByte) {
 
   // Merging a part of another sweep (different seed): exit 2, one line naming the hash.
   write_file(dir / "other.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 3"), 7, "seed: 4"));
-  r = run_cli("sweep " + q(dir / "other.yaml") + " -o " + q(dir / "other-1") + " --shard 1/3 -q");
+  r = run_cli({"sweep", (dir / "other.yaml").string(), "-o", (dir / "other-1").string(), "--shard", "1/3", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_cli("merge " + q(dir / "part-0") + " " + q(dir / "other-1") + " " + q(dir / "part-2") + " -o " + q(dir / "bad") + " -q");
+  r = run_cli({"merge", (dir / "part-0").string(), (dir / "other-1").string(), (dir / "part-2").string(), "-o",
+               (dir / "bad").string(), "-q"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("inputs hash"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   // A missing shard.
-  r = run_cli("merge " + q(dir / "part-0") + " " + q(dir / "part-2") + " -o " + q(dir / "bad") + " -q");
+  r = run_cli({"merge", (dir / "part-0").string(), (dir / "part-2").string(), "-o", (dir / "bad").string(), "-q"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("shard 1 of 3 is missing"), std::string::npos) << r.err;
 }
@@ -109,21 +110,16 @@ TEST_F(SweepCli, AShardKilledMidwayAndResumedLosesAndDoublesNothing) {
   text.replace(text.find("duration: 1.0"), 13, "duration: 10.0");
   text.replace(text.find("steps: 4"), 8, "steps: 16");
   write_file(sweep, text);
-  const std::string flags = " --no-lockstep --no-plots -q";
-  auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "ref") + " --jobs 2" + flags);
+  const std::vector<std::string> flags = {"--no-lockstep", "--no-plots", "-q"};
+  auto r = run_cli(concat({"sweep", sweep.string(), "-o", (dir / "ref").string(), "--jobs", "2"}, flags));
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string ref = read_file(dir / "ref" / "runs.csv");
-  r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "p0") + " --shard 0/2 --jobs 2" + flags);
+  r = run_cli(concat({"sweep", sweep.string(), "-o", (dir / "p0").string(), "--shard", "0/2", "--jobs", "2"}, flags));
   ASSERT_EQ(r.code, 0) << r.err;
 
   const fs::path p1 = dir / "p1";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const std::string out = p1.string(), sw = sweep.string();
-    execl(WALLPUSH_EXE, WALLPUSH_EXE, "sweep", sw.c_str(), "-o", out.c_str(), "--shard", "1/2", "--jobs", "1",
-          "--no-lockstep", "--no-plots", "-q", static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  wallpush::test::Background shard =
+      wallpush::test::start_cli(concat({"sweep", sweep.string(), "-o", p1.string(), "--shard", "1/2", "--jobs", "1"}, flags));
   // Kill it once a few blocks are on disk.
   std::size_t blocks = 0;
   for (int i = 0; i < 20000 && blocks < 3; ++i) {
@@ -133,18 +129,16 @@ TEST_F(SweepCli, AShardKilledMidwayAndResumedLosesAndDoublesNothing) {
     for (auto it = fs::directory_iterator(p1 / "blocks", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
       blocks += it->path().extension() == ".csv";
   }
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the shard finished before it could be killed";
+  kill(shard.pid, SIGKILL);
+  ASSERT_LT(shard.wait().code, 0) << "the shard finished before it could be killed";  // -signal: a signal ended it
   ASSERT_GE(blocks, 3u);
   // Not complete: merge refuses it.
-  r = run_cli("merge " + q(dir / "p0") + " " + q(p1) + " -o " + q(dir / "m") + " -q");
+  r = run_cli({"merge", (dir / "p0").string(), p1.string(), "-o", (dir / "m").string(), "-q"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
-  r = run_cli("sweep " + q(sweep) + " -o " + q(p1) + " --shard 1/2 --jobs 2 --resume" + flags);
+  r = run_cli(concat({"sweep", sweep.string(), "-o", p1.string(), "--shard", "1/2", "--jobs", "2", "--resume"}, flags));
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_cli("merge " + q(dir / "p0") + " " + q(p1) + " -o " + q(dir / "m") + " --no-plots -q");
+  r = run_cli({"merge", (dir / "p0").string(), p1.string(), "-o", (dir / "m").string(), "--no-plots", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(read_file(dir / "m" / "runs.csv"), ref);
 }
@@ -164,14 +158,14 @@ TEST_F(SweepCli, BadSweepFilesExitTwoWithOneClearLine) {
   };
   for (const auto& c : cases) {
     write_file(dir / "sweep.yaml", c.text);
-    const auto r = run_cli("sweep " + q(dir / "sweep.yaml") + " -o " + q(dir / "o") + " -q");
+    const auto r = run_cli({"sweep", (dir / "sweep.yaml").string(), "-o", (dir / "o").string(), "-q"});
     EXPECT_EQ(r.code, 2) << c.text << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.text << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("wallpush: error: ", 0), 0u) << r.err;
   }
   for (const char* shard : {"3/3", "-1/2", "1/0", "x"}) {
-    const auto r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "o") + " --shard " + shard + " -q");
+    const auto r = run_cli({"sweep", sweep.string(), "-o", (dir / "o").string(), "--shard", shard, "-q"});
     EXPECT_EQ(r.code, 2) << shard;
     EXPECT_NE(r.err.find("--shard"), std::string::npos) << r.err;
   }

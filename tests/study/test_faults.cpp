@@ -30,7 +30,7 @@ axes:
   - {key: controller.rate, values: [50, 25]}
 boundary: {axis: setpoints.force, metric: p_saturated, threshold: 0.5, tolerance: 0.5}
 )";
-const char* kFlags = " --no-lockstep --no-plots -q";
+const std::vector<std::string> kFlags = {"--no-lockstep", "--no-plots", "-q"};
 
 class SweepFaults : public ::testing::Test {
  protected:
@@ -44,7 +44,7 @@ class SweepFaults : public ::testing::Test {
 
   /// The runs.csv of the uninterrupted sweep.
   std::string reference() {
-    const CliResult r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "ref") + " --jobs 2" + kFlags);
+    const CliResult r = run_cli(concat({"sweep", sweep.string(), "-o", (dir / "ref").string(), "--jobs", "2"}, kFlags));
     EXPECT_EQ(r.code, 0) << r.err;
     return read_file(dir / "ref" / "runs.csv");
   }
@@ -62,14 +62,15 @@ class SweepFaults : public ::testing::Test {
 
 TEST_F(SweepFaults, OutputBelowARegularFileIsRefused) {
   write_file(dir / "file", "x\n");
-  CliResult r = run_cli("sweep " + q(sweep) + " -o " + q(dir / "file" / "out") + kFlags);
+  CliResult r = run_cli(concat({"sweep", sweep.string(), "-o", (dir / "file" / "out").string()}, kFlags));
   EXPECT_EQ(refusal_problem(r, "Not a directory", dir / "file" / "out"), "");
   for (int i = 0; i < 2; ++i) {
-    r = run_cli("sweep " + q(sweep) + " -o " + q(dir / ("p" + std::to_string(i))) + " --shard " + std::to_string(i) +
-                "/2 --jobs 2" + kFlags);
+    r = run_cli(concat({"sweep", sweep.string(), "-o", (dir / ("p" + std::to_string(i))).string(), "--shard",
+                        std::to_string(i) + "/2", "--jobs", "2"},
+                       kFlags));
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  r = run_cli("merge " + q(dir / "p0") + " " + q(dir / "p1") + " -o " + q(dir / "file" / "merged") + " -q");
+  r = run_cli({"merge", (dir / "p0").string(), (dir / "p1").string(), "-o", (dir / "file" / "merged").string(), "-q"});
   EXPECT_EQ(refusal_problem(r, "Not a directory", dir / "file" / "merged"), "");
 }
 
@@ -78,7 +79,7 @@ TEST_F(SweepFaults, AWriteFailureOfTheResultsLeavesNoneAndResumeCompletesThem) {
   ASSERT_GT(ref.size(), 40000u);
   // Files limited to 20 kB: every block (about 1 kB) fits, runs.csv (about 50 kB) does not.
   const fs::path out = dir / "out";
-  const CliResult r = run_cli_limited("sweep " + q(sweep) + " -o " + q(out) + " --jobs 2" + kFlags, 20000);
+  const CliResult r = run_cli(concat({"sweep", sweep.string(), "-o", out.string(), "--jobs", "2"}, kFlags), {.max_file_bytes = 20000});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("runs.csv"), std::string::npos) << r.err;
@@ -86,7 +87,7 @@ TEST_F(SweepFaults, AWriteFailureOfTheResultsLeavesNoneAndResumeCompletesThem) {
   expect_no_results(out);
   EXPECT_GT(blocks(out), 32u);
   // Resumed with room to write: nothing is run again, the results equal the reference.
-  const CliResult again = run_cli("sweep " + q(sweep) + " -o " + q(out) + " --jobs 2 --resume --no-lockstep --no-plots");
+  const CliResult again = run_cli({"sweep", sweep.string(), "-o", out.string(), "--jobs", "2", "--resume", "--no-lockstep", "--no-plots"});
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("(0 simulated)"), std::string::npos) << again.out;
   EXPECT_EQ(read_file(out / "runs.csv"), ref);
@@ -97,7 +98,7 @@ TEST_F(SweepFaults, AWriteFailureOfTheResultsLeavesNoneAndResumeCompletesThem) {
 TEST_F(SweepFaults, SigintMidSweepKeepsTheBlocksWritesNoResultsAndResumes) {
   const std::string ref = reference();
   const fs::path out = dir / "out";
-  Background b = start_cli("sweep " + q(sweep) + " -o " + q(out) + " --jobs 1" + kFlags);
+  Background b = start_cli(concat({"sweep", sweep.string(), "-o", out.string(), "--jobs", "1"}, kFlags));
   for (int i = 0; i < 20000 && blocks(out) < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_EQ(::kill(b.pid, SIGINT), 0);
   const CliResult r = b.wait();
@@ -118,19 +119,21 @@ TEST_F(SweepFaults, SigintMidSweepKeepsTheBlocksWritesNoResultsAndResumes) {
     EXPECT_EQ(lines(block), 5) << f;
     EXPECT_EQ(block.find(",0,0,0,0\n"), std::string::npos) << f << " holds a run of 0 steps";
   }
-  const CliResult again = run_cli("sweep " + q(sweep) + " -o " + q(out) + " --jobs 2 --resume" + kFlags);
+  const CliResult again = run_cli(concat({"sweep", sweep.string(), "-o", out.string(), "--jobs", "2", "--resume"}, kFlags));
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(read_file(out / "runs.csv"), ref);
 }
 
 TEST_F(SweepFaults, MergeOnAFullDiskPublishesNothing) {
   for (int i = 0; i < 2; ++i) {
-    const CliResult r = run_cli("sweep " + q(sweep) + " -o " + q(dir / ("p" + std::to_string(i))) + " --shard " +
-                                std::to_string(i) + "/2 --jobs 2" + kFlags);
+    const CliResult r = run_cli(concat({"sweep", sweep.string(), "-o", (dir / ("p" + std::to_string(i))).string(), "--shard",
+                                        std::to_string(i) + "/2", "--jobs", "2"},
+                                       kFlags));
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  const std::string merge = "merge " + q(dir / "p0") + " " + q(dir / "p1") + " -o " + q(dir / "m") + " --no-plots -q";
-  const CliResult r = run_cli_limited(merge, 20000);
+  const std::vector<std::string> merge = {"merge", (dir / "p0").string(), (dir / "p1").string(), "-o", (dir / "m").string(),
+                                          "--no-plots", "-q"};
+  const CliResult r = run_cli(merge, {.max_file_bytes = 20000});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;

@@ -16,6 +16,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using wallpush::test::concat;
 using wallpush::test::read_lines;
 using wallpush::test::run_cli;
 using wallpush::test::scratch;
@@ -31,13 +32,13 @@ std::string sweep_text(const std::string& plant, int seeds, const std::string& f
 
 /// Runs the small sweep (10 repeats at 2 forces) and the grown one (13 repeats at the same 2
 /// forces and a third) and checks every row of the small runs.csv in the grown one.
-void expect_common_rows_identical(const std::string& plant, const std::string& flags) {
+void expect_common_rows_identical(const std::string& plant, const std::vector<std::string>& flags) {
   const fs::path dir = scratch("study-long-runs");
   write_file(dir / "small.yaml", sweep_text(plant, 10, "[28, 31]"));
   write_file(dir / "grown.yaml", sweep_text(plant, 13, "[28, 31, 33]"));
   for (const char* name : {"small", "grown"}) {
-    const auto r = run_cli("sweep '" + (dir / (std::string(name) + ".yaml")).string() + "' -o '" + (dir / name).string() +
-                           "' --no-plots -q " + flags);
+    const auto r = run_cli(
+        concat({"sweep", (dir / (std::string(name) + ".yaml")).string(), "-o", (dir / name).string(), "--no-plots", "-q"}, flags));
     ASSERT_EQ(r.code, 0) << r.err;
   }
   const auto small = read_lines(dir / "small" / "runs.csv");
@@ -60,7 +61,7 @@ void expect_common_rows_identical(const std::string& plant, const std::string& f
   ASSERT_NE(outcome_col, std::string::npos) << small[0];
   for (std::size_t i = 1; i < small.size(); ++i) {
     ASSERT_TRUE(by_key.count(key(small[i]))) << small[i];
-    EXPECT_EQ(by_key[key(small[i])], small[i]) << plant << " " << flags;
+    EXPECT_EQ(by_key[key(small[i])], small[i]) << plant << " " << ::testing::PrintToString(flags);
     std::istringstream row(small[i]);
     std::string field;
     for (std::size_t k = 0; std::getline(row, field, ','); ++k) {
@@ -75,12 +76,12 @@ void expect_common_rows_identical(const std::string& plant, const std::string& f
   fs::remove_all(dir);
 }
 
-TEST(SweepLongRuns, MoreRepeatsAndPointsKeepTheCommonRowsLockstep) { expect_common_rows_identical("rigid", ""); }
+TEST(SweepLongRuns, MoreRepeatsAndPointsKeepTheCommonRowsLockstep) { expect_common_rows_identical("rigid", {}); }
 
 TEST(SweepLongRuns, MoreRepeatsAndPointsKeepTheCommonRowsScalar) {
-  expect_common_rows_identical("rigid", "--no-lockstep");
+  expect_common_rows_identical("rigid", {"--no-lockstep"});
 }
 
-TEST(SweepLongRuns, MoreRepeatsAndPointsKeepTheCommonRowsSpring) { expect_common_rows_identical("spring2d", "-j 2"); }
+TEST(SweepLongRuns, MoreRepeatsAndPointsKeepTheCommonRowsSpring) { expect_common_rows_identical("spring2d", {"-j", "2"}); }
 
 }  // namespace

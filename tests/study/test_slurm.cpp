@@ -5,17 +5,27 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <sstream>
+#include <string>
 
 #include "cli_util.hpp"
+#include "wallpush/process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
+/// True when `prog` is an executable file in a folder of PATH (as `command -v` finds it) or in /usr/sbin.
 bool have(const char* prog) {
-  return std::system((std::string("command -v ") + prog + " > /dev/null 2>&1").c_str()) == 0 ||
-         fs::exists(std::string("/usr/sbin/") + prog);
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');) {
+    const fs::path file = fs::path(d.empty() ? "." : d) / prog;
+    if (::access(file.c_str(), X_OK) == 0 && !fs::is_directory(file)) return true;
+  }
+  return fs::exists(std::string("/usr/sbin/") + prog);
 }
 
 TEST(Slurm, JobArrayAndMergeEqualTheLocalSweep) {
@@ -32,14 +42,13 @@ axes:
   - {key: setpoints.force, from: 10, to: 34, steps: 7}
 boundary: {axis: setpoints.force, metric: p_saturated, threshold: 0.5, tolerance: 1.0}
 )");
-  auto r = wallpush::test::run_cli("sweep '" + sweep.string() + "' -o '" + (dir / "local").string() + "' --no-plots -q");
+  auto r = wallpush::test::run_cli({"sweep", sweep.string(), "-o", (dir / "local").string(), "--no-plots", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string cmd = std::string("bash '") + WALLPUSH_SLURM_TEST_SCRIPT + "' '" + (dir / "slurm").string() + "' '" +
-                          WALLPUSH_EXE + "' '" + WALLPUSH_SLURM_SCRIPT + "' '" + sweep.string() + "' 3 > '" +
-                          (dir / "slurm.log").string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
+  const auto rc = wallpush::run_program({"bash", WALLPUSH_SLURM_TEST_SCRIPT, (dir / "slurm").string(), WALLPUSH_EXE,
+                                         WALLPUSH_SLURM_SCRIPT, sweep.string(), "3"},
+                                        fs::current_path(), dir / "slurm.log");
   const std::string log = wallpush::test::read_file(dir / "slurm.log");
-  ASSERT_EQ(rc, 0) << log;
+  ASSERT_TRUE(rc.ok()) << rc.problem() << "\n" << log;
   EXPECT_NE(log.find("COMPLETED"), std::string::npos) << log;
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(fs::exists(dir / "slurm" / "out" / ("part-" + std::to_string(i)) / "part.json"));
   EXPECT_EQ(wallpush::test::read_file(dir / "slurm" / "out" / "merged" / "runs.csv"),

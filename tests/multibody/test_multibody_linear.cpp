@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <array>
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <span>
 #include <string>
 #include <vector>
@@ -121,6 +124,42 @@ TEST(MultibodyLinear, TheExactDesignOvershootsLessOnTheExactPlant) {
     EXPECT_LT(exact[0], report[0] - 0.004) << F;
     EXPECT_LT(exact[1], 0.97 * report[1]) << F;
     EXPECT_LT(exact[2], report[2]) << F;
+  }
+}
+
+TEST(MultibodyLinear, TheReportsGainsOnTheExactLinearisation) {
+  // Issue 12, point 3: the contact-yaw loop closed with the report's gains (designed on eq. 17
+  // at 0.487 rad), continuous time, linearised at each force's own pitch (eq. 11), on eq. 17 and on
+  // the exact model. Prints the README's table (ctest -R TheReportsGainsOnTheExact -V).
+  const VehicleParams v;
+  const ContactYawDesign d = design_contact_yaw(v, DesignInputs{});
+  ASSERT_TRUE(d.ok());
+  std::printf("| force (N) | slowest closed-loop pole, eq. 17 (1/s) | exact (1/s) | damping of the slowest pair, eq. 17 / exact |\n"
+              "|---|---|---|---|\n");
+  double prev = -1e9;
+  for (double F : {2.0, 6.0, 10.0, 15.0, 20.0, 24.0, 28.0, 31.0}) {
+    const double th = pitch_for_force(v, F);
+    const auto slowest = [&](bool exact) {
+      Eigen::Matrix4d A;
+      Eigen::Matrix<double, 4, 2> B;
+      if (exact) exact_contact_yaw_model(v, th, &A, &B);
+      else contact_yaw_model(v, th, &A, &B);
+      const Eigen::Matrix4d Acl = A - B * d.K;
+      const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(Acl).eigenvalues();
+      std::complex<double> s = ev[0];
+      for (int i = 1; i < 4; ++i)
+        if (ev[i].real() > s.real()) s = ev[i];
+      return s;
+    };
+    const auto r = slowest(false), e = slowest(true);
+    const auto zeta = [](std::complex<double> s) { return -s.real() / std::abs(s); };
+    std::printf("| %.0f | %.3f %+.3fi | %.3f %+.3fi | %.2f / %.2f |\n", F, r.real(), std::abs(r.imag()), e.real(),
+                std::abs(e.imag()), zeta(r), zeta(e));
+    EXPECT_LT(r.real(), 0) << F;
+    EXPECT_LT(e.real(), 0) << F;  // the report's gains still stabilise the exact contact-yaw loop
+    if (F >= 10 && F <= 28) EXPECT_GT(e.real(), r.real()) << F;  // but with less margin than eq. 17 promises
+    if (F >= 6) EXPECT_GT(e.real(), prev) << F;                    // shrinking as the force grows
+    prev = e.real();
   }
 }
 

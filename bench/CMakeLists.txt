@@ -1,7 +1,7 @@
 # bench/: Google Benchmark programs (speed lives here, never in timed tests).
 find_package(benchmark REQUIRED)
 add_executable(bench_rigid bench_rigid.cpp)
-target_link_libraries(bench_rigid PRIVATE wallpush::core benchmark::benchmark)
+target_link_libraries(bench_rigid PRIVATE wallpush::core wallpush::multibody benchmark::benchmark)
 add_executable(bench_spring bench_spring.cpp)
 target_link_libraries(bench_spring PRIVATE wallpush::sim2d box2d::box2d benchmark::benchmark)
 add_executable(bench_fit bench_fit.cpp)

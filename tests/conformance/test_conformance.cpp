@@ -1,6 +1,6 @@
 // tests/conformance/test_conformance.cpp: every registered plant x every registered controller
 // (issue 11, point 8) runs the same checks through the built program, started with an argument
-// vector (run_program, no shell):
+// vector (run_cli of tests/core/cli_util.hpp, no shell):
 //   Holds5N          the report's vehicle pushes 5 N for 20 s under the report's disturbance
 //                    (20 dBW on every axis, motors limited): a controller registered as holding
 //                    contact stays stable with the mean normal force within 2 % of 5 N and
@@ -20,21 +20,19 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
 
 #include "modules.hpp"
-#include "wallpush/process.hpp"
+#include "cli_util.hpp"
 #include "wallpush/registry.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using wallpush::ProgramResult;
+namespace test = wallpush::test;
 
 /// (plant, controller) names, every pair of the registry.
 using Pair = std::pair<std::string, std::string>;
@@ -47,20 +45,8 @@ std::vector<Pair> every_pair() {
   return v;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& tag) {
-  static std::mt19937_64 rng(std::random_device{}());
-  fs::path d = fs::temp_directory_path() / ("wallpush-conformance-" + tag + "-" + std::to_string(rng() % 1000000000));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::read_file;
+using test::scratch;
 
 /// The 5 N push of the conformance runs, on plant p with controller c (SI: s, N, Hz, dBW).
 std::string push_scenario(const Pair& pc, const std::string& extra = "") {
@@ -83,17 +69,9 @@ std::string push_scenario(const Pair& pc, const std::string& extra = "") {
          "  rate: 100\n" + extra;
 }
 
-struct ProgramRun {
-  ProgramResult result;
-  std::string log;  ///< stdout and stderr
-};
-
-ProgramRun wallpush_run(const fs::path& dir, const fs::path& scenario, const fs::path& out) {
-  const fs::path log = dir / ("log-" + out.filename().string());
-  ProgramRun r;
-  r.result = wallpush::run_program({WALLPUSH_EXE, "run", "--no-plots", scenario.string(), "-o", out.string()}, dir, log);
-  r.log = read(log);
-  return r;
+/// `wallpush run --no-plots SCENARIO -o OUT` (cli_util.hpp: an argument vector, no shell).
+test::CliResult wallpush_run(const fs::path& scenario, const fs::path& out) {
+  return test::run_cli({"run", "--no-plots", scenario.string(), "-o", out.string()});
 }
 
 std::string name_of(const testing::TestParamInfo<Pair>& info) {
@@ -107,11 +85,11 @@ class EveryPlantAndController : public testing::TestWithParam<Pair> {};
 
 TEST_P(EveryPlantAndController, Holds5N) {
   const Pair pc = GetParam();
-  const fs::path d = fresh_dir("hold");
+  const fs::path d = scratch("conformance-hold");
   std::ofstream(d / "push.yaml") << push_scenario(pc);
-  const ProgramRun r = wallpush_run(d, d / "push.yaml", d / "out");
-  ASSERT_TRUE(r.result.ok()) << r.result.problem() << "\n" << r.log;
-  const auto j = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  const test::CliResult r = wallpush_run(d / "push.yaml", d / "out");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(read_file(d / "out" / "summary.json"));
   EXPECT_EQ(j["plant"], pc.first);
   EXPECT_EQ(j["controller"], pc.second);
   const auto* c = wallpush::find_controller(pc.second);
@@ -131,14 +109,14 @@ TEST_P(EveryPlantAndController, Holds5N) {
 
 TEST_P(EveryPlantAndController, RerunIsByteIdentical) {
   const Pair pc = GetParam();
-  const fs::path d = fresh_dir("rerun");
+  const fs::path d = scratch("conformance-rerun");
   std::ofstream(d / "push.yaml") << push_scenario(pc);
-  const ProgramRun a = wallpush_run(d, d / "push.yaml", d / "a"), b = wallpush_run(d, d / "push.yaml", d / "b");
-  ASSERT_TRUE(a.result.ok() && b.result.ok()) << a.log << b.log;
-  const std::string ta = read(d / "a" / "timeseries.csv"), tb = read(d / "b" / "timeseries.csv");
+  const test::CliResult a = wallpush_run(d / "push.yaml", d / "a"), b = wallpush_run(d / "push.yaml", d / "b");
+  ASSERT_TRUE(a.code == 0 && b.code == 0) << a.err << b.err;
+  const std::string ta = read_file(d / "a" / "timeseries.csv"), tb = read_file(d / "b" / "timeseries.csv");
   EXPECT_GT(ta.size(), 100000u);  // 2001 rows of every column
   EXPECT_TRUE(ta == tb) << "timeseries.csv differs between two runs of " << pc.first << " x " << pc.second;
-  auto ja = nlohmann::json::parse(read(d / "a" / "summary.json")), jb = nlohmann::json::parse(read(d / "b" / "summary.json"));
+  auto ja = nlohmann::json::parse(read_file(d / "a" / "summary.json")), jb = nlohmann::json::parse(read_file(d / "b" / "summary.json"));
   for (auto* j : {&ja, &jb}) {
     j->erase("wall_time_s");
     j->erase("steps_per_second");
@@ -152,11 +130,12 @@ void expect_refused(const fs::path& d, const std::string& text, const std::strin
   static int n = 0;
   const fs::path file = d / ("bad-" + std::to_string(++n) + ".yaml"), out = d / ("out-" + std::to_string(n));
   std::ofstream(file) << text;
-  const ProgramRun r = wallpush_run(d, file, out);
-  EXPECT_EQ(r.result.exit_code, 2) << text << "\n" << r.log;
+  const test::CliResult r = wallpush_run(file, out);
+  EXPECT_EQ(r.code, 2) << text << "\n" << r.err;
   const std::string where = file.string() + ":" + std::to_string(line) + ": key '" + key + "'";
-  EXPECT_NE(r.log.find(where), std::string::npos) << "expected '" << where << "' in:\n" << r.log;
-  EXPECT_EQ(std::count(r.log.begin(), r.log.end(), '\n'), 1) << r.log;
+  EXPECT_NE(r.err.find(where), std::string::npos) << "expected '" << where << "' in:\n" << r.err;
+  EXPECT_EQ(test::lines(r.err), 1) << r.err;  // one line, and nothing on stdout
+  EXPECT_EQ(r.out, "");
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -171,7 +150,7 @@ int line_of(const std::string& text, const std::string& start) {
 
 TEST_P(EveryPlantAndController, RejectsABadBlock) {
   const Pair pc = GetParam();
-  const fs::path d = fresh_dir("bad");
+  const fs::path d = scratch("conformance-bad");
   // An unknown key in the controller block.
   {
     const std::string t = push_scenario(pc);
@@ -212,7 +191,7 @@ TEST_P(EveryPlantAndController, RejectsABadBlock) {
 INSTANTIATE_TEST_SUITE_P(Registry, EveryPlantAndController, testing::ValuesIn(every_pair()), name_of);
 
 TEST(Registry, UnknownNamesListWhatIsRegistered) {
-  const fs::path d = fresh_dir("names");
+  const fs::path d = scratch("conformance-names");
   std::string plants, controllers;
   for (const auto& n : wallpush::plant_names()) plants += (plants.empty() ? "" : ", ") + n;
   for (const auto& n : wallpush::controller_names()) controllers += (controllers.empty() ? "" : ", ") + n;
@@ -223,9 +202,9 @@ TEST(Registry, UnknownNamesListWhatIsRegistered) {
         std::tuple{std::string("controller:\n  type: pid\n"), std::string("controller.type"), controllers}}) {
     const fs::path file = d / (key + ".yaml");
     std::ofstream(file) << text;
-    const ProgramRun r = wallpush_run(d, file, d / "out");
-    EXPECT_EQ(r.result.exit_code, 2) << r.log;
-    EXPECT_NE(r.log.find("key '" + key + "': must be one of " + list + ", not"), std::string::npos) << r.log;
+    const test::CliResult r = wallpush_run(file, d / "out");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("key '" + key + "': must be one of " + list + ", not"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d / "out"));
   }
   fs::remove_all(d);

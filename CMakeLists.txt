@@ -18,6 +18,7 @@ option(WALLPUSH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindLibCSV.cmake
 include(wallpushInstall)
+include(wallpushKernel)  # wallpush_kernel_source: the lock-step kernels' flags
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

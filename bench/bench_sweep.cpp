@@ -2,11 +2,15 @@
 // controller, 1 ms Euler step, 20 dBW disturbance, motor limits on) run by the sweep engine
 // with 1 and 2 jobs: counters runs_per_second and run_steps_per_second (plant steps of all
 // runs per wall-clock second). Also the lock-step kernel alone on one core, and the scalar
-// loop (--no-lockstep) for comparison. Goals (issue 5): 50 M run-steps/s per core, 1.8x with 2 jobs.
+// loop (--no-lockstep) for comparison, and the multibody plant's kernel on the same runs. Goals:
+// 50 M run-steps/s per core, 1.8x with 2 jobs (issue 5); the multibody kernel 30 M run-steps/s
+// per job with 20 dBW (issue 12).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "wallpush/multibody/multibody_plant.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/study/lockstep.hpp"
 #include "wallpush/study/sweep.hpp"
@@ -59,9 +63,11 @@ void sweep(benchmark::State& st, bool lockstep) {
 void BM_SweepLockstep(benchmark::State& st) { sweep(st, true); }
 void BM_SweepScalar(benchmark::State& st) { sweep(st, false); }
 
-void BM_LockstepKernel(benchmark::State& st) {
+/// The kernel alone, one core: 64 runs of 10 s at 8.5 N on `plant`.
+void lockstep_kernel(benchmark::State& st, const char* plant) {
   const auto s = spec();
   Scenario sc = study::point_scenario(s, {8.5});
+  sc.plant = plant;
   std::vector<std::uint64_t> seeds;
   for (std::uint64_t k = 0; k < 64; ++k) seeds.push_back(k + 1);
   std::int64_t steps = 0;
@@ -72,9 +78,18 @@ void BM_LockstepKernel(benchmark::State& st) {
   st.counters["run_steps_per_second"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
+void BM_LockstepKernel(benchmark::State& st) { lockstep_kernel(st, "rigid"); }
+void BM_LockstepKernelMultibody(benchmark::State& st) { lockstep_kernel(st, "multibody"); }
+
+[[maybe_unused]] const bool kRegistered = [] {
+  register_plant(multibody::multibody_plant_module());
+  return true;
+}();
+
 }  // namespace
 
 BENCHMARK(BM_SweepLockstep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_SweepScalar)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_LockstepKernel)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LockstepKernelMultibody)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -23,6 +23,8 @@ add_library(wallpush_core
   wallpush/plots.cpp
   wallpush/process.cpp
   wallpush/run.cpp
+  wallpush/lockstep.cpp
+  wallpush/lockstep_rigid.cpp
   wallpush/interrupt.cpp
   wallpush/limits.cpp
 )
@@ -31,6 +33,7 @@ add_library(wallpush::core ALIAS wallpush_core)
 # -fno-trapping-math, as the lock-step kernel): neither changes a result (sqrt's argument is
 # never negative; the selects of fast_sincos become blends).
 set_source_files_properties(wallpush/noise.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+wallpush_kernel_source(wallpush/lockstep_rigid.cpp)  # the rigid plant's lock-step kernel
 set_target_properties(wallpush_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(wallpush_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

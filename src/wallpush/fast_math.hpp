@@ -1,5 +1,5 @@
-// wallpush/fast_math.hpp: the sin, cos and log that every simulation path evaluates (the scalar
-// loop, the lock-step kernel and the noise generator), branch-free so that loops over lanes
+// wallpush/fast_math.hpp: the sin, cos, atan2, asin and log that every simulation path evaluates
+// (the scalar loop, the lock-step kernel and the noise generator), branch-free so that loops over lanes
 // vectorise, and written once so that every path computes the same bits.
 //
 // sincos (x in rad): x = k pi/2 + r, |r| <= pi/4 (k by the round-to-nearest shift 1.5 * 2^52,
@@ -16,6 +16,15 @@
 //   2 atanh(s) = 2 (s + s^3/3 + s^5/5 + ... + s^23/23)  (truncation below 2e-18),
 //   ln 2 in two parts. Within 2 ulp of glibc's on normal numbers (test FastMath.LogWithinTwoUlp).
 //   Used only on (0, 1] by the noise generator (no zero, subnormal, negative or NaN input).
+// atan2 (y, x finite, in rad): t = min(|x|, |y|) / max(|x|, |y|) in [0, 1], then with the
+//   centre c_k = tan(k pi/16) nearest in angle (k = 0..4, thresholds tan((2k-1) pi/32)),
+//   atan t = atan c_k + atan r,  r = (t - c_k) / (1 + t c_k),  |r| <= tan(pi/32) = 0.0985,
+//   atan r = r + r z (-1/3 + z/5 - ... - z^6/15),  z = r^2 (truncation below 5e-18 relative),
+//   by Estrin's scheme; then pi/2 - a when |y| > |x|, pi - a when x < 0 (or -0), the sign of y.
+//   k = 0 gives r = t exactly, so small angles keep their relative accuracy. Within 3 ulp of
+//   glibc's (test FastMath.Atan2AndAsinWithinThreeUlpOfTheLibrary; the rounding of r and of
+//   atan c_k + atan r add up near t = 0.12); signed zeros as glibc's; NaN in, NaN out.
+//   asin x = atan2(x, sqrt((1 - x)(1 + x))).
 // No -ffast-math anywhere and no contraction to FMA (-ffp-contract=off, CMakeLists.txt): the
 // same operations in the same order give the same bits on every instruction set.
 #pragma once
@@ -23,6 +32,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace wallpush {
 
@@ -96,6 +106,39 @@ namespace wallpush {
   return ed * ln2_hi + (2.0 * s + (2.0 * s * p + ed * ln2_lo));
 }
 
+/// atan2(y, x) (rad) of finite y and x, branch-free; see the formula block above (atan2).
+[[gnu::always_inline]] inline double fast_atan2(double y, double x) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const bool swap = ay > ax;
+  const double mn = swap ? ax : ay, mx = swap ? ay : ax;
+  const double t = mx > 0.0 ? mn / mx : 0.0;  // in [0, 1]
+  // Centres c_k = tan(k pi/16), k = 0..4, and atan(c_k) correctly rounded (GCC folds these
+  // with MPFR); t goes to the centre whose angle is nearest, the thresholds tan((2k-1) pi/32).
+  constexpr double pi = std::numbers::pi;
+  constexpr double c1 = std::tan(pi / 16), c2 = std::tan(2 * pi / 16), c3 = std::tan(3 * pi / 16), c4 = 1.0;
+  constexpr double a1 = std::atan(c1), a2 = std::atan(c2), a3 = std::atan(c3), a4 = pi / 4;
+  constexpr double b1 = std::tan(pi / 32), b2 = std::tan(3 * pi / 32), b3 = std::tan(5 * pi / 32),
+                   b4 = std::tan(7 * pi / 32);
+  // One comparison per select (nested ones keep GCC from vectorising a loop over lanes).
+  double c = 0.0, ac = 0.0;
+  c = t > b1 ? c1 : c, ac = t > b1 ? a1 : ac;
+  c = t > b2 ? c2 : c, ac = t > b2 ? a2 : ac;
+  c = t > b3 ? c3 : c, ac = t > b3 ? a3 : ac;
+  c = t > b4 ? c4 : c, ac = t > b4 ? a4 : ac;
+  const double r = (t - c) / (1.0 + t * c);  // |r| <= tan(pi/32); r = t exactly when c = 0
+  const double z = r * r, z2 = z * z, z4 = z2 * z2;
+  constexpr double p1 = -1.0 / 3, p2 = 1.0 / 5, p3 = -1.0 / 7, p4 = 1.0 / 9, p5 = -1.0 / 11, p6 = 1.0 / 13,
+                   p7 = -1.0 / 15;
+  const double poly = ((p1 + z * p2) + z2 * (p3 + z * p4)) + z4 * ((p5 + z * p6) + z2 * p7);
+  double a = ac + (r + r * z * poly);               // atan t, in [0, pi/4]
+  a = swap ? pi / 2 - a : a;                        // atan(ay / ax), in [0, pi/2]
+  a = std::copysign(1.0, x) < 0.0 ? pi - a : a;     // x < 0 (and x = -0): the left half-plane
+  return std::copysign(a + ((x - x) + (y - y)), y);  // NaN in, NaN out; the sign of y
+}
+
+/// asin x (rad) for |x| <= 1 as fast_atan2(x, sqrt((1 - x)(1 + x))); NaN beyond.
+[[gnu::always_inline]] inline double fast_asin(double x) { return fast_atan2(x, std::sqrt((1.0 - x) * (1.0 + x))); }
+
 /// sin and cos of x through fast_sincos for double, the type's own sin and cos (found by ADL,
 /// e.g. ceres::sin for jets) for every other scalar. The models call these so that a double
 /// run, the lock-step kernel and a jet evaluation see the same equations.
@@ -111,6 +154,13 @@ template <class T>
 T model_cos(const T& x) {
   using std::cos;
   return cos(x);
+}
+/// atan2 through fast_atan2 for double, the type's own (ADL) for every other scalar.
+[[gnu::always_inline]] inline double model_atan2(double y, double x) { return fast_atan2(y, x); }
+template <class T>
+T model_atan2(const T& y, const T& x) {
+  using std::atan2;
+  return atan2(y, x);
 }
 template <class T>
 void model_sincos(const T& x, T& s, T& c) {

@@ -13,6 +13,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <typeinfo>
@@ -55,6 +56,9 @@ struct PlantModule {
   /// what `controller.lqr.model: <name>` designs on. Empty: the plant offers none.
   std::function<void(const VehicleParams& v, double theta_bar, Eigen::Matrix4d* A, Eigen::Matrix<double, 4, 2>* B)>
       contact_yaw_linearisation;
+  /// Lock-step Monte Carlo runs of the scenario under the `contact` controller, one summary per
+  /// seed, each the scalar loop's to the bit (lockstep.hpp). Empty: the scalar loop only.
+  std::function<std::vector<RunSummary>(const Scenario& s, std::span<const std::uint64_t> seeds)> lockstep;
 };
 
 /// A controller module: what `controller.type: <name>` selects.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "wallpush/design.hpp"
+#include "wallpush/lockstep.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/rigid_plant.hpp"
 
@@ -28,6 +29,7 @@ PlantModule rigid_plant_module() {
   m.run = run_rigid;
   m.extra_columns = RigidPlant::kExtraColumns.size();
   m.contact_yaw_linearisation = contact_yaw_model;  // eq. 17: `lqr.model: report`
+  m.lockstep = rigid_lockstep;
   return m;
 }
 

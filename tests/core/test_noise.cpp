@@ -51,6 +51,38 @@ TEST(FastMath, LogWithinTwoUlpOfTheLibraryOnTheUnitInterval) {
   EXPECT_LE(worst_ulps, 2.0);
 }
 
+TEST(FastMath, Atan2AndAsinWithinThreeUlpOfTheLibrary) {
+  // Every octant of the plane (the multibody plant's Euler angles come from rotation-matrix
+  // entries in [-1, 1]), tiny and huge ratios, the signed zeros, and asin on [-1, 1].
+  const auto ulps = [](double got, double ref) {
+    if (got == ref) return 0.0;
+    return std::abs(got - ref) / std::abs(std::nextafter(ref, 2 * ref) - ref);
+  };
+  double worst = 0, worst_asin = 0;
+  std::uint64_t bits = 0x9E3779B97F4A7C15ULL;
+  const auto next = [&bits] {  // splitmix64 of a counter, to (-1, 1)
+    bits += 0x9E3779B97F4A7C15ULL;
+    return static_cast<double>(splitmix64(bits) >> 11) * 0x1p-52 - 1.0;
+  };
+  for (int i = 0; i < 2000000; ++i) {
+    const double y = next() * (i % 3 == 0 ? 1e-8 : 1.0), x = next() * (i % 5 == 0 ? 1e-3 : 1.0);
+    worst = std::max(worst, ulps(fast_atan2(y, x), std::atan2(y, x)));
+    worst_asin = std::max(worst_asin, ulps(fast_asin(y), std::asin(y)));
+  }
+  for (double y : {1e-300, 1.0, 0.5, -0.75})
+    for (double x : {1.0, -1.0, 1e-300, -1e-300, 3.0}) worst = std::max(worst, ulps(fast_atan2(y, x), std::atan2(y, x)));
+  for (double x : {1.0, -1.0, 1.0 - 0x1p-53, 0.5, 1e-300}) worst_asin = std::max(worst_asin, ulps(fast_asin(x), std::asin(x)));
+  EXPECT_LE(worst, 3.0);
+  EXPECT_LE(worst_asin, 3.0);
+  for (double y : {0.0, -0.0})
+    for (double x : {1.0, -1.0, 0.0, -0.0}) {
+      const double got = fast_atan2(y, x), ref = std::atan2(y, x);
+      EXPECT_TRUE(got == ref && std::signbit(got) == std::signbit(ref)) << "atan2(" << y << ", " << x << ")";
+    }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(fast_atan2(nan, 1.0)) && std::isnan(fast_atan2(1.0, nan)) && std::isnan(fast_asin(1.5)));
+}
+
 TEST(NoiseStream, EngineMatchesThePublishedFirstOutputs) {
   // splitmix64 from state 0 gives 0xE220A8397B1DCDAF first (Vigna's splitmix64.c); xoshiro256++
   // from the state {1, 2, 3, 4} gives rotl(1 + 4, 23) + 1 = 41943041 first.

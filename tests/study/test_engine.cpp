@@ -9,9 +9,9 @@
 #include <numbers>
 
 #include "cli_util.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/study/lockstep.hpp"
-#include "wallpush/study/lockstep_kernel.hpp"
 #include "wallpush/study/sweep.hpp"
 
 namespace {
@@ -120,25 +120,24 @@ axes: [{key: setpoints.force, values: [2, 8]}])");
   }
 }
 
-TEST(Lockstep, EqualsTheScalarLoopBitForBitWithNoise) {
-  // One source for the physics, the control law and the noise: a lane of the kernel and the
-  // scalar loop with the same seed give the same summary, every field to the bit, with the
-  // report's 20 dBW disturbance on or off, Euler or RK4, holding (4 N), saturating (27 N) and
-  // diverging (33 N, motors limited).
+/// A lane of the kernel of `plant` and the scalar loop with the same seed give the same summary,
+/// every field to the bit, with the report's 20 dBW disturbance on or off, Euler or RK4, at the
+/// forces given (holding, saturating, diverging with the motors limited).
+void expect_lanes_equal_the_scalar_loop(const std::string& plant, std::initializer_list<double> forces) {
   for (const char* integ : {"euler", "rk4"}) {
     for (const char* noise : {"", ", disturbance: {power_dbw: 20}"}) {
-      for (double force : {4.0, 27.0, 33.0}) {
-        const auto s = spec_from(std::string("scenario: {duration: 3.0, integrator: ") + integ + noise +
-                                 ", setpoints: {contact_yaw: [[0, 0], [0.5, 0.2]]}, initial: {roll: 0.05}}\n"
+      for (double force : forces) {
+        const auto s = spec_from(std::string("scenario: {plant: ") + plant + ", duration: 3.0, integrator: " + integ +
+                                 noise + ", setpoints: {contact_yaw: [[0, 0], [0.5, 0.2]]}, initial: {roll: 0.05}}\n"
                                  "axes: [{key: setpoints.force, values: [" + number_text(force) + "]}]\n");
         Scenario sc = point_scenario(s, {force});
         ASSERT_TRUE(lockstep_supported(sc));
         const std::uint64_t seeds[] = {11, 12, 13};
         const auto ev = run_lockstep(sc, seeds);
         sc.seed = seeds[1];
-        const RunSummary ref = run_rigid(sc, nullptr);
+        const RunSummary ref = run_on_plant(sc, nullptr);
         const RunSummary& m = ev[1].summary;
-        SCOPED_TRACE(std::string(integ) + noise + " " + number_text(force));
+        SCOPED_TRACE(plant + " " + integ + noise + " " + number_text(force));
         EXPECT_EQ(m.stable, ref.stable);
         EXPECT_EQ(m.steps, ref.steps);
         EXPECT_EQ(m.diverged_at, ref.diverged_at);
@@ -159,6 +158,18 @@ TEST(Lockstep, EqualsTheScalarLoopBitForBitWithNoise) {
       }
     }
   }
+}
+
+TEST(Lockstep, EqualsTheScalarLoopBitForBitWithNoise) {
+  // One source for the physics, the control law and the noise: 4 N holds, 27 N saturates, 33 N
+  // diverges (motors limited).
+  expect_lanes_equal_the_scalar_loop("rigid", {4.0, 27.0, 33.0});
+}
+
+TEST(Lockstep, MultibodyEqualsTheScalarLoopBitForBitWithNoise) {
+  // The exact plant's kernel (Kane's equations and the Euler roll and pitch on lanes): 4 N
+  // holds, 24 N saturates, 36 N diverges.
+  expect_lanes_equal_the_scalar_loop("multibody", {4.0, 24.0, 36.0});
 }
 
 TEST(Lockstep, ARunDoesNotDependOnItsBatch) {

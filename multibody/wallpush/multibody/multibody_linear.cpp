@@ -22,16 +22,25 @@ void equilibrium(const VehicleParams& v, double theta_bar, double x[8], double u
   u[1] = u[2] = u[3] = 0;
 }
 
+/// The vehicle's coefficients on jets J and the equilibrium state at theta_bar, its entries the
+/// jets' first 8 directions; u0 the equilibrium input.
+template <class J>
+void seeded_equilibrium(const VehicleParams& v, double theta_bar, MultibodyCoefficients<J>& cj, std::array<J, 8>& x,
+                        double u0[4]) {
+  const MultibodyCoefficients<double> c = multibody_coefficients(v);
+  cj = {J(c.mass), J(c.contact_distance), J(c.gravity), J(c.inertia_roll), J(c.inertia_pitch), J(c.inertia_yaw)};
+  double x0[8];
+  equilibrium(v, theta_bar, x0, u0);
+  for (int i = 0; i < 8; ++i) x[i] = J(x0[i], i);
+}
+
 }  // namespace
 
 MultibodyLinearisation linearise_multibody(const VehicleParams& v, double theta_bar) {
-  const MultibodyCoefficients<double> c = multibody_coefficients(v);
-  const MultibodyCoefficients<Jet> cj{Jet(c.mass), Jet(c.contact_distance), Jet(c.gravity),
-                                      Jet(c.inertia_roll), Jet(c.inertia_pitch), Jet(c.inertia_yaw)};
-  double x0[8], u0[4];
-  equilibrium(v, theta_bar, x0, u0);
+  MultibodyCoefficients<Jet> cj;
   std::array<Jet, 8> x;
-  for (int i = 0; i < 8; ++i) x[i] = Jet(x0[i], i);
+  double u0[4];
+  seeded_equilibrium(v, theta_bar, cj, x, u0);
   const Jet u[4] = {Jet(u0[0], 8), Jet(u0[1], 9), Jet(u0[2], 10), Jet(u0[3], 11)};
   const Jet w[4] = {Jet(0), Jet(0), Jet(0), Jet(0)};
   MultibodyLinearisation L;
@@ -62,6 +71,24 @@ void exact_contact_yaw_model(const VehicleParams& v, double theta_bar, Eigen::Ma
   }
   *A = L.C * Al * L.C.inverse();  // (L3)
   *B = L.C * Bl;
+}
+
+Eigen::Matrix<double, 8, 8> multibody_closed_loop(const VehicleParams& v, const ContactLaw& law, double theta_bar) {
+  using J8 = ceres::Jet<double, 8>;
+  MultibodyCoefficients<J8> cj;
+  std::array<J8, 8> x;
+  double u0[4];
+  seeded_equilibrium(v, theta_bar, cj, x, u0);
+  // y(x): what MultibodyPlant::measure gives the controller.
+  const auto e = multibody_law_inputs<J8>(x, cj.contact_distance);
+  const CommandOf<J8> u = contact_law<J8>(law, x[kPsi], x[kPsiRate], e.roll, e.roll_rate, e.pitch, e.pitch_rate, e.z,
+                                          e.vz, J8(theta_bar), J8(0), J8(0));
+  const J8 w[4] = {J8(0), J8(0), J8(0), J8(0)};
+  Eigen::Matrix<double, 8, 8> A;
+  multibody_derivative(x, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, w, cj, [&A](int i, const J8& d) {
+    for (int j = 0; j < 8; ++j) A(i, j) = d.v[j];
+  });
+  return A;
 }
 
 }  // namespace wallpush::multibody

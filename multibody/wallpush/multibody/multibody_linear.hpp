@@ -11,10 +11,17 @@
 // design's measured coordinates z = [Psi, Psi', phi, phi'] (phi the Euler roll, M10-M11),
 //   (L2) z = C x_l,  C = d z / d x_l  (at the equilibrium: phi = rho / cos(theta_bar), phi' = rho' / cos(theta_bar))
 //   (L3) A = C A_l C^-1,  B = C B_l        (the eq. 17 form: A 4x4, B 4x2, inputs [tau_phi, tau_psi])
+// The whole loop, closed by the torque-form contact law (contact_law.hpp: eq. 19's K on the
+// lateral part, eq. 27's pitch PD, the altitude PD with the thrust feed-forward), continuous
+// time (no zero-order hold), with setpoints theta_sp = theta_bar, Psi_sp = 0, z_sp = 0:
+//   (L4) A_cl = d/dx f(x, law(y(x))),  y(x) = [Psi, Psi', phi, phi', theta, theta' (M10, M11),
+//        z, z' (M2, M5)] (multibody_law_inputs, as the plant's measure);  its lateral block [Psi, Psi', rho, rho'] is similar to (L3)'s A - B K,
+//        its longitudinal block [Theta, Theta', s, s'] holds the contact-pitch modes.
 #pragma once
 
 #include <Eigen/Core>
 
+#include "wallpush/contact_law.hpp"
 #include "wallpush/vehicle.hpp"
 
 namespace wallpush::multibody {
@@ -32,5 +39,8 @@ MultibodyLinearisation linearise_multibody(const VehicleParams& v, double theta_
 /// (L3): the contact-yaw model of the exact dynamics in the design's coordinates.
 void exact_contact_yaw_model(const VehicleParams& v, double theta_bar, Eigen::Matrix4d* A,
                              Eigen::Matrix<double, 4, 2>* B);
+
+/// (L4) at design pitch theta_bar (rad), the law's vehicle model as the plant's.
+Eigen::Matrix<double, 8, 8> multibody_closed_loop(const VehicleParams& v, const ContactLaw& law, double theta_bar);
 
 }  // namespace wallpush::multibody

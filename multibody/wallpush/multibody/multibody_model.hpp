@@ -29,10 +29,23 @@
 // contact point's reaction, without the disturbance's own inertial term,
 //   (M9) F_wall = F - m a_com(q'' = M^-1 f).
 // What controllers measure: the vehicle's ZYX Euler angles R = Rz(psi) Ry(theta) Rx(phi),
-//   (M10) theta = -asin(R_20), phi = atan2(R_21, R_22), psi = atan2(R_10, R_00)
-// and their rates from the body angular velocity w_b = R^T w = [p, q, r]:
+//   (M10) C_theta = sqrt(R_21^2 + R_22^2), theta = atan2(-R_20, C_theta), phi = atan2(R_21, R_22),
+//         psi = atan2(R_10, R_00)   (theta = -asin(R_20), better conditioned near pi/2)
+// and their rates from the body angular velocity w_b = R^T w = [p, q, r], with
+// S_phi = R_21 / C_theta, C_phi = R_22 / C_theta, tan(theta) = -R_20 / C_theta:
 //   (M11) phi' = p + (q S_phi + r C_phi) tan(theta), theta' = q C_phi - r S_phi,
 //         psi' = (q S_phi + r C_phi) / C_theta.
+// Evaluation in the body frame (the mechanism is symmetric about the vertical, so Psi enters
+// no body-frame quantity and only Theta, rho and s need their sines and cosines):
+//   (M12) b_i = R^T a_i:  b1 = [-C_s S_Theta - S_s C_rho C_Theta, S_rho C_Theta, -S_s S_Theta + C_s C_rho C_Theta]
+//         (R's last row), b2 = [S_s S_rho, C_rho, -C_s S_rho], b3 = [C_s, 0, S_s], b4 = e_y;
+//         p_b = R^T p = -r b3
+//   (M13) w1b = Psi' b1, w2b = w1b + Theta' b2, w3b = w2b + rho' b3, w_b = w3b + s' b4;
+//         alpha_b (body) = Theta' (w1b x b2) + rho' (w2b x b3) + s' (w3b x b4);
+//         Jb_1 = b1 x p_b, Jb_2 = b2 x p_b;  a_b (body) = Theta' (w1b x b2) x p_b + w2b x (w2b x p_b);
+//         F_b = T e_z - m g b1   (cross products commute with the rotation R^T)
+//   (M14) M = L D L^T (no square roots: M is symmetric positive definite), then
+//         L y = f, D z = y, L^T q'' = z;   a_com = R (q1'' Jb_1 + q2'' Jb_2 + a_b), F_wall = R (F_b - m a_com,b).
 // The report's model (rigid_model.hpp, eqs. 8, 15, 18) is (M7) with the Euler kinematic
 // coupling of roll and contact yaw, the inertia projections and the moment of the pushing
 // force about the contact point dropped.
@@ -96,16 +109,67 @@ inline Vec3<T> mul_transposed(const Mat3<T>& R, const Vec3<T>& v) {
           R[2] * v[0] + R[5] * v[1] + R[8] * v[2]};
 }
 
-/// The kinematics of (M1)-(M5) at one state: axes, rotation, angular velocities.
+/// The body-frame kinematics of (M12), (M13) at one state: what the accelerations need.
+template <class T>
+struct MultibodyBodyKinematics {
+  Vec3<T> b1, b2, b3;        ///< joint axes 1-3 in the body frame (b4 = e_y) (M12)
+  Vec3<T> pb;                ///< centre of mass in the body frame, m (M12)
+  Vec3<T> w1, w2, w3, w;     ///< partial angular velocities in the body frame, rad/s (M13)
+};
+
+/// R's last row, the vertical in the body frame b1 of (M12), from the sines and cosines of
+/// Theta, rho and s (what the Euler roll and pitch of M10 read).
+template <class T>
+inline Vec3<T> vehicle_vertical_in_body(const T& sT, const T& cT, const T& sR, const T& cR, const T& sS, const T& cS) {
+  const T cRcT = cR * cT;
+  return {-(cS * sT) - sS * cRcT, sR * cT, cS * cRcT - sS * sT};
+}
+
+/// (M12), (M13) from the state x (x[i] in MultibodyIndex order) and the sines and cosines of
+/// Theta, rho and s. The small loops here and in
+/// multibody_body_accelerations are unrolled completely (#pragma GCC unroll), so that the
+/// lock-step kernel's loop over the lanes is the innermost one and vectorises.
+template <class T, class X>
+MultibodyBodyKinematics<T> multibody_body_kinematics(const X& x, const T& r, const T& sT, const T& cT, const T& sR,
+                                                     const T& cR, const T& sS, const T& cS) {
+  MultibodyBodyKinematics<T> k;
+  k.b1 = vehicle_vertical_in_body(sT, cT, sR, cR, sS, cS);
+  k.b2 = {sS * sR, cR, -(cS * sR)};
+  k.b3 = {cS, T(0), sS};
+  k.pb = {-r * cS, T(0), -r * sS};
+  const T qd[4] = {T(x[kPsiRate]), T(x[kThetaRate]), T(x[kRhoRate]), T(x[kServoRate])};
+  #pragma GCC unroll 4
+  for (int i = 0; i < 3; ++i) {
+    k.w1[i] = qd[0] * k.b1[i];
+    k.w2[i] = k.w1[i] + qd[1] * k.b2[i];
+    k.w3[i] = k.w2[i] + qd[2] * k.b3[i];
+  }
+  k.w = {k.w3[0], k.w3[1] + qd[3], k.w3[2]};  // + s' e_y
+  return k;
+}
+
+/// (M12), (M13) from the state alone.
+template <class T, class X>
+MultibodyBodyKinematics<T> multibody_body_kinematics(const X& x, const T& r) {
+  T sT, cT, sR, cR, sS, cS;
+  model_sincos(T(x[kTheta]), sT, cT);
+  model_sincos(T(x[kRho]), sR, cR);
+  model_sincos(T(x[kServo]), sS, cS);
+  return multibody_body_kinematics<T>(x, r, sT, cT, sR, cR, sS, cS);
+}
+
+/// The kinematics of (M1)-(M5) in W at one state (rotation, axes, angular velocities, centre of
+/// mass), with the body-frame part of (M12), (M13).
 template <class T>
 struct MultibodyKinematics {
   Mat3<T> R;                 ///< vehicle orientation (M1)
   Vec3<T> a1, a2, a3, a4;    ///< joint axes in W (M3)
   Vec3<T> w1, w2, w3, w;     ///< partial angular velocities, rad/s (M3)
   Vec3<T> p, v;              ///< centre of mass and its velocity in W (M2, M5)
+  MultibodyBodyKinematics<T> body;
 };
 
-/// (M1)-(M5) from the state x (x[i] in MultibodyIndex order).
+/// (M1)-(M5), (M12), (M13) from the state x (x[i] in MultibodyIndex order).
 template <class T, class X>
 MultibodyKinematics<T> multibody_kinematics(const X& x, const T& r) {
   T sP, cP, sT, cT, sR, cR, sS, cS;
@@ -114,15 +178,19 @@ MultibodyKinematics<T> multibody_kinematics(const X& x, const T& r) {
   model_sincos(T(x[kRho]), sR, cR);
   model_sincos(T(x[kServo]), sS, cS);
   MultibodyKinematics<T> k;
+  k.body = multibody_body_kinematics<T>(x, r, sT, cT, sR, cR, sS, cS);
   // R2 = Rz(Psi) Ry(Theta): columns u = R2 e_x, a2 = R2 e_y, n = R2 e_z.
   const Vec3<T> u{cT * cP, cT * sP, -sT}, y2{-sP, cP, T(0)}, n2{sT * cP, sT * sP, cT};
   // R_arm = R2 Rx(rho): columns u, y3 = C_rho y2 + S_rho n2, z3 = -S_rho y2 + C_rho n2.
   Vec3<T> y3, z3;
+  #pragma GCC unroll 4
   for (int i = 0; i < 3; ++i) {
     y3[i] = cR * y2[i] + sR * n2[i];
     z3[i] = cR * n2[i] - sR * y2[i];
   }
-  // R = R_arm Ry(s): columns xb = C_s u - S_s z3, yb = y3, zb = S_s u + C_s z3.
+  // R = R_arm Ry(s): columns xb = C_s u - S_s z3, yb = y3, zb = S_s u + C_s z3 (its last row is
+  // b1 of M12, the same products: u_z = -S_Theta, z3_z = C_rho C_Theta).
+  #pragma GCC unroll 4
   for (int i = 0; i < 3; ++i) {
     k.R[3 * i + 0] = cS * u[i] - sS * z3[i];
     k.R[3 * i + 1] = y3[i];
@@ -133,6 +201,7 @@ MultibodyKinematics<T> multibody_kinematics(const X& x, const T& r) {
   k.a3 = u;
   k.a4 = y3;
   const T qd[4] = {T(x[kPsiRate]), T(x[kThetaRate]), T(x[kRhoRate]), T(x[kServoRate])};
+  #pragma GCC unroll 4
   for (int i = 0; i < 3; ++i) {
     k.w1[i] = qd[0] * k.a1[i];
     k.w2[i] = k.w1[i] + qd[1] * k.a2[i];
@@ -149,76 +218,100 @@ MultibodyKinematics<T> multibody_kinematics(const X& x, const T& r) {
 template <class T>
 struct MultibodyAccelerations {
   std::array<T, 4> qdd;  ///< Psi'', Theta'', rho'', s'', rad/s^2
-  Vec3<T> a_com;         ///< m/s^2 in W
+  Vec3<T> a_com;         ///< m/s^2: in the body frame from multibody_body_accelerations, in W from multibody_accelerations
 };
 
+/// (M7) in the body frame (M12)-(M14): q'' and the centre of mass acceleration in the body frame.
+template <class T, class X>
+MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thrust, const T& tau_x, const T& tau_y,
+                                                       const T& tau_z, const MultibodyCoefficients<T>& c,
+                                                       const MultibodyBodyKinematics<T>& k) {
+  const T qd[4] = {T(x[kPsiRate]), T(x[kThetaRate]), T(x[kRhoRate]), T(x[kServoRate])};
+  const Vec3<T> b4{T(0), T(1), T(0)};
+  const Vec3<T>* b[4] = {&k.b1, &k.b2, &k.b3, &b4};
+  // (M13): the velocity-dependent parts of alpha and a_com.
+  const Vec3<T> d2 = cross(k.w1, k.b2), d3 = cross(k.w2, k.b3);
+  const Vec3<T> d4{-k.w3[2], T(0), k.w3[0]};  // w3b x e_y
+  const Vec3<T> d2p = cross(d2, k.pb), w2p = cross(k.w2, cross(k.w2, k.pb));
+  Vec3<T> alb, a_b;
+  #pragma GCC unroll 4
+  for (int i = 0; i < 3; ++i) {
+    alb[i] = qd[1] * d2[i] + qd[2] * d3[i] + qd[3] * d4[i];
+    a_b[i] = qd[1] * d2p[i] + w2p[i];
+  }
+  const Vec3<T> Jb[2] = {cross(k.b1, k.pb), cross(k.b2, k.pb)};
+  const Vec3<T> I{c.inertia_roll, c.inertia_pitch, c.inertia_yaw};
+  const Vec3<T> Iwb{I[0] * k.w[0], I[1] * k.w[1], I[2] * k.w[2]};
+  const Vec3<T> gyro = cross(k.w, Iwb);
+  const Vec3<T> torque_b{tau_x - I[0] * alb[0] - gyro[0], tau_y - I[1] * alb[1] - gyro[1],
+                         tau_z - I[2] * alb[2] - gyro[2]};
+  // (M13) F_b = T e_z - m g b1, less the velocity-dependent inertial force.
+  const T mg = c.mass * c.gravity;
+  const Vec3<T> Fb{-mg * k.b1[0] - c.mass * a_b[0], -mg * k.b1[1] - c.mass * a_b[1],
+                   thrust - mg * k.b1[2] - c.mass * a_b[2]};
+  // (M7).
+  T M[4][4], f[4];
+  #pragma GCC unroll 4
+  for (int i = 0; i < 4; ++i) {
+    const Vec3<T>& bi = *b[i];
+    const Vec3<T> Ib{I[0] * bi[0], I[1] * bi[1], I[2] * bi[2]};
+    #pragma GCC unroll 4
+    for (int j = i; j < 4; ++j) {
+      T mij = dot(Ib, *b[j]);
+      if (j < 2) mij = mij + c.mass * dot(Jb[i], Jb[j]);
+      M[i][j] = mij;
+      M[j][i] = mij;
+    }
+    f[i] = dot(bi, torque_b);
+    if (i < 2) f[i] = f[i] + dot(Jb[i], Fb);
+  }
+  // (M14) M = L D L^T, L unit lower triangular: E_ij = L_ij D_j is formed first, so a pivot
+  // costs one reciprocal and no square root.
+  T L[4][4], E[4][4], Dinv[4];
+  #pragma GCC unroll 4
+  for (int j = 0; j < 4; ++j) {
+    T d = M[j][j];
+    #pragma GCC unroll 4
+    for (int kk = 0; kk < j; ++kk) d = d - E[j][kk] * L[j][kk];
+    Dinv[j] = T(1) / d;
+    #pragma GCC unroll 4
+    for (int i = j + 1; i < 4; ++i) {
+      T e = M[i][j];
+      #pragma GCC unroll 4
+      for (int kk = 0; kk < j; ++kk) e = e - E[i][kk] * L[j][kk];
+      E[i][j] = e;
+      L[i][j] = e * Dinv[j];
+    }
+  }
+  T y[4];
+  #pragma GCC unroll 4
+  for (int i = 0; i < 4; ++i) {
+    T s = f[i];
+    #pragma GCC unroll 4
+    for (int kk = 0; kk < i; ++kk) s = s - L[i][kk] * y[kk];
+    y[i] = s;
+  }
+  MultibodyAccelerations<T> out;
+  #pragma GCC unroll 4
+  for (int i = 3; i >= 0; --i) {
+    T s = y[i] * Dinv[i];
+    #pragma GCC unroll 4
+    for (int kk = i + 1; kk < 4; ++kk) s = s - L[kk][i] * out.qdd[kk];
+    out.qdd[i] = s;
+  }
+  #pragma GCC unroll 4
+  for (int i = 0; i < 3; ++i) out.a_com[i] = out.qdd[0] * Jb[0][i] + out.qdd[1] * Jb[1][i] + a_b[i];
+  return out;
+}
+
+/// (M7) with the centre of mass acceleration in W (a_com = R a_com,b).
 template <class T, class X>
 MultibodyAccelerations<T> multibody_accelerations(const X& x, const T& thrust, const T& tau_x, const T& tau_y,
                                                   const T& tau_z, const MultibodyCoefficients<T>& c,
                                                   const MultibodyKinematics<T>& k) {
-  const T qd[4] = {T(x[kPsiRate]), T(x[kThetaRate]), T(x[kRhoRate]), T(x[kServoRate])};
-  const Vec3<T>* a[4] = {&k.a1, &k.a2, &k.a3, &k.a4};
-  // (M4), (M5): the velocity-dependent parts of alpha and a_com.
-  const Vec3<T> d2 = cross(k.w1, k.a2), d3 = cross(k.w2, k.a3), d4 = cross(k.w3, k.a4);
-  Vec3<T> alpha_b, a_b;
-  const Vec3<T> d2p = cross(d2, k.p), w2p = cross(k.w2, cross(k.w2, k.p));
-  for (int i = 0; i < 3; ++i) {
-    alpha_b[i] = qd[1] * d2[i] + qd[2] * d3[i] + qd[3] * d4[i];
-    a_b[i] = qd[1] * d2p[i] + w2p[i];
-  }
-  const Vec3<T> Jv[2] = {cross(k.a1, k.p), cross(k.a2, k.p)};
-  // Body frame: b_i = R^T a_i, w_b, alpha_b in the body, I diagonal.
-  const Vec3<T> I{c.inertia_roll, c.inertia_pitch, c.inertia_yaw};
-  Vec3<T> b[4];
-  for (int i = 0; i < 4; ++i) b[i] = mul_transposed(k.R, *a[i]);
-  const Vec3<T> wb = mul_transposed(k.R, k.w), alb = mul_transposed(k.R, alpha_b);
-  const Vec3<T> Iwb{I[0] * wb[0], I[1] * wb[1], I[2] * wb[2]};
-  const Vec3<T> gyro = cross(wb, Iwb);
-  const Vec3<T> torque_b{tau_x - I[0] * alb[0] - gyro[0], tau_y - I[1] * alb[1] - gyro[1],
-                         tau_z - I[2] * alb[2] - gyro[2]};
-  // (M6) F = T R e_z - m g e_z.
-  const Vec3<T> F{thrust * k.R[2], thrust * k.R[5], thrust * k.R[8] - c.mass * c.gravity};
-  Vec3<T> Fb;
-  for (int i = 0; i < 3; ++i) Fb[i] = F[i] - c.mass * a_b[i];
-  // (M7).
-  T M[4][4], f[4];
-  for (int i = 0; i < 4; ++i) {
-    for (int j = i; j < 4; ++j) {
-      T mij = b[i][0] * I[0] * b[j][0] + b[i][1] * I[1] * b[j][1] + b[i][2] * I[2] * b[j][2];
-      if (i < 2 && j < 2) mij = mij + c.mass * dot(Jv[i], Jv[j]);
-      M[i][j] = mij;
-      M[j][i] = mij;
-    }
-    f[i] = dot(b[i], torque_b);
-    if (i < 2) f[i] = f[i] + dot(Jv[i], Fb);
-  }
-  // Cholesky M = L L^T (M is symmetric positive definite: the arm's r > 0 and I > 0).
-  using std::sqrt;
-  T L[4][4] = {};
-  for (int j = 0; j < 4; ++j) {
-    T d = M[j][j];
-    for (int kk = 0; kk < j; ++kk) d = d - L[j][kk] * L[j][kk];
-    L[j][j] = sqrt(d);  // std::sqrt for double, ADL for jets
-    for (int i = j + 1; i < 4; ++i) {
-      T s = M[i][j];
-      for (int kk = 0; kk < j; ++kk) s = s - L[i][kk] * L[j][kk];
-      L[i][j] = s / L[j][j];
-    }
-  }
-  T y[4];
-  for (int i = 0; i < 4; ++i) {
-    T s = f[i];
-    for (int kk = 0; kk < i; ++kk) s = s - L[i][kk] * y[kk];
-    y[i] = s / L[i][i];
-  }
-  MultibodyAccelerations<T> out;
-  for (int i = 3; i >= 0; --i) {
-    T s = y[i];
-    for (int kk = i + 1; kk < 4; ++kk) s = s - L[kk][i] * out.qdd[kk];
-    out.qdd[i] = s / L[i][i];
-  }
-  for (int i = 0; i < 3; ++i) out.a_com[i] = out.qdd[0] * Jv[0][i] + out.qdd[1] * Jv[1][i] + a_b[i];
-  return out;
+  MultibodyAccelerations<T> a = multibody_body_accelerations<T>(x, thrust, tau_x, tau_y, tau_z, c, k.body);
+  a.a_com = mul(k.R, a.a_com);
+  return a;
 }
 
 /// Time derivative of the multibody state under held inputs and the disturbance w (M8): `out(i, v)`
@@ -226,8 +319,8 @@ MultibodyAccelerations<T> multibody_accelerations(const X& x, const T& thrust, c
 template <class T, class X, class Out>
 void multibody_derivative(const X& x, const T& thrust, const T& tau_x, const T& tau_y, const T& tau_z, const T w[4],
                           const MultibodyCoefficients<T>& c, Out&& out) {
-  const MultibodyKinematics<T> k = multibody_kinematics<T>(x, c.contact_distance);
-  const MultibodyAccelerations<T> a = multibody_accelerations<T>(x, thrust, tau_x, tau_y, tau_z, c, k);
+  const MultibodyBodyKinematics<T> k = multibody_body_kinematics<T>(x, c.contact_distance);
+  const MultibodyAccelerations<T> a = multibody_body_accelerations<T>(x, thrust, tau_x, tau_y, tau_z, c, k);
   out(kPsi, T(x[kPsiRate]));
   out(kPsiRate, a.qdd[0] + w[0]);
   out(kTheta, T(x[kThetaRate]));
@@ -255,22 +348,63 @@ struct EulerZyx {
 
 template <class T>
 EulerZyx<T> euler_zyx(const Mat3<T>& R, const Vec3<T>& w) {
-  using std::asin;
-  using std::atan2;
-  using std::cos;
-  using std::sin;
-  using std::tan;
+  using std::sqrt;
   EulerZyx<T> e;
-  e.pitch = -asin(R[6]);
-  e.roll = atan2(R[7], R[8]);
-  e.yaw = atan2(R[3], R[0]);
+  const T c_pitch = sqrt(R[7] * R[7] + R[8] * R[8]);
+  e.pitch = model_atan2(-R[6], c_pitch);
+  e.roll = model_atan2(R[7], R[8]);
+  e.yaw = model_atan2(R[3], R[0]);
   const Vec3<T> wb = mul_transposed(R, w);
-  const T sr = sin(e.roll), cr = cos(e.roll);
+  const T sr = R[7] / c_pitch, cr = R[8] / c_pitch;
   const T qs = wb[1] * sr + wb[2] * cr;
-  e.roll_rate = wb[0] + qs * tan(e.pitch);
+  e.roll_rate = wb[0] + qs * (-R[6] / c_pitch);
   e.pitch_rate = wb[1] * cr - wb[2] * sr;
-  e.yaw_rate = qs / cos(e.pitch);
+  e.yaw_rate = qs / c_pitch;
   return e;
+}
+
+/// What a controller reads of a state: (M10), (M11) from the body-frame kinematics (b1 is R's
+/// last row, w_b the body rates of M13; the yaw angle, which needs Psi, is left to the caller),
+/// and the centre of mass height z = r S_Theta (M2) and its rate z' = r C_Theta Theta' (M5).
+template <class T>
+struct MultibodyLawInputs {
+  T roll, roll_rate, pitch, pitch_rate, yaw_rate;  ///< rad, rad/s
+  T z, vz;                                         ///< m, m/s
+};
+
+template <class T, class X>
+MultibodyLawInputs<T> multibody_law_inputs(const X& x, const T& r) {
+  using std::sqrt;
+  T sT, cT, sR, cR, sS, cS;
+  model_sincos(T(x[kTheta]), sT, cT);
+  model_sincos(T(x[kRho]), sR, cR);
+  model_sincos(T(x[kServo]), sS, cS);
+  const MultibodyBodyKinematics<T> k = multibody_body_kinematics<T>(x, r, sT, cT, sR, cR, sS, cS);
+  MultibodyLawInputs<T> y;
+  const T c_pitch = sqrt(k.b1[1] * k.b1[1] + k.b1[2] * k.b1[2]);
+  y.pitch = model_atan2(-k.b1[0], c_pitch);
+  y.roll = model_atan2(k.b1[1], k.b1[2]);
+  const T sr = k.b1[1] / c_pitch, cr = k.b1[2] / c_pitch;
+  const T qs = k.w[1] * sr + k.w[2] * cr;
+  y.roll_rate = k.w[0] + qs * (-k.b1[0] / c_pitch);
+  y.pitch_rate = k.w[1] * cr - k.w[2] * sr;
+  y.yaw_rate = qs / c_pitch;
+  y.z = r * sT;
+  y.vz = r * cT * T(x[kThetaRate]);
+  return y;
+}
+
+/// (M10) without the rates: the Euler roll and pitch (rad) of a state, from b1 alone.
+template <class T, class X>
+void euler_roll_pitch(const X& x, T& roll, T& pitch) {
+  using std::sqrt;
+  T sT, cT, sR, cR, sS, cS;
+  model_sincos(T(x[kTheta]), sT, cT);
+  model_sincos(T(x[kRho]), sR, cR);
+  model_sincos(T(x[kServo]), sS, cS);
+  const Vec3<T> b1 = vehicle_vertical_in_body(sT, cT, sR, cR, sS, cS);
+  pitch = model_atan2(-b1[0], sqrt(b1[1] * b1[1] + b1[2] * b1[2]));
+  roll = model_atan2(b1[1], b1[2]);
 }
 
 }  // namespace wallpush::multibody

@@ -6,8 +6,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "wallpush/lockstep.hpp"
 #include "wallpush/multibody/multibody_linear.hpp"
+#include "wallpush/multibody/multibody_lockstep.hpp"
 #include "wallpush/run.hpp"
+#include "wallpush/scenario.hpp"
 
 namespace wallpush::multibody {
 
@@ -20,21 +23,21 @@ MultibodyPlant::MultibodyPlant(const VehicleParams& vehicle, Integrator integrat
     : coeff_(multibody_coefficients(vehicle)), integrator_(integrator) {}
 
 Measurement MultibodyPlant::measure(const State& x) const {
+  const auto li = multibody_law_inputs<double>(x, coeff_.contact_distance);
   const auto k = multibody_kinematics<double>(x, coeff_.contact_distance);
-  const auto e = euler_zyx(k.R, k.w);
   Measurement y;
   y.contact_yaw = x[kPsi];
   y.contact_yaw_rate = x[kPsiRate];
   y.contact_pitch = x[kTheta];
   y.contact_pitch_rate = x[kThetaRate];
-  y.roll = e.roll;
-  y.roll_rate = e.roll_rate;
-  y.pitch = e.pitch;
-  y.pitch_rate = e.pitch_rate;
-  y.yaw = e.yaw;
-  y.yaw_rate = e.yaw_rate;
-  y.x = k.p[0], y.y = k.p[1], y.z = k.p[2];
-  y.vx = k.v[0], y.vy = k.v[1], y.vz = k.v[2];
+  y.roll = li.roll;
+  y.roll_rate = li.roll_rate;
+  y.pitch = li.pitch;
+  y.pitch_rate = li.pitch_rate;
+  y.yaw = fast_atan2(k.R[3], k.R[0]);  // (M10)
+  y.yaw_rate = li.yaw_rate;
+  y.x = k.p[0], y.y = k.p[1], y.z = li.z;
+  y.vx = k.v[0], y.vy = k.v[1], y.vz = li.vz;
   return y;
 }
 
@@ -46,9 +49,9 @@ WallForce MultibodyPlant::wall_force(const State& x, const Command& u) const {
 }
 
 MonitoredAngles MultibodyPlant::angles(const State& x) const {
-  const auto k = multibody_kinematics<double>(x, coeff_.contact_distance);
-  // (M10) without the rates.
-  return {x[kPsi], x[kTheta], std::atan2(k.R[7], k.R[8]), -std::asin(k.R[6])};
+  double roll, pitch;
+  euler_roll_pitch(x, roll, pitch);  // (M10) without the rates
+  return {x[kPsi], x[kTheta], roll, pitch};
 }
 
 MultibodyPlant::State MultibodyPlant::initial_state(const RigidState& x0) const {
@@ -60,8 +63,9 @@ MultibodyPlant::State MultibodyPlant::initial_state(const RigidState& x0) const 
   x[kServo] = x0[kPitch] - x0[kContactPitch];  // exact when roll and contact yaw are zero
   // Newton on (rho, s) so that (M10) gives the rigid state's roll and pitch.
   const auto residual = [&](const State& s) {
-    const auto k = multibody_kinematics<double>(s, coeff_.contact_distance);
-    return Eigen::Vector2d(std::atan2(k.R[7], k.R[8]) - x0[kRoll], -std::asin(k.R[6]) - x0[kPitch]);
+    double roll, pitch;
+    euler_roll_pitch(s, roll, pitch);
+    return Eigen::Vector2d(roll - x0[kRoll], pitch - x0[kPitch]);
   };
   for (int it = 0; it < 50; ++it) {
     const Eigen::Vector2d r = residual(x);
@@ -105,6 +109,17 @@ RunSummary run_multibody(const Scenario& s, SampleSink* sink, Controller* contro
   return run_scenario(s, plant, x0, sink, controller);
 }
 
+std::vector<RunSummary> multibody_lockstep(const Scenario& s, std::span<const std::uint64_t> seeds) {
+  const MultibodyPlant plant(s.vehicle, s.integrator);
+  std::vector<double> tables;
+  kernel::BatchParams P = batch_params(s, tables);
+  const MultibodyState x0 = plant.initial_state(s.initial);
+  for (int k = 0; k < kMultibodyStateSize; ++k) P.initial[k] = x0[k];
+  const MultibodyCoefficients<double> c = plant.coefficients();
+  return run_batches(s, P, plant_label<MultibodyPlant>(), seeds,
+                     [&](const std::uint64_t* lane_seeds, kernel::LaneResult* out) { multibody_batch(P, c, lane_seeds, out); });
+}
+
 PlantModule multibody_plant_module() {
   PlantModule m;
   m.name = "multibody";
@@ -112,6 +127,7 @@ PlantModule multibody_plant_module() {
   m.run = run_multibody;
   m.extra_columns = MultibodyPlant::kExtraColumns.size();
   m.contact_yaw_linearisation = exact_contact_yaw_model;  // `lqr.model: multibody`
+  m.lockstep = multibody_lockstep;
   return m;
 }
 

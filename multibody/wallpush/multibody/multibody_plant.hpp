@@ -8,6 +8,7 @@
 #include <array>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "wallpush/integrator.hpp"
 #include "wallpush/multibody/multibody_model.hpp"
@@ -82,6 +83,9 @@ class MultibodyPlant {
 
 /// Runs a scenario on the multibody plant (its controller unless one is given).
 RunSummary run_multibody(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
+
+/// Lock-step runs of a scenario on the multibody plant, one per seed (its PlantModule::lockstep).
+std::vector<RunSummary> multibody_lockstep(const Scenario& s, std::span<const std::uint64_t> seeds);
 
 /// Registry entry: `plant: multibody`, no keys of its own. A program registers it with
 /// register_plant(multibody::multibody_plant_module()).

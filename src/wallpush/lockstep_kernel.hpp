@@ -1,25 +1,26 @@
-// wallpush/study/lockstep_kernel.hpp: the interface between the lock-step kernel's own
-// translation unit (lockstep_rigid.cpp, compiled for a wider instruction set) and the rest.
-// Plain data only: no Eigen, no library types, so nothing compiled for the wide instruction
-// set is shared with (or changes the layout seen by) the other translation units. The state's
-// layout, the contact law's and the mixer's constants are the core's own plain structs.
+// wallpush/lockstep_kernel.hpp: the plain-data interface between a plant's lock-step kernel
+// (its own translation unit, compiled for a wider instruction set: lockstep_batch.hpp) and the
+// rest. No Eigen, no library types: nothing compiled for the wide instruction set is shared
+// with (or changes the layout seen by) the other translation units. The contact law's and the
+// mixer's constants are the core's own plain structs.
 #pragma once
 
 #include <cstdint>
 
 #include "wallpush/contact_law.hpp"
-#include "wallpush/mixer.hpp"
 #include "wallpush/divergence.hpp"
 #include "wallpush/integrator.hpp"
+#include "wallpush/mixer.hpp"
 #include "wallpush/rigid_model.hpp"
+#include "wallpush/types.hpp"
 
-namespace wallpush::study::kernel {
+namespace wallpush::kernel {
 
-inline constexpr int kWidth = 8;  ///< lanes per batch (= kLanes)
+inline constexpr int kWidth = 8;            ///< lanes per batch (two AVX2 or one AVX-512 vector of doubles)
+inline constexpr int kMaxStateSize = 16;    ///< the largest plant state a kernel takes
 
-/// Everything one batch needs, resolved from the scenario (SI units).
-struct Params {
-  RigidCoefficients<double> model;  ///< the plant's rigid model (mass, r, g, inertias)
+/// Everything one batch needs apart from the plant's own model, resolved from the scenario (SI).
+struct BatchParams {
   double h;                     ///< plant step, s
   std::int64_t n_ctrl, n_steps; ///< plant steps per controller update, steps per run
   const double* theta_sp;       ///< eq. 11 pitch setpoint at each controller update, rad
@@ -34,7 +35,7 @@ struct Params {
   double divergence_angle;
   bool track_settling;
   double t_change, yaw_after, band;
-  double initial[kRigidStateSize];
+  double initial[kMaxStateSize];  ///< the plant's initial state (its own index order)
 };
 
 /// One lane's results.
@@ -47,10 +48,12 @@ struct LaneResult {
   double force_sum, force_min, force_max, first_saturation;  ///< first_saturation NaN if none
 };
 
-/// Runs kWidth lanes (seeds[kWidth]) to the end or until every lane diverged.
-void run_batch(const Params& p, const std::uint64_t* seeds, LaneResult* out);
+/// The rigid plant's kernel (lockstep_rigid.cpp): kWidth lanes, seeds[kWidth], to the end or
+/// until every lane diverged.
+void rigid_batch(const BatchParams& p, const RigidCoefficients<double>& model, const std::uint64_t* seeds,
+                 LaneResult* out);
 
-/// True when this CPU has the kernel's instruction set.
+/// True when this CPU has the kernels' instruction set (they are all compiled for one).
 bool cpu_supported();
 
-}  // namespace wallpush::study::kernel
+}  // namespace wallpush::kernel

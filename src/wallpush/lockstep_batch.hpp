@@ -14,7 +14,10 @@
 //   model.angles(x) -> the maxima, the settling band and the divergence rule (divergence.hpp).
 // A model supplies kStateSize and, on Lane (each loop over the lanes vectorises), derivative,
 // angles, measure (the contact law's inputs, kLawInputs) and wall_normal, each evaluating the
-// same templates as the plant's own step, angles, measure and wall_force. A lane computes the same
+// same templates as the plant's own step, angles, measure and wall_force; optionally
+// derivative_at_state (with kReusesAngles), the derivative at the batch's current state reusing
+// what angles() last computed of it (the loop calls angles() on every state the batch takes,
+// the initial one included). A lane computes the same
 // bits as the scalar loop with the same seed (tests Lockstep.*EqualsTheScalarLoopBitForBit*).
 #pragma once
 
@@ -99,6 +102,7 @@ template <class Model>
   constexpr int N = Model::kStateSize;
   static_assert(N <= kMaxStateSize);
   using Lanes = std::array<double, N * W>;
+  constexpr bool kReuses = requires { Model::kReusesAngles; };  // it has derivative_at_state
   const double h = P.h;
   const std::int64_t n_ctrl = P.n_ctrl, n_steps = P.n_steps, n_table = P.n_table;
   alignas(64) Lanes x;
@@ -124,6 +128,12 @@ template <class Model>
     for (auto& wa : w) wa[j] = 0;
   }
   int n_active = W;
+  if constexpr (kReuses) {
+    for (int j = 0; j < W; ++j) {  // what derivative_at_state reuses, at the initial states
+      Lane a[4];
+      model.angles(LaneView{x.data(), j}, a);
+    }
+  }
   alignas(64) double un[4][W], nn[4][W];
   alignas(64) double act[W], f_now[W], clip[W];  // act: 1 while the lane runs
   for (int j = 0; j < W; ++j) act[j] = 1.0;
@@ -132,9 +142,21 @@ template <class Model>
       f_now[j] = model.wall_normal(LaneView{x.data(), j}, Lane(u.T[j]), Lane(u.tr[j]), Lane(u.tp[j]), Lane(u.ty[j])).v;
   };
   alignas(64) double ym[kLawInputs][W];  // the contact law's inputs of every lane
-  // The derivative of every lane under the held command and disturbance.
+  // The derivative of every lane under the held command and disturbance. At the batch's own
+  // states (the first stage of each step) a model may reuse what its angles() computed there
+  // (derivative_at_state: the same bits, computed once).
   const auto derivative = [&](const Lanes& xs) {
     Lanes d;
+    if constexpr (kReuses) {
+      if (&xs == &x) {
+        for (int j = 0; j < W; ++j) {
+          const Lane wl[4] = {w[0][j], w[1][j], w[2][j], w[3][j]};
+          model.derivative_at_state(LaneView{xs.data(), j}, Lane(u.T[j]), Lane(u.tr[j]), Lane(u.tp[j]), Lane(u.ty[j]),
+                                    wl, [&d, j](int i, Lane v) { d[i * W + j] = v.v; });
+        }
+        return d;
+      }
+    }
     for (int j = 0; j < W; ++j) {
       const Lane wl[4] = {w[0][j], w[1][j], w[2][j], w[3][j]};
       model.derivative(LaneView{xs.data(), j}, Lane(u.T[j]), Lane(u.tr[j]), Lane(u.tp[j]), Lane(u.ty[j]), wl,

@@ -227,19 +227,24 @@ MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thru
                                                        const T& tau_z, const MultibodyCoefficients<T>& c,
                                                        const MultibodyBodyKinematics<T>& k) {
   const T qd[4] = {T(x[kPsiRate]), T(x[kThetaRate]), T(x[kRhoRate]), T(x[kServoRate])};
-  const Vec3<T> b4{T(0), T(1), T(0)};
-  const Vec3<T>* b[4] = {&k.b1, &k.b2, &k.b3, &b4};
+  // b3 = [C_s, 0, S_s], b4 = e_y and p_b = -r b3 have zero entries: the products with them are
+  // left out (they would only add zeros), here and in the mass matrix below.
+  const T p0 = k.pb[0], p2 = k.pb[2];
+  const auto cross_pb = [&](const Vec3<T>& a) -> Vec3<T> {  // a x p_b
+    return {a[1] * p2, a[2] * p0 - a[0] * p2, -(a[1] * p0)};
+  };
   // (M13): the velocity-dependent parts of alpha and a_com.
-  const Vec3<T> d2 = cross(k.w1, k.b2), d3 = cross(k.w2, k.b3);
-  const Vec3<T> d4{-k.w3[2], T(0), k.w3[0]};  // w3b x e_y
-  const Vec3<T> d2p = cross(d2, k.pb), w2p = cross(k.w2, cross(k.w2, k.pb));
+  const Vec3<T> d2 = cross(k.w1, k.b2);
+  const Vec3<T> d3{k.w2[1] * k.b3[2], k.w2[2] * k.b3[0] - k.w2[0] * k.b3[2], -(k.w2[1] * k.b3[0])};  // w2b x b3
+  const Vec3<T> d4{-k.w3[2], T(0), k.w3[0]};                                                             // w3b x e_y
+  const Vec3<T> d2p = cross_pb(d2), w2p = cross(k.w2, cross_pb(k.w2));
   Vec3<T> alb, a_b;
   #pragma GCC unroll 4
   for (int i = 0; i < 3; ++i) {
     alb[i] = qd[1] * d2[i] + qd[2] * d3[i] + qd[3] * d4[i];
     a_b[i] = qd[1] * d2p[i] + w2p[i];
   }
-  const Vec3<T> Jb[2] = {cross(k.b1, k.pb), cross(k.b2, k.pb)};
+  const Vec3<T> Jb[2] = {cross_pb(k.b1), cross_pb(k.b2)};
   const Vec3<T> I{c.inertia_roll, c.inertia_pitch, c.inertia_yaw};
   const Vec3<T> Iwb{I[0] * k.w[0], I[1] * k.w[1], I[2] * k.w[2]};
   const Vec3<T> gyro = cross(k.w, Iwb);
@@ -249,22 +254,30 @@ MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thru
   const T mg = c.mass * c.gravity;
   const Vec3<T> Fb{-mg * k.b1[0] - c.mass * a_b[0], -mg * k.b1[1] - c.mass * a_b[1],
                    thrust - mg * k.b1[2] - c.mass * a_b[2]};
-  // (M7).
+  // (M7): M_ij = m Jb_i . Jb_j + b_i . I b_j (the first term for i, j < 2 only), f_i.
+  const Vec3<T>& b1 = k.b1;
+  const Vec3<T>& b2 = k.b2;
+  const T cS = k.b3[0], sS = k.b3[2];
+  const Vec3<T> Ib1{I[0] * b1[0], I[1] * b1[1], I[2] * b1[2]}, Ib2{I[0] * b2[0], I[1] * b2[1], I[2] * b2[2]};
   T M[4][4], f[4];
+  M[0][0] = dot(Ib1, b1) + c.mass * dot(Jb[0], Jb[0]);
+  M[0][1] = dot(Ib1, b2) + c.mass * dot(Jb[0], Jb[1]);
+  M[1][1] = dot(Ib2, b2) + c.mass * dot(Jb[1], Jb[1]);
+  M[0][2] = Ib1[0] * cS + Ib1[2] * sS;
+  M[1][2] = Ib2[0] * cS + Ib2[2] * sS;
+  M[2][2] = I[0] * cS * cS + I[2] * sS * sS;
+  M[0][3] = Ib1[1];
+  M[1][3] = Ib2[1];
+  M[2][3] = T(0);
+  M[3][3] = I[1];
   #pragma GCC unroll 4
-  for (int i = 0; i < 4; ++i) {
-    const Vec3<T>& bi = *b[i];
-    const Vec3<T> Ib{I[0] * bi[0], I[1] * bi[1], I[2] * bi[2]};
+  for (int i = 0; i < 4; ++i)
     #pragma GCC unroll 4
-    for (int j = i; j < 4; ++j) {
-      T mij = dot(Ib, *b[j]);
-      if (j < 2) mij = mij + c.mass * dot(Jb[i], Jb[j]);
-      M[i][j] = mij;
-      M[j][i] = mij;
-    }
-    f[i] = dot(bi, torque_b);
-    if (i < 2) f[i] = f[i] + dot(Jb[i], Fb);
-  }
+    for (int j = 0; j < i; ++j) M[i][j] = M[j][i];
+  f[0] = dot(b1, torque_b) + dot(Jb[0], Fb);
+  f[1] = dot(b2, torque_b) + dot(Jb[1], Fb);
+  f[2] = cS * torque_b[0] + sS * torque_b[2];
+  f[3] = torque_b[1];
   // (M14) M = L D L^T, L unit lower triangular: E_ij = L_ij D_j is formed first, so a pivot
   // costs one reciprocal and no square root.
   T L[4][4], E[4][4], Dinv[4];
@@ -314,12 +327,28 @@ MultibodyAccelerations<T> multibody_accelerations(const X& x, const T& thrust, c
   return a;
 }
 
-/// Time derivative of the multibody state under held inputs and the disturbance w (M8): `out(i, v)`
-/// receives entry i (MultibodyIndex order).
+/// The sines and cosines of Theta, rho and s at a state: what the body-frame evaluation needs
+/// of the angles (a caller that has them already passes them on).
+template <class T>
+struct MultibodyAngleSines {
+  T sT, cT, sR, cR, sS, cS;
+};
+
+template <class T, class X>
+MultibodyAngleSines<T> multibody_angle_sines(const X& x) {
+  MultibodyAngleSines<T> a;
+  model_sincos(T(x[kTheta]), a.sT, a.cT);
+  model_sincos(T(x[kRho]), a.sR, a.cR);
+  model_sincos(T(x[kServo]), a.sS, a.cS);
+  return a;
+}
+
+/// multibody_derivative (below) with the sines and cosines of the state's angles given.
 template <class T, class X, class Out>
-void multibody_derivative(const X& x, const T& thrust, const T& tau_x, const T& tau_y, const T& tau_z, const T w[4],
-                          const MultibodyCoefficients<T>& c, Out&& out) {
-  const MultibodyBodyKinematics<T> k = multibody_body_kinematics<T>(x, c.contact_distance);
+void multibody_derivative(const X& x, const MultibodyAngleSines<T>& sn, const T& thrust, const T& tau_x,
+                          const T& tau_y, const T& tau_z, const T w[4], const MultibodyCoefficients<T>& c, Out&& out) {
+  const MultibodyBodyKinematics<T> k =
+      multibody_body_kinematics<T>(x, c.contact_distance, sn.sT, sn.cT, sn.sR, sn.cR, sn.sS, sn.cS);
   const MultibodyAccelerations<T> a = multibody_body_accelerations<T>(x, thrust, tau_x, tau_y, tau_z, c, k);
   out(kPsi, T(x[kPsiRate]));
   out(kPsiRate, a.qdd[0] + w[0]);
@@ -329,6 +358,14 @@ void multibody_derivative(const X& x, const T& thrust, const T& tau_x, const T& 
   out(kRhoRate, a.qdd[2] + w[2]);
   out(kServo, T(x[kServoRate]));
   out(kServoRate, a.qdd[3] + w[3]);
+}
+
+/// Time derivative of the multibody state under held inputs and the disturbance w (M8): `out(i, v)`
+/// receives entry i (MultibodyIndex order).
+template <class T, class X, class Out>
+void multibody_derivative(const X& x, const T& thrust, const T& tau_x, const T& tau_y, const T& tau_z, const T w[4],
+                          const MultibodyCoefficients<T>& c, Out&& out) {
+  multibody_derivative<T>(x, multibody_angle_sines<T>(x), thrust, tau_x, tau_y, tau_z, w, c, out);
 }
 
 /// (M9): the force on the wall in W, N.
@@ -395,16 +432,16 @@ MultibodyLawInputs<T> multibody_law_inputs(const X& x, const T& r) {
 }
 
 /// (M10) without the rates: the Euler roll and pitch (rad) of a state, from b1 alone.
-template <class T, class X>
-void euler_roll_pitch(const X& x, T& roll, T& pitch) {
+template <class T>
+void euler_roll_pitch(const MultibodyAngleSines<T>& a, T& roll, T& pitch) {
   using std::sqrt;
-  T sT, cT, sR, cR, sS, cS;
-  model_sincos(T(x[kTheta]), sT, cT);
-  model_sincos(T(x[kRho]), sR, cR);
-  model_sincos(T(x[kServo]), sS, cS);
-  const Vec3<T> b1 = vehicle_vertical_in_body(sT, cT, sR, cR, sS, cS);
+  const Vec3<T> b1 = vehicle_vertical_in_body(a.sT, a.cT, a.sR, a.cR, a.sS, a.cS);
   pitch = model_atan2(-b1[0], sqrt(b1[1] * b1[1] + b1[2] * b1[2]));
   roll = model_atan2(b1[1], b1[2]);
+}
+template <class T, class X>
+void euler_roll_pitch(const X& x, T& roll, T& pitch) {
+  euler_roll_pitch<T>(multibody_angle_sines<T>(x), roll, pitch);
 }
 
 }  // namespace wallpush::multibody

@@ -46,12 +46,12 @@ class SweepCli : public ::testing::Test {
   fs::path dir, sweep;
 };
 
-TEST_F(SweepCli, TheScalarLoopGivesTheLockstepFilesByteForByte) {
-  // One source for the physics, the control law and the noise (20 dBW here): --no-lockstep
-  // runs every repeat through the scalar loop and writes the same runs, points and boundary.
-  auto r = run_cli({"sweep", sweep.string(), "-o", (dir / "lanes").string(), "--jobs", "2", "--no-plots", "-q"});
+/// The sweep `file` through the lock-step kernel and through the scalar loop (--no-lockstep)
+/// writes the same runs, points and boundary, byte for byte.
+void expect_scalar_loop_gives_the_lockstep_files(const fs::path& dir, const fs::path& file) {
+  auto r = run_cli({"sweep", file.string(), "-o", (dir / "lanes").string(), "--jobs", "2", "--no-plots", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_cli({"sweep", sweep.string(), "-o", (dir / "scalar").string(), "--jobs", "2", "--no-lockstep", "--no-plots", "-q"});
+  r = run_cli({"sweep", file.string(), "-o", (dir / "scalar").string(), "--jobs", "2", "--no-lockstep", "--no-plots", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string runs = read_file(dir / "lanes" / "runs.csv");
   EXPECT_GT(std::count(runs.begin(), runs.end(), '\n'), 40);
@@ -59,6 +59,20 @@ TEST_F(SweepCli, TheScalarLoopGivesTheLockstepFilesByteForByte) {
   EXPECT_EQ(read_file(dir / "scalar" / "runs.csv"), runs);
   EXPECT_EQ(read_file(dir / "scalar" / "points.csv"), read_file(dir / "lanes" / "points.csv"));
   EXPECT_EQ(read_file(dir / "scalar" / "boundary.csv"), read_file(dir / "lanes" / "boundary.csv"));
+}
+
+TEST_F(SweepCli, TheScalarLoopGivesTheLockstepFilesByteForByte) {
+  // One source for the physics, the control law and the noise (20 dBW here).
+  expect_scalar_loop_gives_the_lockstep_files(dir, sweep);
+}
+
+TEST_F(SweepCli, TheScalarLoopGivesTheMultibodyLockstepFilesByteForByte) {
+  // The same sweep on the exact plant, through its own kernel.
+  std::string text = kSweep;
+  text.replace(text.find("scenario:\n"), 10, "scenario:\n  plant: multibody\n");
+  const fs::path file = dir / "small-multibody.yaml";
+  write_file(file, text);
+  expect_scalar_loop_gives_the_lockstep_files(dir, file);
 }
 
 TEST_F(SweepCli, ShardsMergedEqualTheUnshardedSweepByteForByte) {

@@ -124,6 +124,7 @@ axes: [{key: setpoints.force, values: [2, 8]}])");
 /// every field to the bit, with the report's 20 dBW disturbance on or off, Euler or RK4, at the
 /// forces given (holding, saturating, diverging with the motors limited).
 void expect_lanes_equal_the_scalar_loop(const std::string& plant, std::initializer_list<double> forces) {
+  bool held = false, saturated = false, diverged = false;  // the regimes the forces reach
   for (const char* integ : {"euler", "rk4"}) {
     for (const char* noise : {"", ", disturbance: {power_dbw: 20}"}) {
       for (double force : forces) {
@@ -155,9 +156,14 @@ void expect_lanes_equal_the_scalar_loop(const std::string& plant, std::initializ
         EXPECT_EQ(ev[1].first_saturation, ref.first_saturation_at);
         EXPECT_EQ(m.settling_time_contact_yaw, ref.settling_time_contact_yaw);
         EXPECT_EQ(m.simulated_time, ref.simulated_time);
+        held |= ref.stable && ref.saturated_updates == 0;
+        saturated |= ref.stable && ref.saturated_updates > 0;
+        diverged |= !ref.stable;
       }
     }
   }
+  EXPECT_TRUE(held && saturated && diverged) << plant << ": held " << held << ", saturated " << saturated
+                                             << ", diverged " << diverged;
 }
 
 TEST(Lockstep, EqualsTheScalarLoopBitForBitWithNoise) {
@@ -167,9 +173,9 @@ TEST(Lockstep, EqualsTheScalarLoopBitForBitWithNoise) {
 }
 
 TEST(Lockstep, MultibodyEqualsTheScalarLoopBitForBitWithNoise) {
-  // The exact plant's kernel (Kane's equations and the Euler roll and pitch on lanes): 4 N
-  // holds, 24 N saturates, 36 N diverges.
-  expect_lanes_equal_the_scalar_loop("multibody", {4.0, 24.0, 36.0});
+  // The exact plant's kernel (Kane's equations and the Euler angles on lanes): 4 N holds, 29 N
+  // saturates under the disturbance and holds, 36 N diverges.
+  expect_lanes_equal_the_scalar_loop("multibody", {4.0, 29.0, 36.0});
 }
 
 TEST(Lockstep, ARunDoesNotDependOnItsBatch) {

@@ -24,6 +24,10 @@
 //   kExtraColumns;   void extra_values(const State&, std::span<double>) const;
 //   optionally  struct Metrics { void observe(const Plant&, const State&, double t, double h);
 //                                void write(std::vector<std::pair<std::string,double>>&) const; };
+//   optionally  struct StepCache;  MonitoredAngles angles(const State&, StepCache&) const;
+//               State step(const State&, const Command&, const AngularDisturbance&, double h, const StepCache&) const;
+//               (angles() of the current state fills the cache; the next step's first stage, at that state,
+//               reads it instead of recomputing: the same bits)
 #pragma once
 
 #include <atomic>
@@ -132,6 +136,20 @@ struct PlantMetricsOf<P> {
   using type = typename P::Metrics;
 };
 
+/// P::StepCache for a plant that has one (see simulate), else an empty type.
+template <class P>
+struct StepCacheType {
+  struct None {};
+  using type = None;
+};
+template <class P>
+  requires requires { typename P::StepCache; }
+struct StepCacheType<P> {
+  using type = typename P::StepCache;
+};
+template <class P>
+using StepCacheOf = typename StepCacheType<P>::type;
+
 /// The plant's name for messages ("plant" when it has no static name()).
 template <class P>
 std::string plant_label() {
@@ -176,6 +194,11 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     row.resize(names.size());
   }
   typename PlantMetricsOf<P>::type metrics{};
+  // A plant with a StepCache keeps what its angles() computed of the current state for the next
+  // step's first stage (the same bits as recomputing them).
+  constexpr bool kCached = requires { typename P::StepCache; };
+  StepCacheOf<P> cache{};
+  if constexpr (kCached) (void)plant.angles(x, cache);
 
   RunSummary s;
   controller.reset();
@@ -285,11 +308,14 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
         }
     }
     const AngularDisturbance w = disturbance.sample();
-    x = plant.step(x, u, w, h);
+    if constexpr (kCached) x = plant.step(x, u, w, h, cache);
+    else x = plant.step(x, u, w, h);
     const double t1 = static_cast<double>(k + 1) * h;
     metrics.observe(plant, x, t1, h);
 
-    const MonitoredAngles a = plant.angles(x);
+    MonitoredAngles a;
+    if constexpr (kCached) a = plant.angles(x, cache);
+    else a = plant.angles(x);
     const double a_yaw = std::abs(a.contact_yaw), a_roll = std::abs(a.roll), a_cp = std::abs(a.contact_pitch);
     s.max_abs_contact_yaw = std::max(s.max_abs_contact_yaw, a_yaw);
     s.max_abs_roll = std::max(s.max_abs_roll, a_roll);

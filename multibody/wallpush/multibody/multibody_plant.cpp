@@ -49,9 +49,8 @@ WallForce MultibodyPlant::wall_force(const State& x, const Command& u) const {
 }
 
 MonitoredAngles MultibodyPlant::angles(const State& x) const {
-  double roll, pitch;
-  euler_roll_pitch(x, roll, pitch);  // (M10) without the rates
-  return {x[kPsi], x[kTheta], roll, pitch};
+  StepCache unused;
+  return angles(x, unused);
 }
 
 MultibodyPlant::State MultibodyPlant::initial_state(const RigidState& x0) const {

@@ -49,11 +49,21 @@ class MultibodyPlant {
   /// One step of h (s) under the held command and the disturbance (rad/s^2 on contact yaw,
   /// contact pitch, roll and pitch, applied to Psi, Theta, rho and s: eq. M8).
   State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
+    return step(x, u, w, h, multibody_angle_sines<double>(x));
+  }
+  /// The sines and cosines of the current state's Theta, rho and s, filled by angles() for the
+  /// next step (the loop's StepCache, simulation.hpp).
+  using StepCache = MultibodyAngleSines<double>;
+  /// step() with the sines of x given (the first stage's; later stages compute their own).
+  State step(const State& x, const Command& u, const AngularDisturbance& w, double h, const StepCache& at_x) const {
+    bool first = true;
     const auto f = [&](const Array& xs) __attribute__((always_inline)) {
       const double wa[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
       Array d;
-      multibody_derivative(xs, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, wa, coeff_,
-                           [&d](int i, double v) { d[i] = v; });
+      const auto out = [&d](int i, double v) { d[i] = v; };
+      if (first) multibody_derivative(xs, at_x, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, wa, coeff_, out);
+      else multibody_derivative(xs, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, wa, coeff_, out);
+      first = false;
       return d;
     };
     Array a;
@@ -68,6 +78,13 @@ class MultibodyPlant {
   WallForce wall_force(const State& x, const Command& u) const;
   /// Contact yaw, contact pitch and the Euler roll and pitch.
   MonitoredAngles angles(const State& x) const;
+  /// angles(), keeping the sines it computed in `cache` for the next step ((M10) without the rates).
+  MonitoredAngles angles(const State& x, StepCache& cache) const {
+    cache = multibody_angle_sines<double>(x);
+    double roll, pitch;
+    euler_roll_pitch<double>(cache, roll, pitch);
+    return {x[kPsi], x[kTheta], roll, pitch};
+  }
   static bool finite(const State& x) { return x.allFinite(); }
   void extra_values(const State& x, std::span<double> out) const {
     out[0] = x[kRho];

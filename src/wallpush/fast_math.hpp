@@ -7,7 +7,7 @@
 //   k pi/2 is exact), then
 //   sin r = r + r z (s3 + s5 z + ... + s15 z^6),  cos r = 1 + z (c2 + c4 z + ... + c16 z^7),
 //   z = r^2, the polynomials by Estrin's scheme, s_n = (-1)^((n-1)/2) / n!, c_n = (-1)^(n/2) / n! (truncation below 5e-17), and the
-//   quadrant k mod 4 swaps and signs them. Within 2 ulp of glibc's on [-20, 20] rad (test
+//   quadrant k mod 4 (the low bits of the shifted sum) swaps and signs them. Within 2 ulp of glibc's on [-20, 20] rad (test
 //   FastMath.SinCosWithinTwoUlpOfTheLibrary; the simulation's angles are within the divergence
 //   limit, 3.2 rad, and Box-Muller's within 2 pi); the two-part reduction loses accuracy beyond
 //   (1.4e-12 at 1e5 rad). NaN or infinite x gives NaN.
@@ -43,7 +43,8 @@ namespace wallpush {
   // exact for |k| < 2^20 and x - k pio2_hi loses nothing (no FMA needed).
   constexpr double pio2_hi = std::bit_cast<double>(0x3FF921FB54400000ULL), pio2_lo = 6.07710050650619224932e-11;
   constexpr double round_shift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double k = (x * two_over_pi + round_shift) - round_shift;
+  const double shifted = x * two_over_pi + round_shift;  // its low mantissa bits hold k (two's complement)
+  const double k = shifted - round_shift;
   const double r = (x - k * pio2_hi) - k * pio2_lo;
   const double z = r * r;
   constexpr auto fact = [](int n) {
@@ -62,12 +63,15 @@ namespace wallpush {
   const double pc = ((c2 + z * c4) + z2 * (c6 + z * c8)) + z4 * ((c10 + z * c12) + z2 * (c14 + z * c16));
   const double sr = r + r * z * ps;
   const double cr = 1.0 + z * pc;
-  const double q = k - 4.0 * std::floor(k * 0.25);  // k mod 4, in {0, 1, 2, 3}
-  // Single comparisons only (GCC does not vectorise a loop body with | of bools here).
-  const double odd = q >= 2.0 ? q - 2.0 : q;  // 1 in quadrants 1 and 3
-  const double s0 = odd == 1.0 ? cr : sr, c0 = odd == 1.0 ? sr : cr;
-  s = q >= 2.0 ? -s0 : s0;                     // quadrants 2, 3
-  c = (q - 0.5) * (q - 2.5) < 0.0 ? -c0 : c0;  // quadrants 1, 2
+  // The quadrant q = k mod 4 from the bits of `shifted`, then on the bit patterns: swap sin
+  // and cos in quadrants 1 and 3, negate sin in 2 and 3, cos in 1 and 2 (integer masks and a
+  // sign-bit xor, which vectorise; -v flips the same bit).
+  const std::uint64_t q = std::bit_cast<std::uint64_t>(shifted) & 3u;
+  const std::uint64_t swap = 0u - (q & 1u);  // all ones in quadrants 1 and 3
+  const std::uint64_t bs = std::bit_cast<std::uint64_t>(sr), bc = std::bit_cast<std::uint64_t>(cr);
+  const std::uint64_t s0 = (bc & swap) | (bs & ~swap), c0 = (bs & swap) | (bc & ~swap);
+  s = std::bit_cast<double>(s0 ^ ((q & 2u) << 62));         // quadrants 2, 3
+  c = std::bit_cast<double>(c0 ^ (((q + 1u) & 2u) << 62));  // quadrants 1, 2
 }
 
 /// sin x (rad), fast_sincos's.

@@ -1,5 +1,6 @@
-# fit/: identification of the rigid model's inertias and the wall friction from lab logs
-# (wallpush::fit). Depends on the core only; Ceres for the least squares, libcsv for CSV.
+# fit/: identification of the inertias (the report's rigid model or the exact multibody model)
+# and the wall friction from lab logs (wallpush::fit). Depends on the core and wallpush::multibody
+# (the exact model's equations); Ceres for the least squares, libcsv for CSV.
 find_package(Ceres REQUIRED)
 find_package(LibCSV REQUIRED)  # cmake/FindLibCSV.cmake
 
@@ -17,7 +18,9 @@ add_library(wallpush_fit
   wallpush/fit/streams.cpp
   wallpush/fit/lab_log_writer.cpp
   wallpush/fit/parameters.cpp
+  wallpush/fit/gmm.cpp
   wallpush/fit/inertia_fit.cpp
+  wallpush/fit/multibody_fit.cpp
   wallpush/fit/friction_fit.cpp
   wallpush/fit/fit_report.cpp
 )
@@ -25,5 +28,5 @@ add_library(wallpush::fit ALIAS wallpush_fit)
 set_target_properties(wallpush_fit PROPERTIES EXPORT_NAME fit POSITION_INDEPENDENT_CODE ON)
 target_include_directories(wallpush_fit PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(wallpush_fit PUBLIC wallpush::core Ceres::ceres PRIVATE LibCSV::csv)
+target_link_libraries(wallpush_fit PUBLIC wallpush::core wallpush::multibody Ceres::ceres PRIVATE LibCSV::csv)
 wallpush_install_module(wallpush_fit wallpushFitTargets)

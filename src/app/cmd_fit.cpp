@@ -1,6 +1,7 @@
-// app/cmd_fit.cpp: `wallpush fit [LOG.csv] [--map MAP.yaml] [-o DIR] [--vehicle FILE]
-// [--params FILE] [--fix name=value] [--free name] [--write-vehicle FILE]`: identifies the
-// inertias (and optional command scales) and the wall friction from a lab log.
+// app/cmd_fit.cpp: `wallpush fit [LOG.csv] [--map MAP.yaml] [-o DIR] [--model report|multibody]
+// [--vehicle FILE] [--params FILE] [--fix name=value] [--free name] [--write-vehicle FILE]`:
+// identifies the inertias of the report's or the exact model (and optional command scales) and
+// the wall friction from a lab log.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,7 +19,7 @@ namespace wallpush::app {
 
 namespace {
 struct FitOptions {
-  std::string log, map, out = "out/fit", vehicle, params, write_vehicle;
+  std::string log, map, out = "out/fit", vehicle, params, write_vehicle, model = "report";
   std::vector<std::string> fix, free;
   double smoothing = 0.05, slip_threshold = 0.01;
   std::uint64_t max_memory = 0;  ///< bytes; 0 = the default budget (half of the memory)
@@ -26,10 +27,11 @@ struct FitOptions {
 };
 
 int do_fit(const FitOptions& o) {
+  const fit::FitModel model = fit::fit_model_from_name(o.model);
   if (o.log.empty() == o.map.empty())
     throw InputError("", 0, "LOG", "give either a canonical log file or --map MAP.yaml (not both)");
   const VehicleParams vehicle = o.vehicle.empty() ? VehicleParams{} : load_vehicle_file(o.vehicle);
-  fit::FitParameters params = fit::default_parameters(vehicle);
+  fit::FitParameters params = fit::default_parameters(vehicle, model);
   if (!o.params.empty()) fit::apply_parameter_file(o.params, &params);
   fit::apply_parameter_options(o.fix, o.free, &params);
   fit::LogLimits limits;
@@ -56,7 +58,7 @@ int do_fit(const FitOptions& o) {
   if (!o.quiet) {
     std::cout << "fit of " << log.source << ": " << log.size() << " samples, " << log.segments.size() << " segment(s), "
               << (id.inertia.converged ? "converged" : "NOT converged") << "\n";
-    for (int p = 0; p < fit::kParamCount; ++p) {
+    for (int p : fit::model_parameters(model)) {
       const auto& e = id.params[static_cast<std::size_t>(p)];
       if (e.fixed) continue;
       std::cout << "  " << fit::param_name(p) << " = " << e.value << " +- " << e.std << " " << fit::param_unit(p)
@@ -75,6 +77,10 @@ void register_fit(CLI::App& app, Commands& cmds) {
   c->add_option("log", o->log, "Canonical lab-log CSV (t in s, angles in rad, N, N m; see README: Identification)");
   c->add_option("--map", o->map, "Mapping YAML naming several instrument streams (files, time columns, clock offsets, columns)");
   c->add_option("-o,--out", o->out, "Output folder (default out/fit); replaced when the fit completes");
+  c->add_option("--model", o->model,
+                 "Model whose inertias are fitted: report (eqs. 8, 15, 18: roll, pitch, contact yaw and contact pitch "
+                 "inertias, kg m^2) or multibody (the exact dynamics: the body's roll, pitch and yaw principal "
+                 "inertias, kg m^2); default report");
   c->add_option("--vehicle", o->vehicle, "Vehicle YAML: mass (kg) and contact distance (m), starting inertias (default: the report's)");
   c->add_option("--params", o->params, "Parameter YAML: per parameter {initial: v} (free) or {fixed: v}");
   c->add_option("--fix", o->fix, "Hold a parameter: --fix inertia_contact_pitch=0.378 (SI); repeatable");

@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "wallpush/error.hpp"
 
@@ -92,6 +95,46 @@ inline Log simulate_lab_log(const TempDir& d, const std::string& scenario, const
   lab.commit();
   if (out) *out = s;
   return name.ends_with(".csv") ? read_canonical_log(d.file(name)) : read_mapped_log(load_mapping(d.file(name)));
+}
+
+}  // namespace wallpush::fit::test
+
+namespace wallpush::fit::test {
+
+/// A force setpoint table for `--set setpoints.force=...`: steps drawn uniformly in [lo, hi] N,
+/// held 1.5 to 3.5 s each, over `duration` s; the draws come from a fixed 64-bit LCG, so the
+/// table is the same on every platform.
+inline std::string force_steps(double lo, double hi, double duration, std::uint64_t seed = 20240612) {
+  std::uint64_t state = seed;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  const auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    return std::string(b);
+  };
+  double t = 0, f = 0.5 * (lo + hi);
+  std::string s = "[[0, " + num(f) + "]";
+  while (t < duration) {
+    t += 1.5 + 2.0 * uniform();
+    const double next = lo + (hi - lo) * uniform();
+    s += ", [" + num(t) + ", " + num(f) + "], [" + num(t) + ", " + num(next) + "]";
+    f = next;
+  }
+  return s + "]";
+}
+
+/// The identification scenario's overrides for the exact model's identification experiment:
+/// the multibody plant pushing at 12 to 18 N (force steps around 15 N, where the report's and the
+/// exact model differ most and where the servo angle's sine, with which I_yaw enters the arm-roll
+/// equation, is largest), the altitude setpoint held (its steps make the exact plant's contact
+/// pitch diverge at these forces), the contact-yaw steps kept, the disturbance at power_dbw dBW
+/// per sample (the identification scenario's is 10; 0 is a quiet lab, sigma 1 rad/s^2).
+inline std::vector<std::string> multibody_identification(double power_dbw) {
+  return {"plant=multibody", "setpoints.force=" + force_steps(12, 18, 120), "setpoints.altitude=0",
+          "disturbance.power_dbw=" + std::to_string(power_dbw)};
 }
 
 }  // namespace wallpush::fit::test

@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "wallpush/fit/multibody_fit.hpp"
+#include "wallpush/fit/gmm.hpp"
 #include "wallpush/output.hpp"
 
 namespace wallpush::fit {
@@ -14,16 +16,33 @@ namespace fs = std::filesystem;
 Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& io, const FrictionFitOptions& fo) {
   Identification id;
-  id.inertia = fit_inertias(log, vehicle, params, io);
+  id.inertia = params.model == FitModel::report ? fit_inertias(log, vehicle, params, io)
+                                                : fit_multibody_inertias(log, vehicle, params, io);
   id.friction = fit_friction(log, params, fo);
   id.params = id.inertia.params;
   id.params[kMuStatic] = id.friction.mu_static;
   id.params[kMuKinetic] = id.friction.mu_kinetic;
+  for (int p = 0; p < kParamCount; ++p)
+    if (!model_has_parameter(params.model, p)) {
+      ParamEstimate& e = id.params[static_cast<std::size_t>(p)];
+      e = ParamEstimate{};
+      e.value = e.lo = e.hi = params[p].initial;
+      e.fixed = true;
+      e.note = "not a parameter of the " + std::string(fit_model_name(params.model)) + " model";
+    }
   id.warnings = log.warnings;
   for (const auto* w : {&id.inertia.warnings, &id.friction.warnings}) id.warnings.insert(id.warnings.end(), w->begin(), w->end());
-  for (int p = 0; p < kParamCount; ++p)
+  for (int p : model_parameters(params.model))
     if (!id.params[static_cast<std::size_t>(p)].identifiable && !id.params[static_cast<std::size_t>(p)].fixed)
       id.warnings.push_back(std::string(param_name(p)) + ": " + id.params[static_cast<std::size_t>(p)].note);
+  const SpecificationTest& t = id.inertia.specification;
+  if (t.rejected)
+    id.warnings.push_back("the " + std::string(fit_model_name(params.model)) +
+                          " model does not fit this log: the overidentification test rejects it (J = " +
+                          format_number(t.statistic, 4) + ", " + std::to_string(t.df) + " degrees of freedom, p = " +
+                          format_number(t.p_value, 2) + " < " + format_number(t.alpha, 2) +
+                          "); its inertias are biased" +
+                          (params.model == FitModel::report ? " (try --model multibody)" : ""));
   return id;
 }
 
@@ -33,7 +52,7 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 nlohmann::json fit_json(const Identification& id, const Log& log) {
   nlohmann::json j;
-  for (int p = 0; p < kParamCount; ++p) {
+  for (int p : model_parameters(id.inertia.model)) {
     const ParamEstimate& e = id.params[static_cast<std::size_t>(p)];
     j["parameters"][std::string(param_name(p))] = {
         {"value", number(e.value)},         {"std", number(e.fixed ? 0.0 : e.std)},
@@ -55,6 +74,20 @@ nlohmann::json fit_json(const Identification& id, const Log& log) {
   j["singular_values"] = id.inertia.diagnostics.singular_values;
   j["flat_directions"] = id.inertia.diagnostics.flat_directions;
   j["correlated_pairs"] = id.inertia.diagnostics.correlated_pairs;
+  j["model"] = std::string(fit_model_name(id.inertia.model));
+  const SpecificationTest& t = id.inertia.specification;
+  j["specification_test"] = {{"test", "Hansen J (overidentifying restrictions)"},
+                             {"computed", t.computed},
+                             {"instruments", t.instruments},
+                             {"moments", t.moments},
+                             {"parameters", t.parameters},
+                             {"df", t.df},
+                             {"blocks", t.blocks},
+                             {"statistic", number(t.statistic)},
+                             {"p_value", number(t.p_value)},
+                             {"alpha", t.alpha},
+                             {"rejected", t.rejected}};
+  j["model_rejected"] = t.rejected;
   j["ignored_columns"] = log.ignored;
   j["warnings"] = id.warnings;
   j["source"] = log.source;
@@ -65,7 +98,9 @@ void write_fit_outputs(const fs::path& dir, Identification& id, const Log& log, 
                        const InertiaFitOptions& io, bool plots) {
   std::array<double, kParamCount> values{};
   for (int p = 0; p < kParamCount; ++p) values[static_cast<std::size_t>(p)] = id.params[static_cast<std::size_t>(p)].value;
-  const AccelerationTrace tr = acceleration_trace(log, vehicle, values, io, 20000);
+  const AccelerationTrace tr = id.inertia.model == FitModel::report
+                                    ? acceleration_trace(log, vehicle, values, io, 20000)
+                                    : multibody_acceleration_trace(log, vehicle, values, io, 20000);
   {
     CsvSink csv(dir / "accelerations.csv");
     csv.columns(tr.names);
@@ -81,15 +116,12 @@ void write_fit_outputs(const fs::path& dir, Identification& id, const Log& log, 
   }
   if (plots) {
     std::vector<PlotSpec> ps;
-    const char* axes[4] = {"contact_yaw", "contact_pitch", "roll", "pitch"};
-    const char* eq[4] = {"eq. 8", "eq. 18", "eq. 15", "pitch"};
-    for (int a = 0; a < 4; ++a) {
+    for (std::size_t a = 0; a < tr.axes.size(); ++a) {
       PlotSpec p;
-      p.file = std::string("acc_") + axes[a] + ".png";
-      p.title = std::string("Measured and predicted ") + axes[a] + " acceleration (" + eq[a] + ")";
+      p.file = "acc_" + tr.axes[a] + ".png";
+      p.title = "Measured and predicted " + tr.axes[a] + " acceleration (" + tr.equations[a] + ")";
       p.ylabel = "angular acceleration (rad/s^2)";
-      p.series = {{std::string(axes[a]) + "_acc_measured", "measured (smoothed)"},
-                  {std::string(axes[a]) + "_acc_predicted", "model, fitted inertia"}};
+      p.series = {{tr.axes[a] + "_acc_measured", "measured (smoothed)"}, {tr.axes[a] + "_acc_predicted", "model, fitted inertia"}};
       ps.push_back(p);
     }
     std::string why = draw_plots(dir, "accelerations.csv", tr.names, ps);
@@ -129,16 +161,22 @@ std::string vehicle_yaml(const VehicleParams& v, const Identification& id) {
   o << "yaw_moment_coefficient: " << v.yaw_moment_coefficient << "   # m\n";
   o << "end_effector_mass: " << v.end_effector_mass << "    # kg\n";
   o << "inertia:                  # kg m^2\n";
-  const std::pair<const char*, std::pair<int, double>> rows[] = {
-      {"roll", {kInertiaRoll, I.roll}},
-      {"pitch", {kInertiaPitch, I.pitch}},
-      {"contact_yaw", {kInertiaContactYaw, I.contact_yaw}},
-      {"contact_pitch", {kInertiaContactPitch, I.contact_pitch}}};
+  const bool exact = id.inertia.model == FitModel::multibody;
+  using Row = std::pair<const char*, std::pair<int, double>>;
+  const std::vector<Row> rows =
+      exact ? std::vector<Row>{{"roll", {kInertiaRoll, I.roll}}, {"pitch", {kInertiaPitch, I.pitch}}, {"yaw", {kInertiaYaw, I.yaw}}}
+            : std::vector<Row>{{"roll", {kInertiaRoll, I.roll}},
+                               {"pitch", {kInertiaPitch, I.pitch}},
+                               {"contact_yaw", {kInertiaContactYaw, I.contact_yaw}},
+                               {"contact_pitch", {kInertiaContactPitch, I.contact_pitch}}};
   for (const auto& [key, pi] : rows) {
     const double x = value(pi.first, pi.second, &ok);
     o << "  " << key << ": " << x << (ok ? "   # identified" : "   # not identified: vehicle's value") << "\n";
   }
-  o << "  yaw: " << I.yaw << "   # not fitted\n";
+  if (exact)
+    o << "  # contact_yaw, contact_pitch: not written; the simulator derives them (yaw + m r^2, pitch + m r^2)\n";
+  else
+    o << "  yaw: " << I.yaw << "   # not fitted\n";
   bool ks = false, kk = false;
   const double ms = value(kMuStatic, 0, &ks), mk = value(kMuKinetic, 0, &kk);
   if (ks && kk && mk <= ms) o << "friction:\n  static: " << ms << "   # mu_s (identified)\n  kinetic: " << mk << "   # mu_k (identified)\n";

@@ -2,9 +2,11 @@
 // fit.json, accelerations.csv / friction.csv with their PNG plots, and the vehicle YAML with
 // the identified values (and a friction block) so identify -> simulate is one step.
 //
-// fit.json: { parameters: {name: {value, std, ci95: [lo, hi], identifiable, note, fixed,
-//             lower_bound, unit}}, residual_rms: {equation: value (rad/s^2, N)},
-//             samples, segments, converged, rank, flat_directions, correlated_pairs,
+// fit.json: { model: report | multibody, parameters: {name: {value, std, ci95: [lo, hi],
+//             identifiable, note, fixed, lower_bound, unit}} (the model's parameters),
+//             residual_rms: {equation: value (rad/s^2, N)}, samples, segments, converged,
+//             rank, flat_directions, correlated_pairs, specification_test: {statistic, df,
+//             p_value, alpha, rejected, ...} (Hansen's J, gmm.hpp), model_rejected,
 //             ignored_columns, warnings, solver }
 #pragma once
 
@@ -25,7 +27,7 @@ struct Identification {
   std::vector<std::string> warnings;                ///< log + fits
 };
 
-/// Runs both fits.
+/// Runs both fits: the inertias of params.model's model, and the friction.
 Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& inertia_options = {}, const FrictionFitOptions& friction_options = {});
 
@@ -36,8 +38,9 @@ nlohmann::json fit_json(const Identification& id, const Log& log);
 void write_fit_outputs(const std::filesystem::path& dir, Identification& id, const Log& log, const VehicleParams& vehicle,
                        const InertiaFitOptions& inertia_options, bool plots);
 
-/// The vehicle YAML: `vehicle` with the identified inertias (identifiable ones) and a
-/// friction block when both coefficients were identified.
+/// The vehicle YAML: `vehicle` with the identified inertias (identifiable ones; with the
+/// multibody model roll, pitch and yaw, the contact inertias left to the simulator's Steiner
+/// formulas) and a friction block when both coefficients were identified.
 std::string vehicle_yaml(const VehicleParams& vehicle, const Identification& id);
 
 }  // namespace wallpush::fit

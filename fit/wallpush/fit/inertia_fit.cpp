@@ -8,9 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numbers>
-#include <sstream>
 
+#include "wallpush/fit/gmm.hpp"
 #include "wallpush/rigid_model.hpp"
 
 namespace wallpush::fit {
@@ -96,13 +95,6 @@ struct ForceCost {
 
 using ForceFunction = ceres::AutoDiffCostFunction<ForceCost, 1, 1, 1, 1, 1, 1, 1, 1, 1>;
 
-std::string fmt(double v, int prec = 3) {
-  std::ostringstream o;
-  o.precision(prec);
-  o << v;
-  return o.str();
-}
-
 double robust_sigma(std::vector<double> r) {
   if (r.empty()) return 1.0;
   for (double& x : r) x = std::abs(x);
@@ -110,44 +102,6 @@ double robust_sigma(std::vector<double> r) {
   std::nth_element(r.begin(), mid, r.end());
   return std::max(1.4826 * *mid, 1e-9);
 }
-
-/// The pair of filters of the formula block: a raised-cosine kernel c_j (j = -m..m, sum 1)
-/// for the right-hand sides, F[g]_k = sum_j c_j (g_{k+j-1} + g_{k+j}) / 2, and the matching
-/// second-difference filter for the angles, D2[y]_k = sum_j c_j (y_{k+j+1} - 2 y_{k+j} + y_{k+j-1}) / h^2.
-/// For accelerations held over each sample interval, (y_{i+1} - 2 y_i + y_{i-1}) / h^2 =
-/// (a_{i-1} + a_i) / 2 exactly, so D2[y] = F[y''] with no smoothing error.
-struct Kernel {
-  int m = 0;
-  std::vector<double> c, w;  // c: j = -m..m; w = c * [1, -2, 1] / h^2: j = -m-1..m+1
-  Kernel(int half, double h) : m(half) {
-    double sum = 0;
-    for (int j = -m; j <= m; ++j) {
-      c.push_back(1.0 + std::cos(std::numbers::pi * j / (m + 1)));
-      sum += c.back();
-    }
-    for (double& v : c) v /= sum;
-    w.assign(c.size() + 2, 0.0);
-    for (std::size_t j = 0; j < c.size(); ++j) {
-      w[j] += c[j] / (h * h);
-      w[j + 1] -= 2 * c[j] / (h * h);
-      w[j + 2] += c[j] / (h * h);
-    }
-  }
-  /// Samples needed on each side of k.
-  std::size_t reach() const { return static_cast<std::size_t>(m) + 1; }
-  double smooth(const std::vector<double>& x, std::size_t k) const {
-    const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
-    double acc = 0;
-    for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * 0.5 * (p[j] + p[j + 1]);
-    return acc;
-  }
-  double second(const std::vector<double>& x, std::size_t k) const {
-    const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
-    double acc = 0;
-    for (std::size_t j = 0; j < w.size(); ++j) acc += w[j] * p[j];
-    return acc;
-  }
-};
 
 /// The right-hand sides g_a = G_a0 + sum_j s_j G_aj of every axis at every sample, from the Jet
 /// derivatives of rigid_accelerations with unit inertias (exact: g is linear in the scales).
@@ -191,42 +145,32 @@ struct Filtered {
   std::vector<std::size_t> block;                               // block index of each point
   std::array<std::vector<double>, kAxes> acc;                   // D2[y_a](k), rad/s^2
   std::array<std::array<std::vector<double>, 5>, kAxes> G, Z;   // F[G_ai](k), F[G_ai](k - L)
+  std::array<std::vector<double>, kAxes> lagged_angles;         // F[y_a](k - L), rad (the J test's)
   std::size_t blocks = 0;
 };
 
 Filtered filter_log(const Log& log, const Series& s, const Basis& b, const InertiaFitOptions& opt, bool instruments) {
-  const double h = log.period();
-  const int m = std::max(2, static_cast<int>(std::lround(opt.smoothing / h)));
-  const Kernel sg(m, h);
+  const Kernel sg(kernel_half_width(log, opt), log.period());
   const std::size_t L = instruments ? 2 * sg.reach() + 1 : 0;
-  const auto per_block = static_cast<std::size_t>(std::max(1.0, std::round(opt.block / h)));
-  const auto dec = static_cast<std::size_t>(std::max(1, opt.decimation));
+  const EvaluationPoints points = evaluation_points(log, sg.reach() + L, sg.reach(), opt);
   Filtered f;
-  for (const auto& seg : log.segments) {
-    if (seg.size() < 2 * sg.reach() + L + 1) continue;
-    const std::size_t first = seg.begin + sg.reach() + L, last = seg.end - sg.reach();
-    std::size_t block_start = first;
-    for (std::size_t k = first; k < last; k += dec) {
-      if (k - block_start >= per_block || f.blocks == 0) {
-        ++f.blocks;
-        block_start = k;
-      }
-      f.k.push_back(k);
-      f.block.push_back(f.blocks - 1);
-      for (std::size_t a = 0; a < kAxes; ++a) {
-        f.acc[a].push_back(sg.second(s.angle(static_cast<int>(a)), k));
-        for (std::size_t i = 0; i < 5; ++i) {
-          if (!b.nonzero[a][i]) {
-            f.G[a][i].push_back(0);
-            f.Z[a][i].push_back(0);
-            continue;
-          }
-          f.G[a][i].push_back(sg.smooth(b.G[a][i], k));
-          f.Z[a][i].push_back(instruments ? sg.smooth(b.G[a][i], k - L) : 0.0);
+  f.k = points.k;
+  f.block = points.block;
+  f.blocks = points.blocks;
+  for (const std::size_t k : f.k)
+    for (std::size_t a = 0; a < kAxes; ++a) {
+      f.acc[a].push_back(sg.second(s.angle(static_cast<int>(a)), k));
+      if (instruments) f.lagged_angles[a].push_back(sg.smooth(s.angle(static_cast<int>(a)), k - L));
+      for (std::size_t i = 0; i < 5; ++i) {
+        if (!b.nonzero[a][i]) {
+          f.G[a][i].push_back(0);
+          f.Z[a][i].push_back(0);
+          continue;
         }
+        f.G[a][i].push_back(sg.smooth(b.G[a][i], k));
+        f.Z[a][i].push_back(instruments ? sg.smooth(b.G[a][i], k - L) : 0.0);
       }
     }
-  }
   return f;
 }
 
@@ -265,6 +209,75 @@ struct GmmCost {
 };
 using GmmFunction = ceres::AutoDiffCostFunction<GmmCost, ceres::DYNAMIC, 1, 1, 1, 1, 1, 1, 1, 1>;
 
+/// The sufficient statistics of each moment per block (for S), the instrument of moment i being
+/// zs[i] at the points; the moments (statistics zero on entry) receive their totals.
+std::vector<std::vector<Moment>> block_statistics(std::vector<Moment>* moments, const std::vector<std::vector<double>>& zs,
+                                                  const Filtered& f) {
+  const std::size_t q = moments->size(), nb = f.blocks;
+  std::vector<std::vector<Moment>> per_block(nb, *moments);
+  for (std::size_t i = 0; i < q; ++i) {
+    const std::size_t a = (*moments)[i].axis;
+    for (std::size_t p = 0; p < f.k.size(); ++p) {
+      Moment& mb = per_block[f.block[p]][i];
+      const double z = zs[i][p];
+      mb.A += z * f.acc[a][p];
+      mb.B0 += z * f.G[a][0][p];
+      for (std::size_t j = 0; j < 4; ++j) mb.B[j] += z * f.G[a][j + 1][p];
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      (*moments)[i].A += per_block[b][i].A;
+      (*moments)[i].B0 += per_block[b][i].B0;
+      for (std::size_t j = 0; j < 4; ++j) (*moments)[i].B[j] += per_block[b][i].B[j];
+    }
+  }
+  return per_block;
+}
+
+/// The instrument F[g_a(s0)](k - L) of axis a at the points.
+std::vector<double> rhs_instrument(const Filtered& f, std::size_t a, const std::array<double, 4>& s0) {
+  std::vector<double> z0(f.k.size());
+  for (std::size_t i = 0; i < f.k.size(); ++i) {
+    double g = f.Z[a][0][i];
+    for (int j = 0; j < 4; ++j) g += s0[static_cast<std::size_t>(j)] * f.Z[a][static_cast<std::size_t>(j) + 1][i];
+    z0[i] = g;
+  }
+  return z0;
+}
+
+/// The J test (gmm.hpp) of the report's model: the fit's moments plus, per axis in them, the
+/// lagged angles F[y_b](k - L) of all four axes; Moment's value I_a A - B0 - sum_j s_j B_j as
+/// A_b theta - c_b.
+SpecificationTest report_specification(std::vector<Moment> moments, std::vector<std::vector<double>> zs, const Filtered& f,
+                                       const std::array<double, 8>& x,
+                                       const std::vector<int>& free_idx, double alpha,
+                                       const std::array<std::vector<double>, kAxes>& lagged_angles) {
+  const std::size_t base = moments.size();
+  for (std::size_t i = 0; i < base; ++i) {
+    if (i > 0 && moments[i].axis == moments[i - 1].axis) continue;  // one set per axis
+    for (const auto& z : lagged_angles) {
+      zs.push_back(z);
+      moments.push_back({moments[i].axis});
+    }
+  }
+  const auto per_block = block_statistics(&moments, zs, f);
+  std::vector<BlockMoments> blocks(per_block.size());
+  const auto q = static_cast<Eigen::Index>(moments.size());
+  for (std::size_t b = 0; b < per_block.size(); ++b) {
+    blocks[b].A = Eigen::MatrixXd::Zero(q, 8);
+    blocks[b].c.resize(q);
+    for (Eigen::Index i = 0; i < q; ++i) {
+      const Moment& m = per_block[b][static_cast<std::size_t>(i)];
+      const auto inertia = std::find(kBlocks.begin(), kBlocks.end(), kAxisInertia[m.axis]) - kBlocks.begin();
+      blocks[b].A(i, inertia) = m.A;
+      for (Eigen::Index j = 0; j < 4; ++j) blocks[b].A(i, 4 + j) = -m.B[static_cast<std::size_t>(j)];
+      blocks[b].c[i] = m.B0;
+    }
+  }
+  return overidentification_test(blocks, Eigen::Map<const Eigen::VectorXd>(x.data(), 8), free_idx, alpha,
+                                 "the fit's instruments plus, per axis, the lagged angles of all four axes "
+                                 "F[y_b](k - L)");
+}
+
 }  // namespace
 
 InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
@@ -299,13 +312,7 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
     for (int j = 0; j < 4; ++j)
       if (!params[kThrustScale + j].fixed && basis.nonzero[a][static_cast<std::size_t>(j) + 1]) free_scales.push_back(j);
     if (!inertia_free && free_scales.empty()) continue;
-    std::vector<double> z0(f.k.size());
-    for (std::size_t i = 0; i < f.k.size(); ++i) {
-      double g = f.Z[a][0][i];
-      for (int j = 0; j < 4; ++j) g += s0[static_cast<std::size_t>(j)] * f.Z[a][static_cast<std::size_t>(j) + 1][i];
-      z0[i] = g;
-    }
-    zs.push_back(std::move(z0));
+    zs.push_back(rhs_instrument(f, a, s0));
     moments.push_back({a});
     for (int j : free_scales) {
       if (!inertia_free && j == free_scales.front()) {
@@ -318,23 +325,9 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
     }
   }
   // Sufficient statistics per block (for S) and in total.
+  const std::vector<Moment> bare_moments = moments;
   const std::size_t q = moments.size(), nb = f.blocks;
-  std::vector<std::vector<Moment>> per_block(nb, moments);
-  for (std::size_t i = 0; i < q; ++i) {
-    const std::size_t a = moments[i].axis;
-    for (std::size_t p = 0; p < f.k.size(); ++p) {
-      Moment& mb = per_block[f.block[p]][i];
-      const double z = zs[i][p];
-      mb.A += z * f.acc[a][p];
-      mb.B0 += z * f.G[a][0][p];
-      for (std::size_t j = 0; j < 4; ++j) mb.B[j] += z * f.G[a][j + 1][p];
-    }
-    for (std::size_t b = 0; b < nb; ++b) {
-      moments[i].A += per_block[b][i].A;
-      moments[i].B0 += per_block[b][i].B0;
-      for (std::size_t j = 0; j < 4; ++j) moments[i].B[j] += per_block[b][i].B[j];
-    }
-  }
+  const std::vector<std::vector<Moment>> per_block = block_statistics(&moments, zs, f);
   // S (centred block covariance of the moments) at parameters x, and its whitening U.
   const auto whitening = [&](const std::array<double, 8>& at) {
     const double* p[8];
@@ -342,13 +335,7 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
     Eigen::MatrixXd mb(static_cast<Eigen::Index>(nb), static_cast<Eigen::Index>(q));
     for (std::size_t b = 0; b < nb; ++b)
       for (std::size_t i = 0; i < q; ++i) mb(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(i)) = per_block[b][i].value(p);
-    const Eigen::RowVectorXd mean = mb.colwise().mean();
-    const Eigen::MatrixXd c = mb.rowwise() - mean;
-    Eigen::MatrixXd S = c.transpose() * c * (static_cast<double>(nb) / std::max(1.0, static_cast<double>(nb) - 1.0));
-    S += 1e-12 * S.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(q));
-    // U^T U = S^-1:  S = L L^T  ->  U = L^-1.
-    const Eigen::LLT<Eigen::MatrixXd> llt(S);
-    return Eigen::MatrixXd(llt.matrixL().solve(Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(q))));
+    return moment_whitening(mb);
   };
 
   ceres::Problem::Options po;
@@ -387,13 +374,7 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
       free_idx.push_back(static_cast<int>(j));
     }
   }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = opt.max_iterations;
-  so.num_threads = opt.threads;
-  so.function_tolerance = 1e-12;
-  so.parameter_tolerance = 1e-12;
-  so.logging_type = ceres::SILENT;
+  const ceres::Solver::Options so = gmm_solver_options(opt);
   ceres::Solver::Summary summary;
   const auto force_residuals = [&] {
     std::vector<double> r;
@@ -446,102 +427,19 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
     e.estimated = !e.fixed;
     if (e.fixed) e.note = "fixed";
   }
-  const int nf = static_cast<int>(free_idx.size());
-  out.diagnostics.free_parameters = nf;
-  if (nf == 0) return out;
-
   std::vector<double*> fb;
-  for (int j : free_idx) fb.push_back(ptrs[static_cast<std::size_t>(j)]);
-  // Covariance: Ceres' rank-revealing (J^T J)^+ (the GMM covariance, residuals being whitened).
-  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(nf, nf);
-  {
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = -1;  // drop directions whose eigenvalue ratio is below the tolerance
-    co.min_reciprocal_condition_number = 1e-14;
-    co.num_threads = opt.threads;
-    ceres::Covariance cov(co);
-    std::vector<const double*> cfb(fb.begin(), fb.end());
-    std::vector<std::pair<const double*, const double*>> pairs;
-    for (std::size_t a = 0; a < cfb.size(); ++a)
-      for (std::size_t b = a; b < cfb.size(); ++b) pairs.emplace_back(cfb[a], cfb[b]);
-    if (cov.Compute(pairs, &problem)) {
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Cm(nf, nf);
-      cov.GetCovarianceMatrix(cfb, Cm.data());
-      V = Cm;
-    } else {
-      out.warnings.push_back("Ceres could not compute the covariance; standard deviations are unknown");
-    }
+  std::vector<int> free_params;
+  for (int j : free_idx) {
+    fb.push_back(ptrs[static_cast<std::size_t>(j)]);
+    free_params.push_back(kBlocks[static_cast<std::size_t>(j)]);
   }
-  // Rank and flat directions of J^T J with normalised columns.
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nf, nf);
-  {
-    ceres::Problem::EvaluateOptions eo;
-    eo.parameter_blocks = fb;
-    ceres::CRSMatrix J;
-    problem.Evaluate(eo, nullptr, nullptr, nullptr, &J);
-    Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(J.num_rows, J.num_cols);
-    for (int r = 0; r < J.num_rows; ++r)
-      for (int i = J.rows[static_cast<std::size_t>(r)]; i < J.rows[static_cast<std::size_t>(r) + 1]; ++i)
-        Jd(r, J.cols[static_cast<std::size_t>(i)]) = J.values[static_cast<std::size_t>(i)];
-    H = Jd.transpose() * Jd;
-  }
-  const double hmax = std::max(H.diagonal().maxCoeff(), 1e-300);
-  std::vector<bool> flat(static_cast<std::size_t>(nf), false);
-  for (int i = 0; i < nf; ++i)
-    if (H(i, i) <= 1e-20 * hmax) flat[static_cast<std::size_t>(i)] = true;
-  const Eigen::VectorXd d = H.diagonal().cwiseMax(1e-20 * hmax).cwiseSqrt();
-  const Eigen::MatrixXd Hn = d.asDiagonal().inverse() * H * d.asDiagonal().inverse();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Hn, Eigen::ComputeFullU);
-  const Eigen::VectorXd sv = svd.singularValues();
-  const auto name_of = [&](int i) {
-    return std::string(param_name(kBlocks[static_cast<std::size_t>(free_idx[static_cast<std::size_t>(i)])]));
+  const auto excited_by = [](int p) {
+    for (std::size_t k = 0; k < kAxes; ++k)
+      if (kAxisInertia[k] == p) return std::string("the ") + kAxisNames[k] + " axis";
+    return std::string("its command");
   };
-  for (int i = 0; i < nf; ++i) {
-    out.diagnostics.singular_values.push_back(sv[i]);
-    if (sv[i] > 1e-10 * std::max(sv[0], 1e-300)) {
-      ++out.diagnostics.rank;
-      continue;
-    }
-    std::string dir;
-    const Eigen::VectorXd u = svd.matrixU().col(i);
-    for (int j = 0; j < nf; ++j) {
-      if (std::abs(u[j]) < 0.1) continue;
-      flat[static_cast<std::size_t>(j)] = true;
-      dir += (dir.empty() ? (u[j] < 0 ? "-" : "") : (u[j] < 0 ? " - " : " + ")) + fmt(std::abs(u[j]), 2) + " " + name_of(j);
-    }
-    out.diagnostics.flat_directions.push_back(dir);
-  }
-  for (int a = 0; a < nf; ++a) {
-    const int pa = kBlocks[static_cast<std::size_t>(free_idx[static_cast<std::size_t>(a)])];
-    ParamEstimate& e = out.params[static_cast<std::size_t>(pa)];
-    e.std = std::sqrt(std::max(0.0, V(a, a)));
-    e.lo = e.value - 1.96 * e.std;
-    e.hi = e.value + 1.96 * e.std;
-    for (int b = 0; b < nf; ++b) {
-      if (b == a || V(a, a) <= 0 || V(b, b) <= 0) continue;
-      const double rho = V(a, b) / std::sqrt(V(a, a) * V(b, b));
-      const int pb = kBlocks[static_cast<std::size_t>(free_idx[static_cast<std::size_t>(b)])];
-      if (std::abs(rho) <= 0.95) continue;
-      if (b > a) out.diagnostics.correlated_pairs.push_back(name_of(a) + " ~ " + name_of(b) + ": " + fmt(rho, 3));
-      if (pb >= kThrustScale || pa >= kThrustScale) {
-        e.identifiable = false;
-        e.note = "trades off against " + name_of(b) + " (correlation " + fmt(rho, 3) + "): fix one of them";
-      }
-    }
-    if (flat[static_cast<std::size_t>(a)]) {
-      e.identifiable = false;
-      e.note = "lies in a flat direction of the Jacobian: the log does not determine it";
-    } else if (e.identifiable && !(e.std <= opt.excitation_limit * std::abs(e.value))) {
-      e.identifiable = false;
-      std::string axis = "its command";
-      for (std::size_t k = 0; k < kAxes; ++k)
-        if (kAxisInertia[k] == pa) axis = std::string("the ") + kAxisNames[k] + " axis";
-      e.note = "too little excitation of " + axis + ": std is " + fmt(100 * e.std / std::abs(e.value), 3) + " % of the value";
-    }
-    if (e.identifiable && e.note.empty())
-      e.note = "instrumental-variable GMM, " + std::to_string(f.blocks) + " blocks of " + fmt(opt.block) + " s";
-  }
+  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, f.blocks, &out);
+  if (q > 0) out.specification = report_specification(bare_moments, zs, f, x, free_idx, opt.test_level, f.lagged_angles);
   return out;
 }
 
@@ -570,6 +468,8 @@ AccelerationTrace acceleration_trace(const Log& log, const VehicleParams& vehicl
   const Filtered f = filter_log(log, s, basis, opt, false);
   AccelerationTrace tr;
   tr.names = {"t"};
+  tr.axes.assign(kAxisNames.begin(), kAxisNames.end());
+  tr.equations = {"eq. 8", "eq. 18", "eq. 15", "pitch"};
   for (const char* a : kAxisNames) {
     tr.names.push_back(std::string(a) + "_acc_measured");
     tr.names.push_back(std::string(a) + "_acc_predicted");

@@ -30,6 +30,12 @@
 // Force equation (only when thrust_scale is free): per sample,
 //   r_k = (F_n,meas - F_n,model) / sigma_F,  F_n,model = rigid_wall_force(...)[x] with the
 //   model's accelerations, under a Huber loss (sensor spikes).
+//
+// Model adequacy (gmm.hpp): Hansen's J test on the moments above augmented, per axis a, by the
+// lagged angles of all four axes as instruments, z_a(k) += [F[y_b](k - L)]_b: 20 moments, 4
+// inertias, 16 degrees of freedom (with the scales fixed). The estimates are those of the
+// moments above; the test only judges them: a model that misses dynamics leaves residuals that
+// the past angles predict. The exact model's fit (multibody_fit.hpp) uses the same machinery.
 #pragma once
 
 #include <array>
@@ -55,6 +61,21 @@ struct ParamEstimate {
   std::string note;          ///< why not identifiable, or how it was obtained
 };
 
+/// Hansen's J test of the fit's model (gmm.hpp): does every moment condition of an augmented
+/// instrument set hold?
+struct SpecificationTest {
+  bool computed = false;      ///< false when there are no overidentifying restrictions
+  std::string instruments;    ///< the augmented set, in words
+  int moments = 0;            ///< q
+  int parameters = 0;         ///< free parameters in the moments (rank), p
+  int df = 0;                 ///< q - p
+  int blocks = 0;             ///< G, the blocks of the moment covariance
+  double statistic = 0;       ///< J (dimensionless)
+  double p_value = 1;         ///< the small-sample F tail at J (gmm.hpp)
+  double alpha = 0.01;        ///< level
+  bool rejected = false;      ///< p_value < alpha: the model does not fit the log
+};
+
 /// Rank and conditioning of the fit's Jacobian (free parameters, normalised columns).
 struct FitDiagnostics {
   int free_parameters = 0;
@@ -73,10 +94,12 @@ struct InertiaFitOptions {
   double huber = 1.345;            ///< Huber threshold of the force residual, in sigma_F
   int max_iterations = 50;
   int threads = 2;
+  double test_level = 0.01;        ///< alpha of the J test (SpecificationTest)
 };
 
 /// Everything the inertia fit returns.
 struct InertiaFitResult {
+  FitModel model = FitModel::report;                ///< the model fitted
   std::array<ParamEstimate, kParamCount> params{};  ///< inertias and scales filled
   std::map<std::string, double> residual_rms;       ///< per equation, in rad (angles) or N
   bool converged = false;
@@ -84,10 +107,12 @@ struct InertiaFitResult {
   int iterations = 0;
   std::size_t samples = 0, blocks = 0;
   FitDiagnostics diagnostics;
+  SpecificationTest specification;                  ///< the model-adequacy test
   std::vector<std::string> warnings;
 };
 
-/// Fits the inertias (and free scales) to the log.
+/// Fits the inertias (and free scales) of the report's model to the log (params.model must be
+/// FitModel::report; identify() picks the model's fit).
 InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                               const InertiaFitOptions& options = {});
 
@@ -98,10 +123,13 @@ std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& ve
                                          const InertiaFitOptions& options = {});
 
 /// Columns for the acceleration plot: t, then measured (smoothed) and predicted (with the
-/// given inertias and scales) accelerations of contact_yaw, contact_pitch, roll, pitch, rad/s^2.
+/// given inertias and scales) accelerations of each axis, rad/s^2 (the report's: contact_yaw,
+/// contact_pitch, roll, pitch).
 struct AccelerationTrace {
   std::vector<std::string> names;
   std::vector<std::vector<double>> rows;
+  std::vector<std::string> axes;       ///< the axes, in column order (<axis>_acc_measured, _predicted)
+  std::vector<std::string> equations;  ///< each axis's equation, for plot titles ("eq. 8")
 };
 AccelerationTrace acceleration_trace(const Log& log, const VehicleParams& vehicle,
                                      const std::array<double, kParamCount>& values,

@@ -1,0 +1,322 @@
+// wallpush/fit/gmm.cpp: the filters, evaluation points, whitening, diagnostics and J test both
+// inertia fits share (see gmm.hpp).
+#include "wallpush/fit/gmm.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <cstdint>
+#include <sstream>
+#include <unsupported/Eigen/SpecialFunctions>
+
+namespace wallpush::fit {
+
+Kernel::Kernel(int half, double step) : m(half), h(step) {
+  double sum = 0;
+  for (int j = -m; j <= m; ++j) {
+    c.push_back(1.0 + std::cos(std::numbers::pi * j / (m + 1)));
+    sum += c.back();
+  }
+  for (double& v : c) v /= sum;
+  w.assign(c.size() + 2, 0.0);
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    w[j] += c[j] / (h * h);
+    w[j + 1] -= 2 * c[j] / (h * h);
+    w[j + 2] += c[j] / (h * h);
+  }
+}
+
+double Kernel::smooth(const std::vector<double>& x, std::size_t k) const {
+  const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
+  double acc = 0;
+  for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * 0.5 * (p[j] + p[j + 1]);
+  return acc;
+}
+
+double Kernel::second(const std::vector<double>& x, std::size_t k) const {
+  const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
+  double acc = 0;
+  for (std::size_t j = 0; j < w.size(); ++j) acc += w[j] * p[j];
+  return acc;
+}
+
+double Kernel::centred(const std::vector<double>& x, std::size_t k) const {
+  const double* p = x.data() + k - static_cast<std::size_t>(m);
+  double acc = 0;
+  for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * p[j];
+  return acc;
+}
+
+double Kernel::first(const std::vector<double>& x, std::size_t k) const {
+  const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
+  double acc = 0;
+  for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * (p[j + 2] - p[j]);
+  return acc / (2 * h);
+}
+
+int kernel_half_width(const Log& log, const InertiaFitOptions& opt) {
+  return std::max(2, static_cast<int>(std::lround(opt.smoothing / log.period())));
+}
+
+EvaluationPoints evaluation_points(const Log& log, std::size_t before, std::size_t after, const InertiaFitOptions& opt) {
+  const double h = log.period();
+  const auto per_block = static_cast<std::size_t>(std::max(1.0, std::round(opt.block / h)));
+  const auto dec = static_cast<std::size_t>(std::max(1, opt.decimation));
+  EvaluationPoints f;
+  for (const auto& seg : log.segments) {
+    if (seg.size() < before + after + 1) continue;
+    const std::size_t first = seg.begin + before, last = seg.end - after;
+    std::size_t block_start = first;
+    for (std::size_t k = first; k < last; k += dec) {
+      if (k - block_start >= per_block || f.blocks == 0) {
+        ++f.blocks;
+        block_start = k;
+      }
+      f.k.push_back(k);
+      f.block.push_back(f.blocks - 1);
+    }
+  }
+  return f;
+}
+
+ceres::Solver::Options gmm_solver_options(const InertiaFitOptions& opt) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = opt.max_iterations;
+  so.num_threads = opt.threads;
+  so.function_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-12;
+  so.logging_type = ceres::SILENT;
+  return so;
+}
+
+Eigen::MatrixXd moment_whitening(const Eigen::MatrixXd& mb) {
+  const auto nb = static_cast<double>(mb.rows());
+  const Eigen::Index q = mb.cols();
+  const Eigen::RowVectorXd mean = mb.colwise().mean();
+  const Eigen::MatrixXd c = mb.rowwise() - mean;
+  Eigen::MatrixXd S = c.transpose() * c * (nb / std::max(1.0, nb - 1.0));
+  S += 1e-12 * S.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(q, q);
+  // U^T U = S^-1:  S = L L^T  ->  U = L^-1.
+  const Eigen::LLT<Eigen::MatrixXd> llt(S);
+  return Eigen::MatrixXd(llt.matrixL().solve(Eigen::MatrixXd::Identity(q, q)));
+}
+
+std::string format_number(double v, int prec) {
+  std::ostringstream o;
+  o.precision(prec);
+  o << v;
+  return o.str();
+}
+
+namespace {
+bool is_scale(int p) { return p >= kThrustScale && p <= kTorqueYawScale; }
+}  // namespace
+
+void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, const std::vector<int>& free_params,
+                     const InertiaFitOptions& opt, const std::function<std::string(int)>& excited_by, std::size_t blocks,
+                     InertiaFitResult* out, const std::vector<double>& std_floor) {
+  const int nf = static_cast<int>(fb.size());
+  out->diagnostics.free_parameters = nf;
+  if (nf == 0) return;
+  // Covariance: Ceres' rank-revealing (J^T J)^+ (the GMM covariance, residuals being whitened).
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(nf, nf);
+  {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;  // drop directions whose eigenvalue ratio is below the tolerance
+    co.min_reciprocal_condition_number = 1e-14;
+    co.num_threads = opt.threads;
+    ceres::Covariance cov(co);
+    std::vector<const double*> cfb(fb.begin(), fb.end());
+    std::vector<std::pair<const double*, const double*>> pairs;
+    for (std::size_t a = 0; a < cfb.size(); ++a)
+      for (std::size_t b = a; b < cfb.size(); ++b) pairs.emplace_back(cfb[a], cfb[b]);
+    if (cov.Compute(pairs, problem)) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Cm(nf, nf);
+      cov.GetCovarianceMatrix(cfb, Cm.data());
+      V = Cm;
+    } else {
+      out->warnings.push_back("Ceres could not compute the covariance; standard deviations are unknown");
+    }
+  }
+  // Rank and flat directions of J^T J with normalised columns.
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nf, nf);
+  {
+    ceres::Problem::EvaluateOptions eo;
+    eo.parameter_blocks = fb;
+    ceres::CRSMatrix J;
+    problem->Evaluate(eo, nullptr, nullptr, nullptr, &J);
+    Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(J.num_rows, J.num_cols);
+    for (int r = 0; r < J.num_rows; ++r)
+      for (int i = J.rows[static_cast<std::size_t>(r)]; i < J.rows[static_cast<std::size_t>(r) + 1]; ++i)
+        Jd(r, J.cols[static_cast<std::size_t>(i)]) = J.values[static_cast<std::size_t>(i)];
+    H = Jd.transpose() * Jd;
+  }
+  const double hmax = std::max(H.diagonal().maxCoeff(), 1e-300);
+  std::vector<bool> flat(static_cast<std::size_t>(nf), false);
+  for (int i = 0; i < nf; ++i)
+    if (H(i, i) <= 1e-20 * hmax) flat[static_cast<std::size_t>(i)] = true;
+  const Eigen::VectorXd d = H.diagonal().cwiseMax(1e-20 * hmax).cwiseSqrt();
+  const Eigen::MatrixXd Hn = d.asDiagonal().inverse() * H * d.asDiagonal().inverse();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Hn, Eigen::ComputeFullU);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const auto param_of = [&](int i) { return free_params[static_cast<std::size_t>(i)]; };
+  const auto name_of = [&](int i) { return std::string(param_name(param_of(i))); };
+  for (int i = 0; i < nf; ++i) {
+    out->diagnostics.singular_values.push_back(sv[i]);
+    if (sv[i] > 1e-10 * std::max(sv[0], 1e-300)) {
+      ++out->diagnostics.rank;
+      continue;
+    }
+    std::string dir;
+    const Eigen::VectorXd u = svd.matrixU().col(i);
+    for (int j = 0; j < nf; ++j) {
+      if (std::abs(u[j]) < 0.1) continue;
+      flat[static_cast<std::size_t>(j)] = true;
+      dir += (dir.empty() ? (u[j] < 0 ? "-" : "") : (u[j] < 0 ? " - " : " + ")) + format_number(std::abs(u[j]), 2) + " " +
+             name_of(j);
+    }
+    out->diagnostics.flat_directions.push_back(dir);
+  }
+  for (int a = 0; a < nf; ++a) {
+    const int pa = param_of(a);
+    ParamEstimate& e = out->params[static_cast<std::size_t>(pa)];
+    e.std = std::sqrt(std::max(0.0, V(a, a)));
+    if (!std_floor.empty()) e.std = std::max(e.std, std_floor[static_cast<std::size_t>(a)]);
+    e.lo = e.value - 1.96 * e.std;
+    e.hi = e.value + 1.96 * e.std;
+    for (int b = 0; b < nf; ++b) {
+      if (b == a || V(a, a) <= 0 || V(b, b) <= 0) continue;
+      const double rho = V(a, b) / std::sqrt(V(a, a) * V(b, b));
+      const int pb = param_of(b);
+      if (std::abs(rho) <= 0.95) continue;
+      if (b > a) out->diagnostics.correlated_pairs.push_back(name_of(a) + " ~ " + name_of(b) + ": " + format_number(rho, 3));
+      if (is_scale(pb) || is_scale(pa)) {
+        e.identifiable = false;
+        e.note = "trades off against " + name_of(b) + " (correlation " + format_number(rho, 3) + "): fix one of them";
+      }
+    }
+    if (flat[static_cast<std::size_t>(a)]) {
+      e.identifiable = false;
+      e.note = "lies in a flat direction of the Jacobian: the log does not determine it";
+    } else if (e.identifiable && !(e.std <= opt.excitation_limit * std::abs(e.value))) {
+      e.identifiable = false;
+      e.note = "too little excitation of " + excited_by(pa) + ": std is " + format_number(100 * e.std / std::abs(e.value), 3) +
+               " % of the value";
+    }
+    if (e.identifiable && e.note.empty())
+      e.note = "instrumental-variable GMM, " + std::to_string(blocks) + " blocks of " + format_number(opt.block) + " s";
+  }
+}
+
+double f_distribution_tail(double d1, double d2, double x) {
+  if (!(x > 0)) return 1.0;
+  return Eigen::numext::betainc(0.5 * d2, 0.5 * d1, d2 / (d2 + d1 * x));
+}
+
+namespace {
+/// The GMM estimate of the free parameters from summed moments A theta - c and the whitening U
+/// (fixed parameters at theta's values): least squares on U (A_f theta_f - (c - A_x theta_x)).
+struct LinearGmm {
+  Eigen::VectorXd theta;
+  Eigen::Index rank = 0;
+  double objective = 0;
+};
+LinearGmm linear_gmm(const Eigen::MatrixXd& A, const Eigen::VectorXd& c, const Eigen::MatrixXd& U,
+                     const Eigen::VectorXd& theta, const std::vector<int>& free) {
+  const auto nf = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd Af(A.rows(), nf);
+  Eigen::VectorXd fixed_theta = theta;
+  for (Eigen::Index j = 0; j < nf; ++j) {
+    Af.col(j) = A.col(free[static_cast<std::size_t>(j)]);
+    fixed_theta[free[static_cast<std::size_t>(j)]] = 0;
+  }
+  const Eigen::VectorXd rhs = U * (c - A * fixed_theta);
+  const Eigen::MatrixXd W = U * Af;
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+  LinearGmm g;
+  g.theta = qr.solve(rhs);
+  g.rank = qr.rank();
+  g.objective = (W * g.theta - rhs).squaredNorm();
+  return g;
+}
+
+/// The block values m_b(theta) (rows) and the sums of A_b and c_b.
+void moment_sums(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta, Eigen::MatrixXd* values,
+                 Eigen::MatrixXd* A, Eigen::VectorXd* c) {
+  const Eigen::Index q = blocks.front().A.rows();
+  values->resize(static_cast<Eigen::Index>(blocks.size()), q);
+  *A = Eigen::MatrixXd::Zero(q, theta.size());
+  *c = Eigen::VectorXd::Zero(q);
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    values->row(static_cast<Eigen::Index>(b)) = (blocks[b].A * theta - blocks[b].c).transpose();
+    *A += blocks[b].A;
+    *c += blocks[b].c;
+  }
+}
+}  // namespace
+
+std::vector<double> block_bootstrap_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
+                                        const std::vector<int>& free, int replicates) {
+  std::vector<double> out(free.size(), 0.0);
+  if (blocks.size() < 3 || free.empty()) return out;
+  Eigen::MatrixXd values, A;
+  Eigen::VectorXd c;
+  moment_sums(blocks, theta, &values, &A, &c);
+  const Eigen::VectorXd mbar = A * theta - c;
+  const auto nb = static_cast<Eigen::Index>(blocks.size());
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // a fixed LCG: the same draws on every run
+  const auto draw = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<Eigen::Index>((state >> 33) % static_cast<std::uint64_t>(nb));
+  };
+  std::vector<Eigen::VectorXd> estimates;
+  for (int r = 0; r < replicates; ++r) {
+    Eigen::MatrixXd As = Eigen::MatrixXd::Zero(A.rows(), A.cols()), vs(nb, A.rows());
+    Eigen::VectorXd cs = mbar;  // recentred: the drawn moments at theta_hat sum to zero on average
+    for (Eigen::Index k = 0; k < nb; ++k) {
+      const auto b = static_cast<std::size_t>(draw());
+      As += blocks[b].A;
+      cs += blocks[b].c;
+      vs.row(k) = values.row(static_cast<Eigen::Index>(b));
+    }
+    estimates.push_back(linear_gmm(As, cs, moment_whitening(vs), theta, free).theta);
+  }
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    double mean = 0, ss = 0;
+    for (const auto& e : estimates) mean += e[static_cast<Eigen::Index>(j)] / static_cast<double>(estimates.size());
+    for (const auto& e : estimates) ss += (e[static_cast<Eigen::Index>(j)] - mean) * (e[static_cast<Eigen::Index>(j)] - mean);
+    out[j] = std::sqrt(ss / static_cast<double>(estimates.size() - 1));
+  }
+  return out;
+}
+
+SpecificationTest overidentification_test(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
+                                          const std::vector<int>& free, double alpha, const std::string& instruments) {
+  SpecificationTest t;
+  t.alpha = alpha;
+  t.instruments = instruments;
+  t.blocks = static_cast<int>(blocks.size());
+  if (blocks.size() < 3) return t;
+  Eigen::MatrixXd values, A;
+  Eigen::VectorXd c;
+  moment_sums(blocks, theta, &values, &A, &c);
+  // The fixed parameters move to the constant side; J = min over the free ones (least squares).
+  const LinearGmm g = linear_gmm(A, c, moment_whitening(values), theta, free);
+  t.moments = static_cast<int>(A.rows());
+  t.parameters = static_cast<int>(g.rank);
+  t.df = t.moments - t.parameters;
+  if (t.df <= 0 || t.blocks < t.df + 5) return t;
+  t.computed = true;
+  t.statistic = g.objective;
+  const double G = t.blocks, df = t.df;
+  t.p_value = f_distribution_tail(df, G - df, t.statistic * (G - df) / (df * (G - 1)));
+  t.rejected = t.p_value < alpha;
+  return t;
+}
+
+}  // namespace wallpush::fit

@@ -1,0 +1,115 @@
+// wallpush/fit/gmm.hpp: what the two inertia fits share (the report's model in inertia_fit.cpp,
+// the multibody model in multibody_fit.cpp): the filter pair, the evaluation points and their
+// blocks, the whitening of the moment covariance, the covariance and identifiability diagnostics
+// of a solved Ceres problem, and Hansen's J test of the overidentifying restrictions.
+//
+// J test (both models). The fit's moments are linear in the parameters theta; per block b of
+// `block` seconds, m_b(theta) = A_b theta - c_b. With an augmented instrument set (q moments, more
+// than the p free parameters), S the centred block covariance of m_b at the fit's estimate (as in
+// the fit's second step) and mbar = sum_b m_b:
+//   J = min_theta mbar(theta)^T S^-1 mbar(theta)
+// When every moment condition holds, J ~ chi^2(q - p) as the blocks G grow (Hansen 1982); for G
+// blocks of Gaussian moments with S their sample covariance, J is exactly Hotelling's statistic of
+// the q - p contrasts orthogonal to the parameters,
+//   J (G - df) / (df (G - 1)) ~ F(df, G - df),  df = q - p,
+// which the p-value uses (with 120 blocks and df = 29 the chi^2 form would reject 3 to 4 times too
+// often: E[J] is 1.3 df; tests/fit measured 1.36 df). A model that misses dynamics the data
+// contain makes the instruments disagree: J grows with the log's length. `rejected` when
+// p < alpha. Not computed when G < df + 5.
+//
+// Block bootstrap (the multibody fit's intervals): G blocks drawn with replacement, the moments
+// recentred at the estimate (mbar*(theta) - mbar(theta^), Hall and Horowitz 1996), S re-estimated
+// from the drawn blocks, the GMM estimate of each draw; the standard deviation over the draws.
+// The two-step GMM covariance (D^T S^-1 D)^-1 is optimistic with many moments (Windmeijer 2005):
+// for the multibody fit's 32 moments the bootstrap's is 1.2 to 1.4 times larger.
+#pragma once
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wallpush/fit/inertia_fit.hpp"
+#include "wallpush/fit/log.hpp"
+
+
+namespace wallpush::fit {
+
+/// The filter pair of the formula blocks: a raised-cosine kernel c_j (j = -m..m, sum 1) for the
+/// right-hand sides, F[g]_k = sum_j c_j (g_{k+j-1} + g_{k+j}) / 2, and the matching
+/// second-difference filter for the angles, D2[y]_k = sum_j c_j (y_{k+j+1} - 2 y_{k+j} + y_{k+j-1}) / h^2.
+/// For accelerations held over each sample interval, (y_{i+1} - 2 y_i + y_{i-1}) / h^2 =
+/// (a_{i-1} + a_i) / 2 exactly, so D2[y] = F[y''] with no smoothing error.
+struct Kernel {
+  int m = 0;
+  double h = 0;
+  std::vector<double> c, w;  // c: j = -m..m; w = c * [1, -2, 1] / h^2: j = -m-1..m+1
+  Kernel(int half, double step);
+  /// Samples needed on each side of k.
+  std::size_t reach() const { return static_cast<std::size_t>(m) + 1; }
+  /// F[x](k) (reads k-m-1..k+m).
+  double smooth(const std::vector<double>& x, std::size_t k) const;
+  /// D2[x](k) (reads k-m-1..k+m+1), 1/s^2 times x's unit.
+  double second(const std::vector<double>& x, std::size_t k) const;
+  /// sum_j c_j x_{k+j} (reads k-m..k+m): the smoothed value at k.
+  double centred(const std::vector<double>& x, std::size_t k) const;
+  /// sum_j c_j (x_{k+j+1} - x_{k+j-1}) / 2h (reads k-m-1..k+m+1): the smoothed rate, 1/s times x's unit.
+  double first(const std::vector<double>& x, std::size_t k) const;
+};
+
+/// The kernel's half-width m in samples for the log's period: max(2, smoothing / h).
+int kernel_half_width(const Log& log, const InertiaFitOptions& opt);
+
+/// Where the moments are evaluated: every `decimation`-th sample k of each segment with
+/// `before` samples before it and `after` after it, and the block (of `block` seconds) of each.
+struct EvaluationPoints {
+  std::vector<std::size_t> k, block;
+  std::size_t blocks = 0;
+};
+EvaluationPoints evaluation_points(const Log& log, std::size_t before, std::size_t after, const InertiaFitOptions& opt);
+
+/// The Ceres options of both fits' solves (dense QR, tolerances 1e-12, silent).
+ceres::Solver::Options gmm_solver_options(const InertiaFitOptions& opt);
+
+/// U with U^T U = S^-1, S the centred covariance of the rows of `block_values` (one row per
+/// block, one column per moment) times nb / (nb - 1) (see inertia_fit.hpp).
+Eigen::MatrixXd moment_whitening(const Eigen::MatrixXd& block_values);
+
+/// After the solve: standard deviations and 95 % intervals from Ceres' rank-revealing covariance,
+/// the rank, flat directions and correlated pairs of the normalised Jacobian, and each free
+/// parameter's identifiability and note into out->params and out->diagnostics. `free_blocks`:
+/// the Ceres blocks of the free parameters `free_params` (Param ids); `excited_by(p)`: what
+/// excites parameter p, for the note ("the roll axis"); `blocks`: the fit's block count;
+/// `std_floor` (optional, one per free parameter): a standard deviation the reported one is at
+/// least (the multibody fit's block bootstrap).
+void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& free_blocks, const std::vector<int>& free_params,
+                     const InertiaFitOptions& opt, const std::function<std::string(int)>& excited_by, std::size_t blocks,
+                     InertiaFitResult* out, const std::vector<double>& std_floor = {});
+
+/// Linear moments of one block: m_b(theta) = A theta - c (theta: every parameter of the fit).
+struct BlockMoments {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd c;
+};
+
+/// The J test of the formula block above: the moments of every block, the fit's estimate
+/// theta_hat (all parameters), the indices of the free ones in theta, the level alpha and a
+/// description of the instruments for fit.json.
+SpecificationTest overidentification_test(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
+                                          const std::vector<int>& free, double alpha, const std::string& instruments);
+
+/// The standard deviations of the free parameters by the block bootstrap above, `replicates`
+/// draws from a fixed-seed generator (the same figures on every run).
+std::vector<double> block_bootstrap_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
+                                        const std::vector<int>& free, int replicates = 200);
+
+/// P(F(d1, d2) > x), the F distribution's upper tail (regularised incomplete beta).
+double f_distribution_tail(double d1, double d2, double x);
+
+/// "0.123" with `prec` significant digits, for notes.
+std::string format_number(double v, int prec = 3);
+
+}  // namespace wallpush::fit

@@ -104,8 +104,8 @@ FitParameters perturbed_start(const Scenario& s) {
 
 TEST(MultibodyFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   // The exact model's identification experiment (fit_test_util.hpp) in a quiet lab (0 dBW), the
-  // realistic sensor noise of SensorModel's defaults. Measured: roll -1.4 %, pitch +0.6 %, yaw
-  // -2.1 % (about 1.2, 0.5 and 0.9 of their std), J well below its 1 % level.
+  // realistic sensor noise of SensorModel's defaults. Measured: roll -0.7 %, pitch +2.3 %, yaw
+  // -0.7 % (0.7, 1.5 and 0.3 of their std of 1.0, 1.6 and 2.4 %), J below its 1 % level.
   TempDir d;
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), test::multibody_identification(0),
@@ -159,7 +159,8 @@ TEST(MultibodyFit, CalibratedIntervalsOver20SeedsAndTheReportsModelBiasedOnEvery
   std::array<int, 3> hits{};
   int mb_rejected = 0, report_rejected = 0;
   std::array<double, 4> bias{};  // report's model, mean relative error
-  double worst_report_p = 0;
+  std::array<double, 3> mb_error{}, mb_std{};  // multibody model: mean relative error and std
+  double worst_report_p = 0, smallest_mb_p = 1;
   for (int seed = 1; seed <= 20; ++seed) {
     TempDir d;
     Scenario s;
@@ -170,8 +171,11 @@ TEST(MultibodyFit, CalibratedIntervalsOver20SeedsAndTheReportsModelBiasedOnEvery
     for (std::size_t k = 0; k < 3; ++k) {
       const auto& e = at(r, kBodyInertias[k]);
       hits[k] += e.lo <= body_truth(s, kBodyInertias[k]) && body_truth(s, kBodyInertias[k]) <= e.hi;
+      mb_error[k] += (e.value / body_truth(s, kBodyInertias[k]) - 1) / 20;
+      mb_std[k] += e.std / body_truth(s, kBodyInertias[k]) / 20;
     }
     mb_rejected += r.specification.rejected;
+    smallest_mb_p = std::min(smallest_mb_p, r.specification.p_value);
     const InertiaFitResult rr = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
     report_rejected += rr.specification.rejected;
     worst_report_p = std::max(worst_report_p, rr.specification.p_value);
@@ -179,19 +183,22 @@ TEST(MultibodyFit, CalibratedIntervalsOver20SeedsAndTheReportsModelBiasedOnEvery
       bias[k] += (at(rr, test::kInertiaParams[k]).value / test::truth(s, test::kInertiaParams[k]) - 1) / 20;
   }
   for (std::size_t k = 0; k < 3; ++k) {
-    std::printf("multibody calibration %-14s %d / 20 intervals contain the truth\n",
-                std::string(param_name(kBodyInertias[k])).c_str(), hits[k]);
+    std::printf("multibody calibration %-14s %d / 20 intervals contain the truth (mean error %+.2f %%, mean std %.2f %%)\n",
+                std::string(param_name(kBodyInertias[k])).c_str(), hits[k], 100 * mb_error[k], 100 * mb_std[k]);
     EXPECT_GE(hits[k], 17) << param_name(kBodyInertias[k]);
   }
-  std::printf("J test at 1 %%: multibody model rejected on %d / 20 of its own logs, report's model on %d / 20 "
-              "(largest p %.2g)\n", mb_rejected, report_rejected, worst_report_p);
+  std::printf("J test at 1 %%: multibody model rejected on %d / 20 of its own logs (smallest p %.2g), report's model "
+              "on %d / 20 (largest p %.2g)\n", mb_rejected, smallest_mb_p, report_rejected, worst_report_p);
   EXPECT_LE(mb_rejected, 1);
   EXPECT_EQ(report_rejected, 20);
   for (std::size_t k = 0; k < 4; ++k)
     std::printf("report's model on the exact plant, mean over 20 seeds: %-22s %+.1f %%\n",
                 std::string(param_name(test::kInertiaParams[k])).c_str(), 100 * bias[k]);
-  // The report's model absorbs what it misses into its inertias (measured means: roll +19 %,
-  // contact yaw +93 %, contact pitch +74 %; pitch within its noise).
+  // The report's model absorbs what it misses into its inertias (measured means: roll +13.5 %,
+  // contact yaw +93.5 %, contact pitch +92.5 %; pitch +0.4 %, within its noise). Measured for the
+  // exact model: coverage 19, 19 and 17 in 20 (roll, pitch, yaw), mean errors -0.6, +0.2 and
+  // -0.7 % against mean std 1.2, 1.5 and 2.1 %; J smallest p 0.024 (own logs), largest 0.0018
+  // (the report's model).
   EXPECT_GT(bias[0], 0.10);  // inertia_roll
   EXPECT_GT(bias[2], 0.50);  // inertia_contact_yaw
   EXPECT_GT(bias[3], 0.30);  // inertia_contact_pitch
@@ -236,17 +243,22 @@ TEST(MultibodyFit, RigidPlantLogsAcceptTheReportsModelAndRejectTheExactOne) {
   // smallest p 0.04); the exact model is not the report's with other inertias (the report drops
   // couplings the exact one has), so it is rejected on every log (measured p below 1e-12).
   int report_rejected = 0, mb_rejected = 0;
+  double smallest_report_p = 1, largest_mb_p = 0;
   for (int seed = 1; seed <= 10; ++seed) {
     TempDir d;
     Scenario s;
     const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"seed=" + std::to_string(seed)},
                                            SensorModel{}, "log.csv", &s);
-    report_rejected += fit_inertias(log, s.vehicle, default_parameters(s.vehicle)).specification.rejected;
-    mb_rejected += fit_multibody_inertias(log, s.vehicle, default_parameters(s.vehicle, FitModel::multibody))
-                       .specification.rejected;
+    const SpecificationTest r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle)).specification;
+    const SpecificationTest m =
+        fit_multibody_inertias(log, s.vehicle, default_parameters(s.vehicle, FitModel::multibody)).specification;
+    report_rejected += r.rejected;
+    mb_rejected += m.rejected;
+    smallest_report_p = std::min(smallest_report_p, r.p_value);
+    largest_mb_p = std::max(largest_mb_p, m.p_value);
   }
-  std::printf("rigid plant logs, J test at 1 %%: report's model rejected %d / 10, exact model %d / 10\n", report_rejected,
-              mb_rejected);
+  std::printf("rigid plant logs, J test at 1 %%: report's model rejected %d / 10 (smallest p %.2g), exact model %d / 10 "
+              "(largest p %.2g)\n", report_rejected, smallest_report_p, mb_rejected, largest_mb_p);
   EXPECT_LE(report_rejected, 1);
   EXPECT_EQ(mb_rejected, 10);
 }

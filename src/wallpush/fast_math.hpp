@@ -116,13 +116,15 @@ namespace wallpush {
   const bool swap = ay > ax;
   const double mn = swap ? ax : ay, mx = swap ? ay : ax;
   const double t = mx > 0.0 ? mn / mx : 0.0;  // in [0, 1]
-  // Centres c_k = tan(k pi/16), k = 0..4, and atan(c_k) correctly rounded (GCC folds these
-  // with MPFR); t goes to the centre whose angle is nearest, the thresholds tan((2k-1) pi/32).
+  // Centres c_k = tan(k pi/16) (k = 0..4) and atan(c_k), correctly rounded, as hexadecimal
+  // literals (clang, which builds the fuzzers, folds no std::tan in a constant expression; test
+  // FastMath.Atan2ConstantsAreTheRoundedValues checks them); t goes to the centre whose angle is
+  // nearest, the thresholds b_k = tan((2k-1) pi/32).
   constexpr double pi = std::numbers::pi;
-  constexpr double c1 = std::tan(pi / 16), c2 = std::tan(2 * pi / 16), c3 = std::tan(3 * pi / 16), c4 = 1.0;
-  constexpr double a1 = std::atan(c1), a2 = std::atan(c2), a3 = std::atan(c3), a4 = pi / 4;
-  constexpr double b1 = std::tan(pi / 32), b2 = std::tan(3 * pi / 32), b3 = std::tan(5 * pi / 32),
-                   b4 = std::tan(7 * pi / 32);
+  constexpr double c1 = 0x1.975f5e0553158p-3, c2 = 0x1.a827999fcef32p-2, c3 = 0x1.561b82ab7f99p-1, c4 = 1.0;
+  constexpr double a1 = 0x1.921fb54442d18p-3, a2 = 0x1.921fb54442d18p-2, a3 = 0x1.2d97c7f3321d2p-1, a4 = pi / 4;
+  constexpr double b1 = 0x1.936bb8c5b2da2p-4, b2 = 0x1.36a08355c63dcp-2, b3 = 0x1.11ab7190834ebp-1,
+                   b4 = 0x1.a43002ae4284fp-1;
   // One comparison per select (nested ones keep GCC from vectorising a loop over lanes).
   double c = 0.0, ac = 0.0;
   c = t > b1 ? c1 : c, ac = t > b1 ? a1 : ac;

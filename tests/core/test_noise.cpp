@@ -83,6 +83,24 @@ TEST(FastMath, Atan2AndAsinWithinThreeUlpOfTheLibrary) {
   EXPECT_TRUE(std::isnan(fast_atan2(nan, 1.0)) && std::isnan(fast_atan2(1.0, nan)) && std::isnan(fast_asin(1.5)));
 }
 
+TEST(FastMath, Atan2ConstantsAreTheRoundedValues) {
+  // fast_atan2's centres tan(k pi/16) and their arctangents, written as literals, against the
+  // library (both within half an ulp of the exact values here: equal, or one ulp apart at most).
+  const double pi = std::numbers::pi;
+  const auto near = [](double a, double b) { return a == b || std::nextafter(a, b) == b; };
+  EXPECT_TRUE(near(0x1.975f5e0553158p-3, std::tan(pi / 16)));
+  EXPECT_TRUE(near(0x1.a827999fcef32p-2, std::tan(pi / 8)));
+  EXPECT_TRUE(near(0x1.561b82ab7f99p-1, std::tan(3 * pi / 16)));
+  EXPECT_TRUE(near(0x1.921fb54442d18p-3, std::atan(0x1.975f5e0553158p-3)));
+  EXPECT_TRUE(near(0x1.921fb54442d18p-2, std::atan(0x1.a827999fcef32p-2)));
+  EXPECT_TRUE(near(0x1.2d97c7f3321d2p-1, std::atan(0x1.561b82ab7f99p-1)));
+  // The thresholds only choose the centre: any value near tan((2k-1) pi/32) does.
+  for (int k = 1; k <= 4; ++k) {
+    const double centre_angle = (2 * k - 1) * pi / 32;
+    EXPECT_NEAR(fast_atan2(std::tan(centre_angle), 1.0), centre_angle, 1e-15) << k;
+  }
+}
+
 TEST(NoiseStream, EngineMatchesThePublishedFirstOutputs) {
   // splitmix64 from state 0 gives 0xE220A8397B1DCDAF first (Vigna's splitmix64.c); xoshiro256++
   // from the state {1, 2, 3, 4} gives rotl(1 + 4, 23) + 1 = 41943041 first.

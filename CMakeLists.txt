@@ -29,10 +29,11 @@ find_package(CLI11 REQUIRED)
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 add_subdirectory(src)
-# The plant, identification and study modules (each depends on the core only), then the
-# program that composes them.
+# The plant, identification and study modules (each depends on the core; spring3d and fit on
+# multibody's equations too), then the program that composes them.
 add_subdirectory(sim2d)
 add_subdirectory(multibody)
+add_subdirectory(spring3d)
 add_subdirectory(fit)
 add_subdirectory(src/study)
 add_subdirectory(src/app)

@@ -3,7 +3,7 @@
 # scenarios on every registered plant.
 add_library(wallpush_modules STATIC modules.cpp)
 target_include_directories(wallpush_modules PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wallpush_modules PUBLIC wallpush::core wallpush::sim2d wallpush::multibody)
+target_link_libraries(wallpush_modules PUBLIC wallpush::core wallpush::sim2d wallpush::multibody wallpush::spring3d)
 
 add_executable(wallpush main.cpp commands.cpp cmd_run.cpp cmd_design.cpp cmd_fit.cpp cmd_sweep.cpp)
 target_link_libraries(wallpush PRIVATE wallpush_modules wallpush::core wallpush::sim2d wallpush::fit wallpush::study CLI11::CLI11)

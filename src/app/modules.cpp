@@ -7,6 +7,7 @@
 #include "wallpush/registry.hpp"
 #include "wallpush/multibody/multibody_plant.hpp"
 #include "wallpush/sim2d/spring_plant.hpp"
+#include "wallpush/spring3d/spring3d_plant.hpp"
 
 namespace wallpush::app {
 
@@ -15,6 +16,7 @@ void register_modules() {
   std::call_once(once, [] {
     register_plant(sim2d::spring_plant_module());
     register_plant(multibody::multibody_plant_module());
+    register_plant(spring3d::spring3d_plant_module());
   });
 }
 

@@ -53,6 +53,32 @@ Schedule read_schedule(const MapReader& r, const std::string& key, double fallba
   return Schedule(std::move(pts));
 }
 
+void vehicle_wall_friction(const VehicleParams& v, Schedule& mu_static, Schedule& mu_kinetic) {
+  if (!v.friction) return;
+  mu_static = Schedule(v.friction->static_coefficient);
+  mu_kinetic = Schedule(v.friction->kinetic_coefficient);
+}
+
+void read_wall_friction(const MapReader& root, Schedule& mu_static, Schedule& mu_kinetic, double& stick_velocity) {
+  if (!root.has("friction")) {
+    root.node("friction");
+    return;
+  }
+  const MapReader f = root.map("friction");
+  mu_static = read_schedule(f, "static", mu_static(0), 0, 10);
+  mu_kinetic = read_schedule(f, "kinetic", mu_kinetic(0), 0, 10);
+  stick_velocity = f.positive("stick_velocity", stick_velocity);
+  // mu_k <= mu_s at every breakpoint of either schedule.
+  std::vector<double> ts{0.0};
+  for (auto& q : mu_static.points()) ts.push_back(q.first);
+  for (auto& q : mu_kinetic.points()) ts.push_back(q.first);
+  for (double t : ts)
+    if (mu_kinetic(t) > mu_static(t) + 1e-12)
+      f.fail("kinetic", "mu_k (" + format_number(mu_kinetic(t)) + ") must not exceed mu_s (" + format_number(mu_static(t)) +
+                            ") at t = " + format_number(t) + " s");
+  f.finish();
+}
+
 namespace {
 
 /// A square matrix given as a list of n numbers (its diagonal) or n lists of n numbers.
@@ -325,8 +351,12 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
   const PlantModule& plant = plant_of(s);
   for (const auto& m : registered_plants())
     for (const auto& k : m.keys)
-      if (m.name != plant.name && r.has(k) && std::find(plant.keys.begin(), plant.keys.end(), k) == plant.keys.end())
-        r.fail(k, "applies only to plant: " + m.name);
+      if (m.name != plant.name && r.has(k) && std::find(plant.keys.begin(), plant.keys.end(), k) == plant.keys.end()) {
+        std::string owners;  // every plant that owns the key (spring2d and spring3d share some)
+        for (const auto& o : registered_plants())
+          if (std::find(o.keys.begin(), o.keys.end(), k) != o.keys.end()) owners += (owners.empty() ? "" : ", ") + o.name;
+        r.fail(k, "applies only to plant: " + owners);
+      }
   if (plant.parse) s.plant_options = plant.parse(r, s);
   r.finish();
 

@@ -63,7 +63,7 @@ inline void expect_failure(const RunSummary& r, const AllFinite* rec, const std:
   if (!rec) return;
   EXPECT_TRUE(rec->finite) << quantity;
   EXPECT_EQ(rec->rows, rows) << quantity;  // the row of the failing step is not written
-  if (rows > 0) EXPECT_LT(rec->last_t, t);
+  if (rows > 0) { EXPECT_LT(rec->last_t, t); }
 }
 
 }  // namespace wallpush::test

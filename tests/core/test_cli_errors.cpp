@@ -92,8 +92,8 @@ TEST(CliErrors, UnknownKeyFromSetIsNamedAsCommandLine) {
 }
 
 TEST(CliErrors, RangeAndChoiceErrors) {
-  expect_bad("plant: soft\n", "key 'plant': must be one of rigid, spring2d, multibody, not 'soft'");
-  expect_bad("spring:\n  stiffness: 1000\n", "key 'spring': applies only to plant: spring2d");
+  expect_bad("plant: soft\n", "key 'plant': must be one of rigid, spring2d, multibody, spring3d, not 'soft'");
+  expect_bad("spring:\n  stiffness: 1000\n", "key 'spring': applies only to plant: spring2d, spring3d");
   expect_bad("controller:\n  type: baseline\n  rate: 50\n  inner_rate: 500\n", "applies only to type: contact-rate");
   expect_bad("controller:\n  type: baseline\n  gains:\n    pitch_kp: 3\n",
              "key 'controller.gains': type: baseline does not use the contact-yaw gains");

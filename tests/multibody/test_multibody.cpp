@@ -208,14 +208,14 @@ TEST(MultibodyPlant, WhatTheReportsModelMisses) {
     const double ratio = peak(m.lateral, true) / peak(r.lateral, true);
     if (F >= 6) {
       EXPECT_GT(peak(m.yaw), peak(r.yaw) + 0.003) << F;
-      if (F <= 24) EXPECT_GT(ratio, last_ratio) << F;  // the lateral force the report misses grows with the force
-      if (F >= 20) EXPECT_GT(ratio, 1.2) << F;          // and stays above 20 % beyond
+      if (F <= 24) { EXPECT_GT(ratio, last_ratio) << F; }  // the lateral force the report misses grows with the force
+      if (F >= 20) { EXPECT_GT(ratio, 1.2) << F; }          // and stays above 20 % beyond
     }
     if (F == 15.0) {
       EXPECT_NEAR(peak(m.yaw) / peak(r.yaw), 1.19, 0.01);
       EXPECT_NEAR(ratio, 1.19, 0.01);
     }
-    if (F >= 28) EXPECT_FALSE(m.summary.settling_time_contact_yaw.has_value()) << F;
+    if (F >= 28) { EXPECT_FALSE(m.summary.settling_time_contact_yaw.has_value()) << F; }
     last_ratio = ratio;
   }
 }

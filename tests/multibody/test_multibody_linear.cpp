@@ -161,8 +161,8 @@ TEST(MultibodyLinear, TheReportsGainsOnTheExactLinearisation) {
                 std::abs(e.imag()), zeta(r), zeta(e));
     EXPECT_LT(r.real(), 0) << F;
     EXPECT_LT(e.real(), 0) << F;  // the report's gains still stabilise the exact contact-yaw loop
-    if (F >= 10 && F <= 28) EXPECT_GT(e.real(), r.real()) << F;  // but with less margin than eq. 17 promises
-    if (F >= 6) EXPECT_GT(e.real(), prev) << F;                    // shrinking as the force grows
+    if (F >= 10 && F <= 28) { EXPECT_GT(e.real(), r.real()) << F; }  // but with less margin than eq. 17 promises
+    if (F >= 6) { EXPECT_GT(e.real(), prev) << F; }                    // shrinking as the force grows
     prev = e.real();
   }
 }

@@ -158,6 +158,31 @@ MultibodyBodyKinematics<T> multibody_body_kinematics(const X& x, const T& r) {
   return multibody_body_kinematics<T>(x, r, sT, cT, sR, cR, sS, cS);
 }
 
+/// (M1) R = Rz(Psi) Ry(Theta) Rx(rho) Ry(s), row-major, from the sines and cosines of the four angles.
+template <class T>
+Mat3<T> multibody_rotation(const T& sP, const T& cP, const T& sT, const T& cT, const T& sR, const T& cR, const T& sS,
+                           const T& cS) {
+  // R2 = Rz(Psi) Ry(Theta): columns u = R2 e_x, a2 = R2 e_y, n = R2 e_z.
+  const Vec3<T> u{cT * cP, cT * sP, -sT}, y2{-sP, cP, T(0)}, n2{sT * cP, sT * sP, cT};
+  // R_arm = R2 Rx(rho): columns u, y3 = C_rho y2 + S_rho n2, z3 = -S_rho y2 + C_rho n2.
+  Vec3<T> y3, z3;
+  #pragma GCC unroll 4
+  for (int i = 0; i < 3; ++i) {
+    y3[i] = cR * y2[i] + sR * n2[i];
+    z3[i] = cR * n2[i] - sR * y2[i];
+  }
+  // R = R_arm Ry(s): columns xb = C_s u - S_s z3, yb = y3, zb = S_s u + C_s z3 (its last row is
+  // b1 of M12, the same products: u_z = -S_Theta, z3_z = C_rho C_Theta).
+  Mat3<T> R;
+  #pragma GCC unroll 4
+  for (int i = 0; i < 3; ++i) {
+    R[3 * i + 0] = cS * u[i] - sS * z3[i];
+    R[3 * i + 1] = y3[i];
+    R[3 * i + 2] = sS * u[i] + cS * z3[i];
+  }
+  return R;
+}
+
 /// The kinematics of (M1)-(M5) in W at one state (rotation, axes, angular velocities, centre of
 /// mass), with the body-frame part of (M12), (M13).
 template <class T>
@@ -179,27 +204,12 @@ MultibodyKinematics<T> multibody_kinematics(const X& x, const T& r) {
   model_sincos(T(x[kServo]), sS, cS);
   MultibodyKinematics<T> k;
   k.body = multibody_body_kinematics<T>(x, r, sT, cT, sR, cR, sS, cS);
-  // R2 = Rz(Psi) Ry(Theta): columns u = R2 e_x, a2 = R2 e_y, n = R2 e_z.
-  const Vec3<T> u{cT * cP, cT * sP, -sT}, y2{-sP, cP, T(0)}, n2{sT * cP, sT * sP, cT};
-  // R_arm = R2 Rx(rho): columns u, y3 = C_rho y2 + S_rho n2, z3 = -S_rho y2 + C_rho n2.
-  Vec3<T> y3, z3;
-  #pragma GCC unroll 4
-  for (int i = 0; i < 3; ++i) {
-    y3[i] = cR * y2[i] + sR * n2[i];
-    z3[i] = cR * n2[i] - sR * y2[i];
-  }
-  // R = R_arm Ry(s): columns xb = C_s u - S_s z3, yb = y3, zb = S_s u + C_s z3 (its last row is
-  // b1 of M12, the same products: u_z = -S_Theta, z3_z = C_rho C_Theta).
-  #pragma GCC unroll 4
-  for (int i = 0; i < 3; ++i) {
-    k.R[3 * i + 0] = cS * u[i] - sS * z3[i];
-    k.R[3 * i + 1] = y3[i];
-    k.R[3 * i + 2] = sS * u[i] + cS * z3[i];
-  }
+  k.R = multibody_rotation<T>(sP, cP, sT, cT, sR, cR, sS, cS);
+  const Vec3<T> u{cT * cP, cT * sP, -sT};
   k.a1 = {T(0), T(0), T(1)};
-  k.a2 = y2;
+  k.a2 = {-sP, cP, T(0)};
   k.a3 = u;
-  k.a4 = y3;
+  k.a4 = {k.R[1], k.R[4], k.R[7]};  // R's y column, R_arm e_y
   const T qd[4] = {T(x[kPsiRate]), T(x[kThetaRate]), T(x[kRhoRate]), T(x[kServoRate])};
   #pragma GCC unroll 4
   for (int i = 0; i < 3; ++i) {
@@ -221,11 +231,22 @@ struct MultibodyAccelerations {
   Vec3<T> a_com;         ///< m/s^2: in the body frame from multibody_body_accelerations, in W from multibody_accelerations
 };
 
-/// (M7) in the body frame (M12)-(M14): q'' and the centre of mass acceleration in the body frame.
+/// The terms of (M7) in the body frame (M12), (M13) at one state: the mass matrix, the
+/// generalised forces and what the centre of mass acceleration is made of.
+template <class T>
+struct MultibodyBodySystem {
+  T M[4][4];        ///< M_ij of (M7), kg m^2
+  T f[4];           ///< f_i of (M7), N m
+  Vec3<T> Jb[2];    ///< Jb_1, Jb_2 of (M13), m (Jb_3 = Jb_4 = 0)
+  Vec3<T> a_b;      ///< velocity-dependent part of a_com in the body frame, m/s^2 (M13)
+  Vec3<T> F_b;      ///< thrust and weight in the body frame, T e_z - m g b1, N (M13)
+};
+
+/// (M7), (M13): the system M q'' = f in the body frame, for thrust T (N) and body torques (N m).
 template <class T, class X>
-MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thrust, const T& tau_x, const T& tau_y,
-                                                       const T& tau_z, const MultibodyCoefficients<T>& c,
-                                                       const MultibodyBodyKinematics<T>& k) {
+MultibodyBodySystem<T> multibody_body_system(const X& x, const T& thrust, const T& tau_x, const T& tau_y,
+                                             const T& tau_z, const MultibodyCoefficients<T>& c,
+                                             const MultibodyBodyKinematics<T>& k) {
   const T qd[4] = {T(x[kPsiRate]), T(x[kThetaRate]), T(x[kRhoRate]), T(x[kServoRate])};
   // b3 = [C_s, 0, S_s], b4 = e_y and p_b = -r b3 have zero entries: the products with them are
   // left out (they would only add zeros), here and in the mass matrix below.
@@ -233,18 +254,20 @@ MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thru
   const auto cross_pb = [&](const Vec3<T>& a) -> Vec3<T> {  // a x p_b
     return {a[1] * p2, a[2] * p0 - a[0] * p2, -(a[1] * p0)};
   };
+  MultibodyBodySystem<T> s;
   // (M13): the velocity-dependent parts of alpha and a_com.
   const Vec3<T> d2 = cross(k.w1, k.b2);
   const Vec3<T> d3{k.w2[1] * k.b3[2], k.w2[2] * k.b3[0] - k.w2[0] * k.b3[2], -(k.w2[1] * k.b3[0])};  // w2b x b3
   const Vec3<T> d4{-k.w3[2], T(0), k.w3[0]};                                                             // w3b x e_y
   const Vec3<T> d2p = cross_pb(d2), w2p = cross(k.w2, cross_pb(k.w2));
-  Vec3<T> alb, a_b;
+  Vec3<T> alb;
   #pragma GCC unroll 4
   for (int i = 0; i < 3; ++i) {
     alb[i] = qd[1] * d2[i] + qd[2] * d3[i] + qd[3] * d4[i];
-    a_b[i] = qd[1] * d2p[i] + w2p[i];
+    s.a_b[i] = qd[1] * d2p[i] + w2p[i];
   }
-  const Vec3<T> Jb[2] = {cross_pb(k.b1), cross_pb(k.b2)};
+  s.Jb[0] = cross_pb(k.b1);
+  s.Jb[1] = cross_pb(k.b2);
   const Vec3<T> I{c.inertia_roll, c.inertia_pitch, c.inertia_yaw};
   const Vec3<T> Iwb{I[0] * k.w[0], I[1] * k.w[1], I[2] * k.w[2]};
   const Vec3<T> gyro = cross(k.w, Iwb);
@@ -252,17 +275,17 @@ MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thru
                          tau_z - I[2] * alb[2] - gyro[2]};
   // (M13) F_b = T e_z - m g b1, less the velocity-dependent inertial force.
   const T mg = c.mass * c.gravity;
-  const Vec3<T> Fb{-mg * k.b1[0] - c.mass * a_b[0], -mg * k.b1[1] - c.mass * a_b[1],
-                   thrust - mg * k.b1[2] - c.mass * a_b[2]};
+  s.F_b = {-mg * k.b1[0], -mg * k.b1[1], thrust - mg * k.b1[2]};
+  const Vec3<T> Fb{s.F_b[0] - c.mass * s.a_b[0], s.F_b[1] - c.mass * s.a_b[1], s.F_b[2] - c.mass * s.a_b[2]};
   // (M7): M_ij = m Jb_i . Jb_j + b_i . I b_j (the first term for i, j < 2 only), f_i.
   const Vec3<T>& b1 = k.b1;
   const Vec3<T>& b2 = k.b2;
   const T cS = k.b3[0], sS = k.b3[2];
   const Vec3<T> Ib1{I[0] * b1[0], I[1] * b1[1], I[2] * b1[2]}, Ib2{I[0] * b2[0], I[1] * b2[1], I[2] * b2[2]};
-  T M[4][4], f[4];
-  M[0][0] = dot(Ib1, b1) + c.mass * dot(Jb[0], Jb[0]);
-  M[0][1] = dot(Ib1, b2) + c.mass * dot(Jb[0], Jb[1]);
-  M[1][1] = dot(Ib2, b2) + c.mass * dot(Jb[1], Jb[1]);
+  auto& M = s.M;
+  M[0][0] = dot(Ib1, b1) + c.mass * dot(s.Jb[0], s.Jb[0]);
+  M[0][1] = dot(Ib1, b2) + c.mass * dot(s.Jb[0], s.Jb[1]);
+  M[1][1] = dot(Ib2, b2) + c.mass * dot(s.Jb[1], s.Jb[1]);
   M[0][2] = Ib1[0] * cS + Ib1[2] * sS;
   M[1][2] = Ib2[0] * cS + Ib2[2] * sS;
   M[2][2] = I[0] * cS * cS + I[2] * sS * sS;
@@ -274,46 +297,76 @@ MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thru
   for (int i = 0; i < 4; ++i)
     #pragma GCC unroll 4
     for (int j = 0; j < i; ++j) M[i][j] = M[j][i];
-  f[0] = dot(b1, torque_b) + dot(Jb[0], Fb);
-  f[1] = dot(b2, torque_b) + dot(Jb[1], Fb);
-  f[2] = cS * torque_b[0] + sS * torque_b[2];
-  f[3] = torque_b[1];
-  // (M14) M = L D L^T, L unit lower triangular: E_ij = L_ij D_j is formed first, so a pivot
-  // costs one reciprocal and no square root.
-  T L[4][4], E[4][4], Dinv[4];
+  s.f[0] = dot(b1, torque_b) + dot(s.Jb[0], Fb);
+  s.f[1] = dot(b2, torque_b) + dot(s.Jb[1], Fb);
+  s.f[2] = cS * torque_b[0] + sS * torque_b[2];
+  s.f[3] = torque_b[1];
+  return s;
+}
+
+/// (M14) M = L D L^T of a symmetric positive definite 4x4 matrix: L unit lower triangular and
+/// 1 / D, so that several right-hand sides share one factorisation.
+template <class T>
+struct Ldlt4 {
+  T L[4][4];
+  T Dinv[4];
+};
+
+template <class T>
+Ldlt4<T> ldlt4_factor(const T (&M)[4][4]) {
+  // E_ij = L_ij D_j is formed first, so a pivot costs one reciprocal and no square root.
+  Ldlt4<T> F;
+  T E[4][4];
   #pragma GCC unroll 4
   for (int j = 0; j < 4; ++j) {
     T d = M[j][j];
     #pragma GCC unroll 4
-    for (int kk = 0; kk < j; ++kk) d = d - E[j][kk] * L[j][kk];
-    Dinv[j] = T(1) / d;
+    for (int kk = 0; kk < j; ++kk) d = d - E[j][kk] * F.L[j][kk];
+    F.Dinv[j] = T(1) / d;
     #pragma GCC unroll 4
     for (int i = j + 1; i < 4; ++i) {
       T e = M[i][j];
       #pragma GCC unroll 4
-      for (int kk = 0; kk < j; ++kk) e = e - E[i][kk] * L[j][kk];
+      for (int kk = 0; kk < j; ++kk) e = e - E[i][kk] * F.L[j][kk];
       E[i][j] = e;
-      L[i][j] = e * Dinv[j];
+      F.L[i][j] = e * F.Dinv[j];
     }
   }
+  return F;
+}
+
+/// (M14) L y = f, D z = y, L^T q = z: q = M^-1 f.
+template <class T>
+std::array<T, 4> ldlt4_solve(const Ldlt4<T>& F, const T (&f)[4]) {
   T y[4];
   #pragma GCC unroll 4
   for (int i = 0; i < 4; ++i) {
     T s = f[i];
     #pragma GCC unroll 4
-    for (int kk = 0; kk < i; ++kk) s = s - L[i][kk] * y[kk];
+    for (int kk = 0; kk < i; ++kk) s = s - F.L[i][kk] * y[kk];
     y[i] = s;
   }
-  MultibodyAccelerations<T> out;
+  std::array<T, 4> q;
   #pragma GCC unroll 4
   for (int i = 3; i >= 0; --i) {
-    T s = y[i] * Dinv[i];
+    T s = y[i] * F.Dinv[i];
     #pragma GCC unroll 4
-    for (int kk = i + 1; kk < 4; ++kk) s = s - L[kk][i] * out.qdd[kk];
-    out.qdd[i] = s;
+    for (int kk = i + 1; kk < 4; ++kk) s = s - F.L[kk][i] * q[kk];
+    q[i] = s;
   }
+  return q;
+}
+
+/// (M7) in the body frame (M12)-(M14): q'' and the centre of mass acceleration in the body frame.
+template <class T, class X>
+MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thrust, const T& tau_x, const T& tau_y,
+                                                       const T& tau_z, const MultibodyCoefficients<T>& c,
+                                                       const MultibodyBodyKinematics<T>& k) {
+  const MultibodyBodySystem<T> s = multibody_body_system<T>(x, thrust, tau_x, tau_y, tau_z, c, k);
+  MultibodyAccelerations<T> out;
+  out.qdd = ldlt4_solve(ldlt4_factor(s.M), s.f);
   #pragma GCC unroll 4
-  for (int i = 0; i < 3; ++i) out.a_com[i] = out.qdd[0] * Jb[0][i] + out.qdd[1] * Jb[1][i] + a_b[i];
+  for (int i = 0; i < 3; ++i) out.a_com[i] = out.qdd[0] * s.Jb[0][i] + out.qdd[1] * s.Jb[1][i] + s.a_b[i];
   return out;
 }
 

@@ -22,24 +22,7 @@ MultibodyCoefficients<double> multibody_coefficients(const VehicleParams& v) {
 MultibodyPlant::MultibodyPlant(const VehicleParams& vehicle, Integrator integrator)
     : coeff_(multibody_coefficients(vehicle)), integrator_(integrator) {}
 
-Measurement MultibodyPlant::measure(const State& x) const {
-  const auto li = multibody_law_inputs<double>(x, coeff_.contact_distance);
-  const auto k = multibody_kinematics<double>(x, coeff_.contact_distance);
-  Measurement y;
-  y.contact_yaw = x[kPsi];
-  y.contact_yaw_rate = x[kPsiRate];
-  y.contact_pitch = x[kTheta];
-  y.contact_pitch_rate = x[kThetaRate];
-  y.roll = li.roll;
-  y.roll_rate = li.roll_rate;
-  y.pitch = li.pitch;
-  y.pitch_rate = li.pitch_rate;
-  y.yaw = fast_atan2(k.R[3], k.R[0]);  // (M10)
-  y.yaw_rate = li.yaw_rate;
-  y.x = k.p[0], y.y = k.p[1], y.z = li.z;
-  y.vx = k.v[0], y.vy = k.v[1], y.vz = li.vz;
-  return y;
-}
+Measurement MultibodyPlant::measure(const State& x) const { return multibody_measurement(x, coeff_.contact_distance); }
 
 WallForce MultibodyPlant::wall_force(const State& x, const Command& u) const {
   const auto k = multibody_kinematics<double>(x, coeff_.contact_distance);

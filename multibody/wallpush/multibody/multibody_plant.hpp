@@ -26,6 +26,30 @@ namespace wallpush::multibody {
 /// The state [Psi, Psi', Theta, Theta', rho, rho', s, s'] (MultibodyIndex), rad and rad/s.
 using MultibodyState = Eigen::Matrix<double, kMultibodyStateSize, 1>;
 
+/// What the controllers measure of a state x (MultibodyIndex order, or a longer state that
+/// starts with it): contact yaw and pitch with their rates, the vehicle's ZYX Euler angles with
+/// theirs (M10, M11), and the centre of mass at p = -l u from the contact point with its
+/// velocity w2 x p (M2, M5) for an arm of length l (m).
+template <class X>
+Measurement multibody_measurement(const X& x, double l) {
+  const auto li = multibody_law_inputs<double>(x, l);
+  const auto k = multibody_kinematics<double>(x, l);
+  Measurement y;
+  y.contact_yaw = x[kPsi];
+  y.contact_yaw_rate = x[kPsiRate];
+  y.contact_pitch = x[kTheta];
+  y.contact_pitch_rate = x[kThetaRate];
+  y.roll = li.roll;
+  y.roll_rate = li.roll_rate;
+  y.pitch = li.pitch;
+  y.pitch_rate = li.pitch_rate;
+  y.yaw = fast_atan2(k.R[3], k.R[0]);  // (M10)
+  y.yaw_rate = li.yaw_rate;
+  y.x = k.p[0], y.y = k.p[1], y.z = li.z;
+  y.vx = k.v[0], y.vy = k.v[1], y.vz = li.vz;
+  return y;
+}
+
 /// The coefficients of a vehicle: mass, r, g and the section 3 principal inertias.
 MultibodyCoefficients<double> multibody_coefficients(const VehicleParams& v);
 

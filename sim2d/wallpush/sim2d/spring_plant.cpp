@@ -379,10 +379,7 @@ namespace {
 /// The defaults, with the vehicle's friction coefficients when it gives them.
 Spring2dConfig spring_defaults(const VehicleParams& v) {
   Spring2dConfig c;
-  if (v.friction) {
-    c.friction_static = Schedule(v.friction->static_coefficient);
-    c.friction_kinetic = Schedule(v.friction->kinetic_coefficient);
-  }
+  vehicle_wall_friction(v, c.friction_static, c.friction_kinetic);
   return c;
 }
 
@@ -420,21 +417,7 @@ Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
     s.warnings.push_back("spring.bending_stiffness " + format_number(sp.bending_stiffness) + " N m/rad is below N L = " +
                          format_number(s.setpoints.force.max() * s.vehicle.contact_distance) +
                          " N m/rad: the compressed arm buckles in yaw at the largest force setpoint");
-  if (r.has("friction")) {
-    const MapReader f = r.map("friction");
-    sp.friction_static = read_schedule(f, "static", sp.friction_static(0), 0, 10);
-    sp.friction_kinetic = read_schedule(f, "kinetic", sp.friction_kinetic(0), 0, 10);
-    sp.stick_velocity = f.positive("stick_velocity", sp.stick_velocity);
-    // mu_k <= mu_s at every breakpoint of either schedule.
-    std::vector<double> ts{0.0};
-    for (auto& q : sp.friction_static.points()) ts.push_back(q.first);
-    for (auto& q : sp.friction_kinetic.points()) ts.push_back(q.first);
-    for (double t : ts)
-      if (sp.friction_kinetic(t) > sp.friction_static(t) + 1e-12)
-        f.fail("kinetic", "mu_k (" + format_number(sp.friction_kinetic(t)) + ") must not exceed mu_s (" +
-                              format_number(sp.friction_static(t)) + ") at t = " + format_number(t) + " s");
-    f.finish();
-  } else r.node("friction");
+  read_wall_friction(r, sp.friction_static, sp.friction_kinetic, sp.stick_velocity);
   if (r.has("box2d")) {
     const MapReader b = r.map("box2d");
     sp.velocity_iterations = static_cast<int>(b.integer("velocity_iterations", sp.velocity_iterations, 1, 500));

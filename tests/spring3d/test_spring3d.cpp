@@ -1,0 +1,404 @@
+// tests/spring3d/test_spring3d.cpp: the 3-D spring plant (issue 13) against what it must obey
+// independently of its own equations: the energy balance of the mechanism computed from its
+// definition (kinetic, spring and gravity energy from positions alone, powers of thrust,
+// torques, damping and the wall), the multibody plant it converges to as the arm stiffens, the
+// friction cone's onset and sliding in several directions of the wall plane, the static
+// vertical bound |T cos(theta) - m g| <= mu T sin(theta), and lift-off and landing.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sim2d/helpers.hpp"
+#include "wallpush/multibody/multibody_plant.hpp"
+#include "wallpush/registry.hpp"
+#include "wallpush/scenario.hpp"
+#include "wallpush/spring3d/spring3d_plant.hpp"
+
+namespace wallpush::spring3d {
+namespace {
+
+using sim2d::test::Capture;
+using sim2d::test::shipped;
+using Array = std::array<double, kSpring3dStateSize>;
+
+static_assert(Plant<Spring3dPlant>, "the spring3d plant satisfies the core's Plant concept");
+
+// ---- energy from the definition --------------------------------------------------------------
+
+/// R = Rz(Psi) Ry(Theta) Rx(rho) Ry(s) and u = Rz(Psi) Ry(Theta) e_x by Eigen's rotations (not the
+/// model's formulas).
+Eigen::Matrix3d rotation(const Array& q) {
+  using Eigen::AngleAxisd;
+  using Eigen::Vector3d;
+  return (AngleAxisd(q[multibody::kPsi], Vector3d::UnitZ()) * AngleAxisd(q[multibody::kTheta], Vector3d::UnitY()) *
+          AngleAxisd(q[multibody::kRho], Vector3d::UnitX()) * AngleAxisd(q[multibody::kServo], Vector3d::UnitY()))
+      .toRotationMatrix();
+}
+Eigen::Vector3d centre_of_mass(const Array& q) {
+  using Eigen::AngleAxisd;
+  using Eigen::Vector3d;
+  const Vector3d u = (AngleAxisd(q[multibody::kPsi], Vector3d::UnitZ()) *
+                      AngleAxisd(q[multibody::kTheta], Vector3d::UnitY())) * Vector3d::UnitX();
+  return Vector3d(q[kTipX], q[kTipY], q[kTipZ]) - q[kArmLength] * u;
+}
+/// q moved by e along its own rates (positions only): q(t + e) to first order.
+Array drift(const Array& q, double e) {
+  Array r = q;
+  for (int i = 0; i < kSpring3dStateSize; i += 2) r[i] += e * q[i + 1];
+  return r;
+}
+/// The centre of mass velocity and the angular velocity (W) by central differences of positions.
+void velocities(const Array& q, Eigen::Vector3d& v, Eigen::Vector3d& w) {
+  const double e = 1e-6;
+  v = (centre_of_mass(drift(q, e)) - centre_of_mass(drift(q, -e))) / (2 * e);
+  const Eigen::Matrix3d W = (rotation(drift(q, e)) - rotation(drift(q, -e))) / (2 * e) * rotation(q).transpose();
+  w = Eigen::Vector3d(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)) / 2;
+}
+
+struct Mechanism {
+  Spring3dCoefficients<double> c;
+  double energy(const Array& q) const {
+    Eigen::Vector3d v, w;
+    velocities(q, v, w);
+    const Eigen::Matrix3d R = rotation(q);
+    const Eigen::Vector3d I(c.body.inertia_roll, c.body.inertia_pitch, c.body.inertia_yaw);
+    const Eigen::Vector3d wb = R.transpose() * w;
+    const Eigen::Vector3d ve(q[kTipXRate], q[kTipYRate], q[kTipZRate]);
+    const double stretch = q[kArmLength] - c.body.contact_distance;
+    return 0.5 * c.body.mass * v.squaredNorm() + 0.5 * wb.dot(I.cwiseProduct(wb)) + 0.5 * c.ee_mass * ve.squaredNorm() +
+           0.5 * c.stiffness * stretch * stretch + c.body.gravity * (c.body.mass * centre_of_mass(q).z() + c.ee_mass * q[kTipZ]);
+  }
+  /// Power of thrust, body torques, the arm's damper and the wall's force on the tip, W.
+  double power(const Array& q, const Command& u, const Vec3<double>& contact) const {
+    Eigen::Vector3d v, w;
+    velocities(q, v, w);
+    const Eigen::Matrix3d R = rotation(q);
+    const Eigen::Vector3d tau = R * Eigen::Vector3d(u.torque_roll, u.torque_pitch, u.torque_yaw);
+    return u.thrust * R.col(2).dot(v) + tau.dot(w) - c.damping * q[kArmLengthRate] * q[kArmLengthRate] +
+           contact[0] * q[kTipXRate] + contact[1] * q[kTipYRate] + contact[2] * q[kTipZRate];
+  }
+};
+
+/// Integrates (S2)-(S7) in one mode with the test's own RK4 (no events) and returns the largest
+/// |E(t) - E(0) - integral of the power| over the run, relative to the kinetic scale.
+double energy_balance_error(ContactMode mode, const Array& q0, const Command& u, double damping, double* moved) {
+  Mechanism mech;
+  const VehicleParams v;
+  mech.c = {multibody::multibody_coefficients(v), v.end_effector_mass, 1e5, damping};
+  const double mu_k = 0.6, dy = std::cos(0.7), dz = std::sin(0.7);
+  const auto accel = [&](const Array& q) {
+    return spring3d_accelerations<double>(q, mode, mu_k, dy, dz, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw,
+                                          mech.c);
+  };
+  const auto f = [&](const Array& q) {
+    const auto a = accel(q);
+    Array d{};
+    for (int i = 0; i < 4; ++i) d[2 * i] = q[2 * i + 1], d[2 * i + 1] = a.qdd[i];
+    d[kArmLength] = q[kArmLengthRate], d[kArmLengthRate] = a.ldd;
+    for (int i = 0; i < 3; ++i) d[kTipX + 2 * i] = q[kTipXRate + 2 * i], d[kTipXRate + 2 * i] = a.a_e[i];
+    return d;
+  };
+  const double h = 2e-6;
+  Array q = q0;
+  const double E0 = mech.energy(q);
+  double work = 0, worst = 0, scale = 0;
+  double p_prev = mech.power(q, u, accel(q).contact);
+  for (int k = 0; k < 5000; ++k) {
+    q = integrate_step(Integrator::rk4, q, f, h);
+    const double p = mech.power(q, u, accel(q).contact);
+    work += 0.5 * h * (p_prev + p);  // trapezoid: O(h^2) on a smooth power
+    p_prev = p;
+    scale = std::max(scale, std::abs(work));
+    worst = std::max(worst, std::abs(mech.energy(q) - E0 - work));
+  }
+  *moved = std::hypot(q[kTipY] - q0[kTipY], q[kTipZ] - q0[kTipZ]) + std::abs(q[kTipX] - q0[kTipX]);
+  return worst / std::max(scale, 1e-3);
+}
+
+/// A state with every coordinate away from its special values and every rate non-zero.
+Array generic_state(std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> a(-0.3, 0.3), r(-1.0, 1.0);
+  Array q{};
+  for (int i = 0; i < 4; ++i) q[2 * i] = a(g), q[2 * i + 1] = r(g);
+  q[kArmLength] = 0.5 + 0.002 * r(g);
+  q[kArmLengthRate] = 0.05 * r(g);
+  q[kTipY] = 0.1 * r(g), q[kTipZ] = 0.1 * r(g);
+  return q;
+}
+
+TEST(Spring3dModel, EveryModeObeysTheEnergyBalanceOfTheMechanism) {
+  // dE/dt = thrust, torque, damper and wall power, with E from positions alone: any error in the
+  // mass matrix, the Coriolis terms, (S3)'s centripetal term, the apparent mass (S5) or the
+  // contact force breaks it by far more than the integration's 1e-7.
+  const Command u{12.0, 0.05, -0.08, 0.02};
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    double moved = 0;
+    Array q = generic_state(seed);
+    q[kTipX] = -0.05, q[kTipXRate] = 0.2 * (seed == 2 ? -1 : 1), q[kTipYRate] = 0.3, q[kTipZRate] = -0.2;
+    const double lifted = energy_balance_error(ContactMode::lifted, q, u, 0.0, &moved);
+    EXPECT_LT(lifted, 1e-6) << "lifted, seed " << seed;
+    EXPECT_GT(moved, 1e-3);
+    EXPECT_LT(energy_balance_error(ContactMode::lifted, q, u, 60.0, &moved), 1e-6) << "lifted, damped, seed " << seed;
+    q[kTipX] = 0, q[kTipXRate] = 0;
+    EXPECT_LT(energy_balance_error(ContactMode::sliding, q, u, 60.0, &moved), 1e-6) << "sliding, seed " << seed;
+    EXPECT_GT(moved, 1e-3);
+    q[kTipYRate] = q[kTipZRate] = 0;
+    EXPECT_LT(energy_balance_error(ContactMode::stuck, q, u, 60.0, &moved), 1e-6) << "stuck, seed " << seed;
+    EXPECT_EQ(moved, 0.0);
+  }
+}
+
+TEST(Spring3dModel, TheEnergyTestSeesAWrongApparentMass) {
+  // The same balance with the tip 10 % heavier in the tip's equation than in the energy fails:
+  // the test above has the power to see an error of that size.
+  Array q = generic_state(4);
+  q[kTipX] = -0.05, q[kTipXRate] = 0.2, q[kTipYRate] = 0.3, q[kTipZRate] = -0.2;
+  Mechanism mech;
+  const VehicleParams v;
+  mech.c = {multibody::multibody_coefficients(v), v.end_effector_mass, 1e5, 0.0};
+  Spring3dCoefficients<double> wrong = mech.c;
+  wrong.ee_mass *= 1.1;
+  const Command u{12.0, 0.05, -0.08, 0.02};
+  const auto f = [&](const Array& s) {
+    const auto a = spring3d_accelerations<double>(s, ContactMode::lifted, 0.6, 1.0, 0.0, u.thrust, u.torque_roll,
+                                                  u.torque_pitch, u.torque_yaw, wrong);
+    Array d{};
+    for (int i = 0; i < 4; ++i) d[2 * i] = s[2 * i + 1], d[2 * i + 1] = a.qdd[i];
+    d[kArmLength] = s[kArmLengthRate], d[kArmLengthRate] = a.ldd;
+    for (int i = 0; i < 3; ++i) d[kTipX + 2 * i] = s[kTipXRate + 2 * i], d[kTipXRate + 2 * i] = a.a_e[i];
+    return d;
+  };
+  const double E0 = mech.energy(q);
+  double work = 0, p_prev = mech.power(q, u, {0, 0, 0});
+  for (int k = 0; k < 5000; ++k) {
+    q = integrate_step(Integrator::rk4, q, f, 2e-6);
+    const double p = mech.power(q, u, {0, 0, 0});
+    work += 1e-6 * (p_prev + p);
+    p_prev = p;
+  }
+  EXPECT_GT(std::abs(mech.energy(q) - E0 - work) / std::abs(work), 1e-3);
+}
+
+// ---- the plant in scenarios ------------------------------------------------------------------
+
+Capture run(const std::string& file, std::vector<std::string> sets, RunSummary* summary = nullptr) {
+  Scenario s = shipped(file, sets);
+  Capture c;
+  const RunSummary r = run_on_plant(s, &c);
+  if (summary) *summary = r;
+  return c;
+}
+
+TEST(Spring3dPlant, ConvergesToTheMultibodyPlantAsTheArmStiffens) {
+  // Issue 13 point 2: the contact-yaw step of fig. 10 at 6 and 15 N on spring3d within 0.5 % of
+  // the step of the multibody plant at k = 1e5 N/m, and closer at 1e6.
+  for (const char* force : {"6", "15"}) {
+    const std::vector<std::string> common{"setpoints.force=" + std::string(force), "integrator=rk4", "output.rate=1000"};
+    auto sets = common;
+    sets.push_back("plant=multibody");
+    const Capture mb = run("report-step-response.yaml", sets);
+    double previous = 1;
+    for (const char* k : {"1e5", "1e6"}) {
+      auto s3 = common;
+      s3.push_back("plant=spring3d");
+      s3.push_back("spring.stiffness=" + std::string(k));
+      const Capture sp = run("report-step-response.yaml", s3);
+      ASSERT_EQ(sp.rows.size(), mb.rows.size());
+      const auto a = mb.column("contact_yaw"), b = sp.column("contact_yaw"), stick = sp.column("stick");
+      double worst = 0;
+      for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+      const double rel = worst / 0.2;  // of the 0.2 rad step
+      std::printf("force %s N, k %s N/m: max |Psi_spring3d - Psi_multibody| = %.3g of the step\n", force, k, rel);
+      EXPECT_LT(rel, 0.005) << force << " N, k " << k;
+      EXPECT_LT(rel, previous) << "no closer at k = " << k;
+      previous = rel;
+      for (double v : stick) ASSERT_EQ(v, 1.0);  // it never slipped: the high-friction overlap
+    }
+  }
+}
+
+/// The onset and the first sliding of a run whose mu_s falls slowly under a steady load.
+struct Onset {
+  bool slipped = false;
+  double ratio = 0, mu_s = 0;           ///< force ratio and mu_s on the last stuck row
+  double load_direction = 0;            ///< atan2(F_vertical, F_lateral) on that row, rad
+  double slip_direction = 0;            ///< the summary's first_slip_direction, rad
+  double sliding_ratio_error = 0;       ///< largest |ratio / mu_k - 1| over the sliding rows in contact
+  double moved_along = 0, moved = 0;    ///< tip displacement over the first 20 ms of the slip: along the slip direction, in all
+  double thrust = 0, pitch = 0, roll = 0;  ///< on the last stuck row (N, rad)
+};
+
+Onset onset(std::vector<std::string> sets) {
+  // mu_s from 0.8 to 0 over 40 s (2e-5 a step), mu_k = 0.75 mu_s.
+  sets.insert(sets.end(), {"plant=spring3d", "duration=40", "output.rate=1000", "friction.static=[[0, 0.8], [40, 0]]",
+                           "friction.kinetic=[[0, 0.6], [40, 0]]"});
+  RunSummary r;
+  const Capture c = run("report-step-response.yaml", sets, &r);
+  Onset o;
+  const int stick = c.col("stick"), contact = c.col("contact"), ratio = c.col("force_ratio"), mus = c.col("mu_static"),
+            muk = c.col("mu_kinetic"), fl = c.col("force_lateral"), fv = c.col("force_vertical"), ey = c.col("ee_y"),
+            ez = c.col("ee_z"), th = c.col("thrust"), pi = c.col("pitch"), ro = c.col("roll");
+  std::size_t first = 0;
+  for (std::size_t i = 1; i < c.rows.size(); ++i)
+    if (c.rows[i][stick] == 0) {
+      first = i;
+      break;
+    }
+  if (first == 0) return o;
+  o.slipped = true;
+  const auto& last = c.rows[first - 1];
+  o.ratio = last[ratio], o.mu_s = last[mus];
+  o.load_direction = std::atan2(last[fv], last[fl]);
+  o.slip_direction = r.plant_metrics.empty() ? 0 : [&] {
+    for (const auto& [k, v] : r.plant_metrics)
+      if (k == "first_slip_direction") return v;
+    return 0.0;
+  }();
+  o.thrust = last[th], o.pitch = last[pi], o.roll = last[ro];
+  for (std::size_t i = first; i < c.rows.size() && i < first + 20; ++i) {
+    const auto& row = c.rows[i];
+    if (row[stick] == 0 && row[contact] == 1)
+      o.sliding_ratio_error = std::max(o.sliding_ratio_error, std::abs(row[ratio] / row[muk] - 1));
+  }
+  const std::size_t end = std::min(first + 20, c.rows.size() - 1);
+  const double dy = c.rows[end][ey] - last[ey], dz = c.rows[end][ez] - last[ez];
+  o.moved = std::hypot(dy, dz);
+  o.moved_along = dy * std::cos(o.slip_direction) + dz * std::sin(o.slip_direction);
+  return o;
+}
+
+TEST(Spring3dPlant, SlipStartsAtMuStaticAndSlidesAtMuKineticInEveryDirection) {
+  // Issue 13 point 1: the load's direction in the wall plane set by the contact-yaw setpoint
+  // (lateral) and by a controller model heavier or lighter than the vehicle (vertical: the arm,
+  // massless on a free servo hinge, carries force along itself in the vertical plane, so the
+  // vertical load follows the arm's inclination; a heavier model leaves the vehicle above the
+  // contact (contact pitch +0.18 rad at 1.8 kg) and pushes the tip down, a lighter one lets it
+  // sag below (-0.29 rad at 1.0 kg) and pushes it up); the
+  // tip must start to slide when the force ratio reaches mu_s (within 1 %), in the direction of
+  // the load (within 0.02 rad), slide at mu_k (within 1 %) and move that way.
+  struct Case {
+    const char* name;
+    std::vector<std::string> sets;
+    double direction_lo, direction_hi;  // where the load must point, rad (0 = +y, pi/2 = up)
+  };
+  const double pi = std::numbers::pi;
+  const std::vector<Case> cases{
+      {"lateral +", {"setpoints.contact_yaw=[[0, 0], [1, 0], [1, 0.3]]"}, -0.3, 0.3},
+      {"lateral -", {"setpoints.contact_yaw=[[0, 0], [1, 0], [1, -0.3]]"}, pi - 0.3, pi + 0.3},
+      {"down", {"setpoints.contact_yaw=0", "controller.model.mass=1.8"}, -pi / 2 - 0.3, -pi / 2 + 0.3},
+      {"up", {"setpoints.contact_yaw=0", "controller.model.mass=1.0"}, pi / 2 - 0.3, pi / 2 + 0.3},
+      {"diagonal", {"setpoints.contact_yaw=[[0, 0], [1, 0], [1, 0.3]]", "controller.model.mass=1.0"}, 0, pi / 2},
+  };
+  for (const Case& k : cases) {
+    const Onset o = onset(k.sets);
+    ASSERT_TRUE(o.slipped) << k.name;
+    double dir = o.load_direction;
+    if (dir < k.direction_lo) dir += 2 * pi;
+    std::printf("%-9s onset at ratio %.4f with mu_s %.4f, load %.3f rad, slip %.3f rad, sliding |ratio/mu_k - 1| <= %.2g, "
+                "moved %.3g m (%.3g along)\n",
+                k.name, o.ratio, o.mu_s, o.load_direction, o.slip_direction, o.sliding_ratio_error, o.moved, o.moved_along);
+    EXPECT_GT(dir, k.direction_lo) << k.name;
+    EXPECT_LT(dir, k.direction_hi) << k.name;
+    EXPECT_NEAR(o.ratio / o.mu_s, 1.0, 0.01) << k.name;
+    EXPECT_NEAR(std::remainder(o.slip_direction - o.load_direction, 2 * pi), 0.0, 0.02) << k.name;
+    EXPECT_LT(o.sliding_ratio_error, 0.01) << k.name;
+    EXPECT_GT(o.moved, 1e-6) << k.name;
+    EXPECT_GT(o.moved_along, 0.8 * o.moved) << k.name;  // it turns as the controller answers
+  }
+}
+
+TEST(Spring3dPlant, VerticalSlipStartsAtTheStaticBound) {
+  // The literature's static contact limit |T cos(theta) - m g| <= mu_s T sin(theta) at the
+  // onset of the downward slip (the heavier controller model): within 3 % (the vehicle is not
+  // quite at rest; m is the vehicle's mass and the tip's; roll enters the thrust's vertical).
+  const Onset o = onset({"setpoints.contact_yaw=0", "controller.model.mass=1.8"});
+  ASSERT_TRUE(o.slipped);
+  const VehicleParams v;
+  const double m = v.mass + v.end_effector_mass;
+  const double bound = std::abs(o.thrust * std::cos(o.pitch) * std::cos(o.roll) - m * kGravity) / (o.thrust * std::sin(o.pitch));
+  std::printf("down: onset at mu_s %.4f; static bound |T cos(theta) - m g| / (T sin(theta)) = %.4f\n", o.mu_s, bound);
+  EXPECT_NEAR(bound / o.mu_s, 1.0, 0.03);
+}
+
+TEST(Spring3dPlant, AStuckTipAtNinetyPercentOfTheConeDoesNotMoveForAMinute) {
+  // Issue 13 point 1: held at 90 % of mu_s F_n for 60 s, the tip drifts less than 1 um. The
+  // load: the 0.3 rad contact-yaw step; mu_s set so that the held ratio is 0.9 mu_s.
+  const std::vector<std::string> base{"plant=spring3d", "setpoints.contact_yaw=[[0, 0], [1, 0], [5, 0.3]]",
+                                      "output.rate=100", "duration=66"};
+  const std::size_t from = 600;  // t = 6 s: settled at the load
+  const auto probe = run("report-step-response.yaml", base).column("force_ratio");  // at mu_s 0.8: no slip
+  const double held = *std::max_element(probe.begin() + from, probe.end());
+  ASSERT_GT(held, 0.2);
+  auto sets = base;
+  sets.push_back("friction.static=" + std::to_string(held / 0.9));
+  sets.push_back("friction.kinetic=" + std::to_string(0.75 * held / 0.9));
+  RunSummary r;
+  const Capture c = run("report-step-response.yaml", sets, &r);
+  const auto y = c.column("ee_y"), z = c.column("ee_z"), ratio = c.column("force_ratio"), mu = c.column("mu_static");
+  double drift = 0, use = 0;
+  for (std::size_t i = from; i < y.size(); ++i) {
+    drift = std::max(drift, std::hypot(y[i] - y[from], z[i] - z[from]));
+    use = std::max(use, ratio[i] / mu[i]);
+  }
+  std::printf("held at up to %.4f of mu_s N for %.0f s: tip drift %.3g m\n", use, c.rows.back()[0] - 6, drift);
+  EXPECT_GT(use, 0.895);
+  EXPECT_LT(use, 0.905);
+  EXPECT_LT(drift, 1e-6);
+  for (const auto& [k, v] : r.plant_metrics)
+    if (k == "slip_events") { EXPECT_EQ(v, 0.0); }
+}
+
+TEST(Spring3dPlant, TheTipLiftsOffFliesAndLandsAndTheRunGoesOn) {
+  // The tip launched at the wall from 2 mm away with the vehicle (0.2 m/s, hover thrust): it
+  // lands at t = 0.01 s (within a step), never enters the wall, is stopped there (a plastic
+  // impact); the compressed arm throws the vehicle back, the tip lifts off again, and nothing
+  // in the state is ever non-finite.
+  const VehicleParams v;
+  const Spring3dPlant plant(v, Spring3dConfig{}, Integrator::rk4, 1e-3);
+  Spring3dState x = plant.initial_state(RigidState::Zero());
+  x.mode = ContactMode::lifted;
+  x.q[kTipX] = -0.002;
+  x.q[kTipXRate] = 0.2;
+  const Command hover{v.mass * kGravity, 0, 0, 0};
+  double landed = -1, lifted_again = -1, deepest = -1;
+  int contacts = 0;
+  for (int k = 1; k <= 1000; ++k) {
+    const ContactMode before = x.mode;
+    x = plant.step(x, hover, {}, 1e-3);
+    ASSERT_TRUE(Spring3dPlant::finite(x)) << "step " << k;
+    deepest = std::max(deepest, x.q[kTipX]);
+    if (before == ContactMode::lifted && x.mode != ContactMode::lifted) {
+      ++contacts;
+      if (landed < 0) landed = k * 1e-3;
+      EXPECT_LE(x.q[kTipXRate], 0.0);
+    }
+    if (landed > 0 && lifted_again < 0 && x.mode == ContactMode::lifted) lifted_again = k * 1e-3;
+  }
+  std::printf("landed at %.3f s, lifted again at %.3f s, %d landings, deepest x_e %.3g m\n", landed, lifted_again, contacts,
+              deepest);
+  EXPECT_NEAR(landed, 0.01, 1.5e-3);
+  EXPECT_GT(lifted_again, landed);
+  EXPECT_LE(deepest, 0.0);
+}
+
+TEST(Spring3dPlant, RefusesWhatItCannotIntegrate) {
+  // Euler without damping has no stable sub-step for the arm's mode; no tip mass is no point mass.
+  EXPECT_EQ(spring3d_substeps(1e5, 0.0, 1.4, 1e-3, Integrator::euler), 0);
+  EXPECT_EQ(spring3d_substeps(1e5, 60.0, 1.4, 1e-3, Integrator::rk4), 1);
+  EXPECT_EQ(spring3d_substeps(1e5, 60.0, 1.4 * 0.033 / 1.433, 1e-3, Integrator::rk4), 2);
+  EXPECT_THROW(load_scenario(sim2d::test::scenario_path("report-step-response.yaml"),
+                             {"plant=spring3d", "spring.damping=0"}),
+               InputError);
+  EXPECT_NO_THROW(load_scenario(sim2d::test::scenario_path("report-step-response.yaml"),
+                                {"plant=spring3d", "spring.damping=0", "integrator=rk4"}));
+}
+
+}  // namespace
+}  // namespace wallpush::spring3d

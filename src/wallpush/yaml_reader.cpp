@@ -163,14 +163,6 @@ void MapReader::finish() const {
   }
 }
 
-bool unterminated_last_line(const std::string& text, int* line) {
-  const auto end = text.find_last_of("\n\r");
-  const std::size_t begin = end == std::string::npos ? 0 : end + 1;
-  if (text.find_first_not_of(" \t\f\v", begin) == std::string::npos) return false;
-  if (line) *line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(begin), '\n'));
-  return true;
-}
-
 YAML::Node load_yaml_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -188,10 +180,9 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
   if (!in) throw InputError(path, 0, "", "cannot be read");
   try {
-    YAML::Node root = YAML::Load(text);
-    int line = 0;
-    if (unterminated_last_line(text, &line)) throw InputError(path, line, "", kTruncatedFileProblem);
-    return root;
+    // A last line without a line break is accepted (issue 15, point 7): a YAML file cut at a
+    // line end cannot be told from a complete one anyway, and editors write such files.
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {

@@ -73,13 +73,10 @@ double scalar_number(const MapReader& r, const YAML::Node& n, const std::string&
 /// 1-based line of a node (0 when unknown).
 int yaml_line(const YAML::Node& n);
 
-/// Loads a YAML file; a missing file, a file over kMaxYamlBytes (limits.hpp), a syntax error or
-/// a last line without a line break (a truncated file) is an InputError with the line.
+/// Loads a YAML file; a missing file, a file over kMaxYamlBytes (limits.hpp) or a syntax error is
+/// an InputError with the line. A last line without a line break is read like any other.
 YAML::Node load_yaml_file(const std::string& path);
 
-/// True when the text's last line has content but no line break (such a file was most likely cut
-/// off, see kTruncatedFileProblem); *line gets that line's number.
-bool unterminated_last_line(const std::string& text, int* line);
 /// Parses YAML text (e.g. a --set value); errors name `what`.
 YAML::Node load_yaml_text(const std::string& text, const std::string& what);
 

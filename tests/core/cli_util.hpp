@@ -157,6 +157,15 @@ inline std::string refusal_problem(const CliResult& r, const std::string& names,
   return p.empty() ? "" : p + "stderr: " + r.err;
 }
 
+/// "" when `r` either succeeded (exit 0, `out` written) or is a refusal_problem()-clean refusal
+/// naming `names`; else what is wrong. For inputs that may or may not still be valid (a YAML
+/// file cut at some byte: issue 15 point 7 reads a YAML file without a final line break).
+inline std::string run_or_refusal_problem(const CliResult& r, const std::string& names,
+                                          const std::filesystem::path& out) {
+  if (r.code == 0) return std::filesystem::exists(out) ? "" : "exit code 0 but no output; stderr: " + r.err;
+  return refusal_problem(r, names, out);
+}
+
 /// One damaged version of an input file.
 struct DamagedFile {
   std::string kind;   ///< truncated | random | one-byte | newline | header-only
@@ -179,6 +188,15 @@ inline std::vector<DamagedFile> damaged_versions(const std::string& valid, const
           {"one-byte", valid.substr(0, 1)},
           {"newline", "\n"},
           {"header-only", header_only}};
+}
+
+/// damaged_versions() without the cut one, for YAML readers: they read a file whose last line
+/// has no line break (issue 15, point 7), so a cut file may still be valid YAML and is checked
+/// with run_or_refusal_problem() instead.
+inline std::vector<DamagedFile> yaml_damaged_versions(const std::string& valid, const std::string& header_only) {
+  auto v = damaged_versions(valid, header_only);
+  v.erase(v.begin());  // "truncated"
+  return v;
 }
 
 /// Path of a shipped scenario.

@@ -1,7 +1,7 @@
 // tests/core/test_bad_files.cpp: the core's readers (scenario and vehicle YAML) given damaged
-// files through the program: a truncated file, random bytes, one byte, a header-only file (and
-// a file cut at any byte, and one too large to parse) each end with exit code 2 and one line
-// naming the file, and nothing is written.
+// files through the program: random bytes, one byte, a header-only file (and one too large to
+// parse) each end with exit code 2 and one line naming the file, and nothing is written; a file
+// cut at any byte runs or is refused so (YAML needs no final line break, issue 15 point 7).
 #include <gtest/gtest.h>
 
 #include "cli_util.hpp"
@@ -31,29 +31,49 @@ class BadFiles : public ::testing::Test {
 
 TEST_F(BadFiles, ScenarioDamagedFourWays) {
   const std::string valid = read_file(scenario("report-force-ramp"));
-  for (const auto& d : damaged_versions(valid, kYamlHeaderOnly)) expect_run_refused(d.bytes, d.kind);
-  // The truncated version is what it says: the cut is refused as such, with its line.
+  for (const auto& d : yaml_damaged_versions(valid, kYamlHeaderOnly)) expect_run_refused(d.bytes, d.kind);
+  // Cut 3/5 in: the YAML is read (no final line break is needed, issue 15 point 7); what is
+  // left either runs or is refused in one line naming the file, never a crash.
   write_file(dir / "s.yaml", damaged_versions(valid, kYamlHeaderOnly)[0].bytes);
-  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string()});
-  EXPECT_NE(r.err.find("looks truncated"), std::string::npos) << r.err;
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string(), "--no-plots"});
+  EXPECT_EQ(run_or_refusal_problem(r, (dir / "s.yaml").string(), dir / "out"), "");
+  EXPECT_EQ(r.err.find("looks truncated"), std::string::npos) << r.err;
 }
 
-TEST_F(BadFiles, ScenarioCutAtAnyByteInsideALineIsRefused) {
-  // A cut at a line end leaves a shorter valid file (indistinguishable from one written so);
-  // anywhere else the last line has no line break and the file is refused.
+TEST_F(BadFiles, ScenarioWithoutAFinalLineBreakRunsLikeTheCompleteFile) {
+  // Issue 15, point 7: a YAML file whose last line has no line break is accepted.
+  std::string valid = read_file(scenario("report-step-response"));
+  while (!valid.empty() && (valid.back() == '\n' || valid.back() == '\r')) valid.pop_back();
+  ASSERT_NE(valid.back(), '\n');
+  write_file(dir / "s.yaml", valid);
+  const CliResult r = run_cli({"run", (dir / "s.yaml").string(), "-o", (dir / "out").string(), "--no-plots", "-q",
+                               "--set", "duration=0.01"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
+}
+
+TEST_F(BadFiles, ScenarioCutAtAnyByteInsideALineRunsOrIsRefusedInOneLine) {
+  // A cut file is read as YAML (issue 15, point 7): what is left runs (a shorter valid file) or
+  // is refused in one line naming the file (a syntax error, a cut key or value); never a crash.
   const std::string valid = read_file(scenario("report-step-response"));
-  int cuts = 0;
+  int cuts = 0, refused = 0;
   for (std::size_t cut = 1; cut < valid.size(); cut += 9) {
     if (valid[cut - 1] == '\n' || valid[cut - 1] == ' ') continue;
-    expect_run_refused(valid.substr(0, cut), "cut at byte " + std::to_string(cut), {"--set", "duration=0.01"});
+    const fs::path f = dir / "s.yaml", out = dir / "out";
+    fs::remove_all(out);
+    write_file(f, valid.substr(0, cut));
+    const CliResult r = run_cli({"run", f.string(), "-o", out.string(), "--no-plots", "-q", "--set", "duration=0.01"});
+    EXPECT_EQ(run_or_refusal_problem(r, f.string(), out), "") << "cut at byte " << cut;
+    refused += r.code == 2;
     ++cuts;
   }
   EXPECT_GT(cuts, 40);
+  EXPECT_GT(refused, 10);  // cut keys (unknown key) and cut structures are still refused
 }
 
 TEST_F(BadFiles, VehicleFileDamagedFourWays) {
   const std::string valid = read_file(std::string(WALLPUSH_SCENARIOS) + "/vehicles/report-quadrotor.yaml");
-  for (const auto& d : damaged_versions(valid, kYamlHeaderOnly)) {
+  for (const auto& d : yaml_damaged_versions(valid, kYamlHeaderOnly)) {
     const fs::path v = dir / "v.yaml", s = dir / "s.yaml", out = dir / "out";
     write_file(v, d.bytes);
     // Named by a scenario...

@@ -1,8 +1,8 @@
 // tests/fit/test_bad_files.cpp: every reader of `wallpush fit` (and of `run --lab-log`) given
 // damaged files through the program: the canonical CSV, the mapping YAML, ATI, Motive, ulog2csv
-// and plain CSV streams, the sensor-model, parameter and vehicle YAML. A truncated file, random
-// bytes, one byte, a lone line break and a header-only file each end with exit code 2, one line
-// naming the file, and nothing written. Plus the regressions found on the way (an ATI status
+// and plain CSV streams, the sensor-model, parameter and vehicle YAML. A truncated file (CSV only:
+// YAML needs no final line break, issue 15 point 7), random bytes, one byte, a lone line break
+// and a header-only file each end with exit code 2, one line naming the file, and nothing written. Plus the regressions found on the way (an ATI status
 // word that is not hex made the program fail with "stoull").
 #include <gtest/gtest.h>
 
@@ -19,6 +19,7 @@ using test::TempDir;
 using wallpush::test::CliResult;
 using wallpush::test::concat;
 using wallpush::test::damaged_versions;
+using wallpush::test::yaml_damaged_versions;
 using wallpush::test::read_file;
 using wallpush::test::refusal_problem;
 using wallpush::test::run_cli;
@@ -121,7 +122,7 @@ TEST_F(FitBadFiles, MappingDamagedFourWays) {
   const std::string shipped = std::string(WALLPUSH_SCENARIOS) + "/identification-log/";
   std::string valid = read_file(shipped + "log.yaml");
   for (std::size_t p; (p = valid.find("file: log_")) != std::string::npos;) valid.replace(p, 6, "file: " + shipped);
-  for (const auto& dmg : damaged_versions(valid, "# mapping of the lab's instruments\n---\n")) {
+  for (const auto& dmg : yaml_damaged_versions(valid, "# mapping of the lab's instruments\n---\n")) {
     d.write("map.yaml", dmg.bytes);
     expect_fit_refused({"--map", d.file("map.yaml")}, d.file("map.yaml"), dmg.kind);
   }
@@ -152,7 +153,7 @@ TEST_F(FitBadFiles, PlainCsvStreamDamagedFourWays) {
 TEST_F(FitBadFiles, SensorModelParameterAndVehicleFilesDamagedFourWays) {
   const std::string yaml_header = "# written by hand\n---\n";
   d.write("log.csv", canonical(2000));
-  for (const auto& dmg : damaged_versions("sensor: {rate: 1000, force_noise: 0.05}\nmocap: {angle_noise: 0.002}\n",
+  for (const auto& dmg : yaml_damaged_versions("sensor: {rate: 1000, force_noise: 0.05}\nmocap: {angle_noise: 0.002}\n",
                                           yaml_header)) {
     d.write("sensors.yaml", dmg.bytes);
     const CliResult r = run_cli({"run", test::identification_scenario(), "--set", "duration=1", "-o", out().string(), "-q",
@@ -160,14 +161,14 @@ TEST_F(FitBadFiles, SensorModelParameterAndVehicleFilesDamagedFourWays) {
     EXPECT_EQ(refusal_problem(r, d.file("sensors.yaml"), out()), "") << "sensor model " << dmg.kind;
     EXPECT_FALSE(fs::exists(d.path() / "lab.csv"));
   }
-  for (const auto& dmg : damaged_versions("inertia_roll: {initial: 0.03}\ninertia_contact_pitch: {fixed: 0.378}\n",
+  for (const auto& dmg : yaml_damaged_versions("inertia_roll: {initial: 0.03}\ninertia_contact_pitch: {fixed: 0.378}\n",
                                           yaml_header)) {
     d.write("params.yaml", dmg.bytes);
     expect_fit_refused({d.file("log.csv"), "--params", d.file("params.yaml")}, d.file("params.yaml"),
                        "parameters " + dmg.kind);
   }
   const std::string vehicle = read_file(std::string(WALLPUSH_SCENARIOS) + "/vehicles/report-quadrotor.yaml");
-  for (const auto& dmg : damaged_versions(vehicle, yaml_header)) {
+  for (const auto& dmg : yaml_damaged_versions(vehicle, yaml_header)) {
     d.write("vehicle.yaml", dmg.bytes);
     expect_fit_refused({d.file("log.csv"), "--vehicle", d.file("vehicle.yaml")}, d.file("vehicle.yaml"),
                        "vehicle " + dmg.kind);

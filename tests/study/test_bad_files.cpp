@@ -1,7 +1,7 @@
 // tests/study/test_bad_files.cpp: the sweep-file reader given damaged files through `wallpush
-// sweep`: truncated, random bytes, one byte, header-only, cut at any byte inside a line, and a
-// damaged scenario file named by a sweep: exit code 2, one line naming the file, nothing
-// created. And the limit: a sweep of 10^8 runs is refused before anything is created.
+// sweep`: random bytes, one byte, header-only, and a damaged scenario file named by a sweep:
+// exit code 2, one line naming the file, nothing created; a file cut at any byte runs or is
+// refused so (YAML needs no final line break, issue 15 point 7). And the limit: a sweep of 10^8 runs is refused before anything is created.
 #include <gtest/gtest.h>
 
 #include "cli_util.hpp"
@@ -25,28 +25,34 @@ class SweepBadFiles : public ::testing::Test {
 
 TEST_F(SweepBadFiles, SweepFileDamagedFourWays) {
   const std::string valid = read_file(std::string(WALLPUSH_SCENARIOS) + "/max-force-actuator-limit.yaml");
-  for (const auto& d : damaged_versions(valid, "# a sweep, not written yet\n---\n"))
+  for (const auto& d : yaml_damaged_versions(valid, "# a sweep, not written yet\n---\n"))
     EXPECT_EQ(refusal_problem(sweep(d.bytes), (dir / "sweep.yaml").string(), dir / "out"), "") << d.kind;
 }
 
-TEST_F(SweepBadFiles, SweepFileCutAtAnyByteInsideALineIsRefused) {
+TEST_F(SweepBadFiles, SweepFileCutAtAnyByteInsideALineRunsOrIsRefusedInOneLine) {
   const std::string valid =
       "name: cut\nscenario:\n  duration: 0.05\n  output: {rate: 0}\nseed: 3\nseeds: 2\naxes:\n"
       "  - {key: setpoints.force, from: 5, to: 10, steps: 2}\n  - {key: controller.rate, values: [50, 25]}\n";
-  int cuts = 0;
+  int cuts = 0, refused = 0;
   for (std::size_t cut = 1; cut < valid.size(); cut += 3) {
     if (valid[cut - 1] == '\n' || valid[cut - 1] == ' ') continue;
-    EXPECT_EQ(refusal_problem(sweep(valid.substr(0, cut)), (dir / "sweep.yaml").string(), dir / "out"), "")
-        << "cut at byte " << cut;
+    fs::remove_all(dir / "out");
+    const CliResult r = sweep(valid.substr(0, cut));
+    EXPECT_EQ(run_or_refusal_problem(r, (dir / "sweep.yaml").string(), dir / "out"), "") << "cut at byte " << cut;
+    refused += r.code == 2;
     ++cuts;
   }
   EXPECT_GT(cuts, 40);
+  EXPECT_GT(refused, 20);  // cut keys, values and flow maps are still refused
+  fs::remove_all(dir / "out");
   EXPECT_EQ(sweep(valid).code, 0);  // the whole file runs
+  fs::remove_all(dir / "out");
+  EXPECT_EQ(sweep(valid.substr(0, valid.size() - 1)).code, 0);  // and so does it without its final line break
 }
 
 TEST_F(SweepBadFiles, ADamagedScenarioFileOfASweepIsNamed) {
   const std::string valid = read_file(scenario("report-step-response"));
-  for (const auto& d : damaged_versions(valid, "# scenario\n")) {
+  for (const auto& d : yaml_damaged_versions(valid, "# scenario\n")) {
     write_file(dir / "base.yaml", d.bytes);
     const CliResult r = sweep("scenario: base.yaml\naxes:\n  - {key: setpoints.force, values: [2, 3]}\n");
     EXPECT_EQ(refusal_problem(r, (dir / "base.yaml").string(), dir / "out"), "") << d.kind;

@@ -1,4 +1,4 @@
-// wallpush/fit/frames.cpp: quaternion_to_euler (Eigen).
+// wallpush/fit/frames.cpp: quaternion_to_euler, euler_to_quaternion (Eigen).
 #include "wallpush/fit/frames.hpp"
 
 #include <Eigen/Geometry>
@@ -22,6 +22,17 @@ void quaternion_to_euler(const QuaternionMap& q, double w, double x, double y, d
   *yaw = std::remainder(*yaw, 2 * std::numbers::pi);
   *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
   *roll = std::atan2(R(2, 1), R(2, 2));
+}
+
+std::array<double, 4> euler_to_quaternion(std::string_view order, const std::array<double, 3>& angles) {
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  for (std::size_t i = 0; i < 3 && i < order.size(); ++i) {
+    const Eigen::Vector3d axis = order[i] == 'X' ? Eigen::Vector3d::UnitX()
+                                 : order[i] == 'Y' ? Eigen::Vector3d::UnitY()
+                                                   : Eigen::Vector3d::UnitZ();
+    q = q * Eigen::Quaterniond(Eigen::AngleAxisd(angles[i], axis));  // intrinsic: about the moved axes
+  }
+  return {q.w(), q.x(), q.y(), q.z()};
 }
 
 }  // namespace wallpush::fit

@@ -52,7 +52,7 @@ Mapping load_mapping(const std::string& path) {
     } else if (s.format == "ati") {
       s.time_column = "sequence";
     } else if (s.format == "motive") {
-      s.time_column = "Time (Seconds)";
+      s.time_column = "";  // the export's: "Time (Seconds)" or "Time"
     }
     if (sr.has("time")) {
       const YAML::Node tn = sr.node("time");
@@ -106,8 +106,26 @@ Mapping load_mapping(const std::string& path) {
       q.finish();
       s.quaternion = qm;
     } else sr.node("quaternion");
+    if (sr.has("rigid_body")) {
+      RigidBodyMap b;
+      b.line = yaml_line(sr.node("rigid_body"));
+      if (s.format != "motive") sr.fail("rigid_body", "is for `format: motive` streams (use `quaternion` for others)");
+      if (s.quaternion) sr.fail("rigid_body", "give either `quaternion` or `rigid_body`, not both");
+      if (sr.node("rigid_body").IsScalar()) {
+        b.name = b.id = sr.string("rigid_body", "");
+      } else {
+        const MapReader br = sr.map("rigid_body");
+        b.name = br.string("name", "");
+        b.id = br.string("id", "");
+        if (b.name.empty() == b.id.empty()) br.fail("name", "needs either `name` or `id` of the rigid body");
+        b.wall_yaw = br.number("wall_yaw", 0, -10, 10);
+        br.finish();
+      }
+      if (b.name.empty() && b.id.empty()) sr.fail("rigid_body", "needs the name or ID of a rigid body");
+      s.rigid_body = b;
+    } else sr.node("rigid_body");
     sr.finish();
-    if (s.columns.empty() && !s.quaternion) sr.fail("columns", "the stream maps no column");
+    if (s.columns.empty() && !s.quaternion && !s.rigid_body) sr.fail("columns", "the stream maps no column");
     m.streams.push_back(std::move(s));
   }
   r.finish();

@@ -16,6 +16,10 @@
 //         force_lateral: Fx                                  # short form, scale 1
 //       quaternion: {w: "q[0]", x: "q[1]", y: "q[2]", z: "q[3]", frame: frd, wall_yaw: 0}
 //                                             # -> roll, pitch, contact_yaw (frame flu|frd|motive)
+//       rigid_body: Box                       # motive only, instead of quaternion: a rigid body
+//                                             # by name or ID, or {name: Box} | {id: 1D37FD05...},
+//                                             # with wall_yaw; quaternion or Euler, any order
+//                                             # -> roll, pitch, contact_yaw (Motive's Y-up frame)
 //
 #pragma once
 
@@ -40,16 +44,24 @@ struct QuaternionMap {
   int line = 0;
 };
 
+/// Attitude from a Motive rigid body (quaternion or Euler columns), chosen by name or by ID.
+struct RigidBodyMap {
+  std::string name, id;     ///< one of them is given; both equal for the short form (name or ID)
+  double wall_yaw = 0.0;    ///< heading of the wall normal in Motive's frame, rad
+  int line = 0;
+};
+
 /// One stream of the mapping.
 struct StreamSpec {
   std::string name, file, format = "csv";
-  std::string time_column = "t";
+  std::string time_column = "t";  ///< "" = the format's own (Motive: "Time (Seconds)" or "Time")
   double time_unit = 1.0;          ///< s per unit of the time column
   double clock_offset = 0.0;       ///< s
   bool estimate_offset = false;
   double max_offset = 1.0;         ///< s
   std::vector<ColumnMap> columns;
   std::optional<QuaternionMap> quaternion;
+  std::optional<RigidBodyMap> rigid_body;
   int line = 0;                    ///< line of the stream's key in the mapping
 };
 

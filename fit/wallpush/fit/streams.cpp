@@ -3,6 +3,7 @@
 #include "wallpush/fit/streams.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,27 +39,36 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
   d.name = s.name;
   d.file = s.file;
   d.warnings = raw.notes;
+  std::vector<bool> used(raw.keys.size(), false);
   const auto missing = [&](const std::string& col, const std::string& key, int line) {
     throw InputError(m.file, line, "streams." + s.name + "." + key,
                      "column '" + col + "' is not in " + s.file + " (it has: " + raw.key_list() + ")");
   };
-  const auto column = [&](const std::string& col, const std::string& key, int line) -> const std::vector<double>& {
+  const auto column_index = [&](const std::string& col, const std::string& key, int line) -> std::size_t {
     const int i = detail::find_key(raw, col);
-    if (i == -2) throw InputError(m.file, line, "streams." + s.name + "." + key, "column '" + col + "' is ambiguous in " + s.file + ": prefix its type");
+    if (i == -2)
+      throw InputError(m.file, line, "streams." + s.name + "." + key,
+                       "column '" + col + "' is ambiguous in " + s.file + ": it may be " +
+                           detail::key_candidates(raw, col) + "; write one of these keys (or the ID form in brackets)");
     if (i < 0) missing(col, key, line);
     raw.check_numeric(static_cast<std::size_t>(i), s.file);
-    return raw.cols[static_cast<std::size_t>(i)];
+    used[static_cast<std::size_t>(i)] = true;
+    return static_cast<std::size_t>(i);
+  };
+  const auto column = [&](const std::string& col, const std::string& key, int line) -> const std::vector<double>& {
+    return raw.cols[column_index(col, key, line)];
   };
   const std::size_t n = raw.lines.size();
   if (n == 0) throw InputError(s.file, 0, "", "the file has no data rows");
   // Time.
+  const std::string time_column = s.time_column.empty() ? raw.time_key : s.time_column;
   std::vector<double> t;
-  if (s.format == "ati" && s.time_column == "sequence") {
+  if (s.format == "ati" && time_column == "sequence") {
     if (raw.derived_time.empty())
       throw InputError(s.file, 0, "RDT Sequence", "time from the sequence needs an RDT sample rate in the metadata rows");
     t = raw.derived_time;
   } else {
-    t = column(s.time_column, "time", s.line);
+    t = column(time_column, "time", s.line);
     for (double& v : t) v *= s.time_unit;
   }
   // Mapped columns.
@@ -67,37 +77,65 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
     src.push_back(&column(c.column, "columns." + c.canonical, c.line));
     d.names.push_back(c.canonical);
   }
-  std::vector<const std::vector<double>*> quat;
+  // Attitude: a quaternion's w, x, y, z columns, or a rigid body's (quaternion or Euler angles).
+  std::vector<const std::vector<double>*> quat;  // w, x, y, z; or Euler angles in `euler` order
+  std::vector<const std::vector<double>*> body;  // every cell of the rigid body (exact zeros: untracked)
+  std::string euler, attitude_key;
+  QuaternionMap frame;
   if (s.quaternion) {
+    frame = *s.quaternion;
+    attitude_key = s.quaternion->w;
+    if (const auto* e = detail::euler_body(raw, *s.quaternion))
+      throw InputError(m.file, s.quaternion->line, "streams." + s.name + ".quaternion",
+                       s.file + " holds Euler angles (" + e->axes + ") for rigid body '" + e->name +
+                           "', not quaternions: map it with `rigid_body: " + e->name + "`");
     for (const auto* k : {&s.quaternion->w, &s.quaternion->x, &s.quaternion->y, &s.quaternion->z})
       quat.push_back(&column(*k, "quaternion", s.quaternion->line));
-    for (const char* k : {"roll", "pitch", "contact_yaw"}) d.names.emplace_back(k);
+  } else if (s.rigid_body) {
+    const detail::RigidBody& b = detail::find_rigid_body(raw, *s.rigid_body, m.file, "streams." + s.name + ".rigid_body");
+    frame.frame = "motive";
+    frame.wall_yaw = s.rigid_body->wall_yaw;
+    attitude_key = raw.keys[b.rotation[0]];
+    if (b.axes.size() == 3) euler = b.axes;
+    for (const char a : std::string(euler.empty() ? "WXYZ" : euler))
+      quat.push_back(&raw.cols[b.rotation[b.axes.find(a)]]);
+    for (std::size_t c : b.rotation) used[c] = true;
+    for (std::size_t c : b.position) body.push_back(&raw.cols[c]);
+    for (const auto* c : quat) body.push_back(c);
   }
+  if (!quat.empty())
+    for (const char* k : {"roll", "pitch", "contact_yaw"}) d.names.emplace_back(k);
   d.values.resize(d.names.size());
-  const bool blanks_are_dropouts = s.format == "motive";
-  std::size_t dropouts = 0;
+  const bool motive = s.format == "motive";
+  if (motive && s.quaternion) body = quat;
+  std::size_t dropouts = 0, untracked = 0;
   for (std::size_t r = 0; r < n; ++r) {
     const int line = raw.lines[r];
-    if (!std::isfinite(t[r])) throw InputError(s.file, line, s.time_column, "time is NaN or empty");
+    if (!std::isfinite(t[r])) throw InputError(s.file, line, time_column, "time is NaN or empty");
     bool ok = true;
     for (std::size_t c = 0; c < src.size() && ok; ++c) ok = std::isfinite((*src[c])[r]);
     for (std::size_t c = 0; c < quat.size() && ok; ++c) ok = std::isfinite((*quat[c])[r]);
     if (!ok) {
-      if (blanks_are_dropouts) {
+      if (motive) {  // blank cells: occluded
         ++dropouts;
         continue;
       }
       for (std::size_t c = 0; c < src.size(); ++c)
         if (!std::isfinite((*src[c])[r])) throw InputError(s.file, line, s.columns[c].column, "NaN, infinite or empty value");
-      throw InputError(s.file, line, s.quaternion->w, "NaN, infinite or empty quaternion value");
+      throw InputError(s.file, line, attitude_key, "NaN, infinite or empty quaternion value");
+    }
+    // Motive writes a rigid body it does not track as exact zeros (0.000000, -0.000000).
+    if (!body.empty() && std::all_of(body.begin(), body.end(), [&](const auto* c) { return (*c)[r] == 0; })) {
+      ++untracked;
+      continue;
     }
     if (!d.t.empty() && !(t[r] + s.clock_offset > d.t.back()))
-      throw InputError(s.file, line, s.time_column, "time does not increase: " + num(t[r]) + " after " +
-                                                        num(d.t.back() - s.clock_offset));
+      throw InputError(s.file, line, time_column, "time does not increase: " + num(t[r]) + " after " +
+                                                      num(d.t.back() - s.clock_offset));
     // Finite cells can still overflow once shifted or scaled (1e308 * 10): never an infinity in
     // the stream (the resampling would drop those rows without a word).
     if (!std::isfinite(t[r] + s.clock_offset))
-      throw InputError(s.file, line, s.time_column, "time " + num(t[r]) + " s + clock_offset overflows");
+      throw InputError(s.file, line, time_column, "time " + num(t[r]) + " s + clock_offset overflows");
     d.t.push_back(t[r] + s.clock_offset);
     for (std::size_t c = 0; c < src.size(); ++c) {
       const double v = s.columns[c].scale * (*src[c])[r] + s.columns[c].offset;
@@ -106,12 +144,14 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
                          "scale * " + num((*src[c])[r]) + " + offset overflows (column mapped to " + s.columns[c].canonical + ")");
       d.values[c].push_back(v);
     }
-    if (s.quaternion) {
-      const double qmax = std::max({std::abs((*quat[0])[r]), std::abs((*quat[1])[r]), std::abs((*quat[2])[r]),
-                                    std::abs((*quat[3])[r])});
-      if (!(qmax > 0)) throw InputError(s.file, line, s.quaternion->w, "the quaternion is zero (no attitude)");
+    if (!quat.empty()) {
+      std::array<double, 4> q{};
+      if (!euler.empty()) q = euler_to_quaternion(euler, {(*quat[0])[r], (*quat[1])[r], (*quat[2])[r]});
+      else q = {(*quat[0])[r], (*quat[1])[r], (*quat[2])[r], (*quat[3])[r]};
+      const double qmax = std::max({std::abs(q[0]), std::abs(q[1]), std::abs(q[2]), std::abs(q[3])});
+      if (!(qmax > 0)) throw InputError(s.file, line, attitude_key, "the quaternion is zero (no attitude)");
       double roll, pitch, yaw;
-      quaternion_to_euler(*s.quaternion, (*quat[0])[r], (*quat[1])[r], (*quat[2])[r], (*quat[3])[r], &roll, &pitch, &yaw);
+      quaternion_to_euler(frame, q[0], q[1], q[2], q[3], &roll, &pitch, &yaw);
       const std::size_t b = src.size();
       d.values[b].push_back(roll);
       d.values[b + 1].push_back(pitch);
@@ -119,12 +159,14 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
     }
   }
   if (dropouts) d.warnings.push_back(std::to_string(dropouts) + " occluded sample(s) (blank cells)");
-  if (d.t.size() < 2) throw InputError(s.file, 0, "", "fewer than two usable samples");
-  for (const auto& k : raw.keys) {
-    bool used = k == s.time_column;
-    for (const auto& c : s.columns) used = used || c.column == k || k.ends_with("/" + c.column);
-    if (!used) d.ignored.push_back(s.name + ":" + k);
-  }
+  if (untracked) d.warnings.push_back(std::to_string(untracked) + " untracked sample(s) (the rigid body written as exact zeros)");
+  if (d.t.size() < 2)
+    throw InputError(s.file, 0, attitude_key,
+                     untracked ? "fewer than two usable samples: the rigid body is untracked (exact zeros) in " +
+                                     std::to_string(untracked) + " of " + std::to_string(n) + " frames"
+                               : "fewer than two usable samples");
+  for (std::size_t k = 0; k < raw.keys.size(); ++k)
+    if (!used[k]) d.ignored.push_back(s.name + ":" + raw.keys[k]);
   const double dt = median_step(d.t);
   d.max_gap = m.max_gap > 0 ? m.max_gap : 3.0 * dt;
   return d;

@@ -53,18 +53,48 @@ void add_row(RawTable& t, std::span<const std::string_view> cells, int line, con
   t.lines.push_back(line);
 }
 
+namespace {
+
+/// True when column `i` answers to `key`: its key or alternative key, whole or without its
+/// first part (the Motive type).
+bool answers_to(const RawTable& t, std::size_t i, const std::string& key, bool whole) {
+  for (const std::string* k : {&t.keys[i], i < t.alt_keys.size() ? &t.alt_keys[i] : nullptr}) {
+    if (!k || k->empty()) continue;
+    if (whole) {
+      if (*k == key) return true;
+      continue;
+    }
+    const auto slash = k->find('/');
+    if (slash != std::string::npos && std::string_view(*k).substr(slash + 1) == key) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 int find_key(const RawTable& t, const std::string& key) {
-  if (int i = t.index(key); i >= 0) return i;
-  int found = -1;
-  for (std::size_t i = 0; i < t.keys.size(); ++i) {
-    const std::string& k = t.keys[i];
-    const auto slash = k.find('/');
-    if (slash != std::string::npos && k.substr(slash + 1) == key) {
+  for (const bool whole : {true, false}) {
+    int found = -1;
+    for (std::size_t i = 0; i < t.keys.size(); ++i) {
+      if (!answers_to(t, i, key, whole)) continue;
       if (found >= 0) return -2;  // ambiguous
       found = static_cast<int>(i);
     }
+    if (found >= 0) return found;
   }
-  return found;
+  return -1;
+}
+
+std::string key_candidates(const RawTable& t, const std::string& key) {
+  std::string s;
+  int n = 0;
+  for (std::size_t i = 0; i < t.keys.size(); ++i) {
+    if (!answers_to(t, i, key, true) && !answers_to(t, i, key, false)) continue;
+    if (++n > 6) return s + ", ...";
+    s += (s.empty() ? "" : ", ") + t.keys[i];
+    if (i < t.alt_keys.size() && !t.alt_keys[i].empty()) s += " (" + t.alt_keys[i] + ")";
+  }
+  return s;
 }
 
 }  // namespace wallpush::fit::detail

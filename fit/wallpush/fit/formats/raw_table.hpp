@@ -13,9 +13,21 @@
 
 namespace wallpush::fit::detail {
 
+/// A rigid body of a motion-capture export (Motive): its name, ID and columns (indices into
+/// RawTable::keys). Rotation is a quaternion (axes "XYZW") or Euler angles in rad (axes in
+/// rotation order, e.g. "YXZ", intrinsic); position in m.
+struct RigidBody {
+  std::string name, id;
+  std::string axes;                  ///< component of each rotation column, in file order
+  std::vector<std::size_t> rotation; ///< 4 (quaternion) or 3 (Euler) columns
+  std::vector<std::size_t> position; ///< X, Y, Z columns (may be empty)
+};
+
 /// A file's columns by key, as read (before mapping). Cells that are empty are NaN.
 struct RawTable {
   std::vector<std::string> keys;
+  std::vector<std::string> alt_keys; ///< per column, another key it answers to ("" = none; Motive: by ID)
+  std::vector<RigidBody> bodies;     ///< rigid bodies (Motive)
   std::vector<std::vector<double>> cols;
   std::vector<int> lines;           ///< file line of each row
   std::vector<std::string> notes;   ///< format-specific remarks (lost packets, faults)
@@ -35,6 +47,7 @@ struct RawTable {
   void size_columns() {
     cols.resize(keys.size());
     bad.resize(keys.size(), {0, ""});
+    alt_keys.resize(keys.size());
   }
 
   int index(const std::string& key) const {
@@ -55,9 +68,12 @@ struct RawTable {
 void add_row(RawTable& t, std::span<const std::string_view> cells, int line, const std::string& file,
              std::size_t first_cell = 0);
 
-/// Looks a mapped column up: its index, -1 when absent, -2 when ambiguous. Motive keys may
-/// leave out the type ("Box/Rotation/X") when that is unambiguous.
+/// Looks a mapped column up by its key or alternative key: its index, -1 when absent, -2 when
+/// ambiguous. Motive keys may leave out the type ("Box/Rotation/X") when that is unambiguous.
 int find_key(const RawTable& t, const std::string& key);
+
+/// The columns an ambiguous `key` could mean, for the message: "key (alternative key)", at most 6.
+std::string key_candidates(const RawTable& t, const std::string& key);
 
 /// Lower-case copy (ASCII).
 std::string lower(std::string_view s);

@@ -1,0 +1,235 @@
+// tests/fit/test_real_files.cpp: the readers on real instrument exports (issue 15, point 1):
+// the files in ../shared/realfiles (beside the project, never copied into it; SOURCES.md lists
+// their origin and layout quirks). Each test asserts numbers read from its file (rows, first and
+// last time, known cells, attitudes), or the one-line refusal of a file that cannot be read.
+// Skipped, with a message, when the folder is absent.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include "cli_util.hpp"
+#include "fit_test_util.hpp"
+#include "wallpush/fit/formats/motive.hpp"
+#include "wallpush/fit/streams.hpp"
+
+namespace wallpush::fit {
+namespace {
+
+namespace fs = std::filesystem;
+using test::expect_input_error;
+using test::TempDir;
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+/// A file of ../shared/realfiles (folder/name).
+std::string real(const std::string& name) { return std::string(WALLPUSH_REALFILES) + "/" + name; }
+
+#define SKIP_WITHOUT_REALFILES()                                                                            \
+  if (!fs::is_directory(WALLPUSH_REALFILES))                                                                \
+  GTEST_SKIP() << "the real instrument files are not here (" << WALLPUSH_REALFILES                           \
+               << " is absent): these tests need the shared folder beside the project"
+
+const char* kHmv = "motive/hmv_motive1.21_quat_m_crlf_rbmarkers.csv";
+const char* kRbm = "motive/rbm_motive1.22_euler_mm_2rb_markers.csv";
+const char* kPad = "motive/saito_motive1.24_eulerYXZ_mm_local_ja-PM_crlf_NormalPad.csv";
+const char* kHop = "motive/saito_motive1.24_eulerYXZ_mm_local_ja-PM_crlf_WshipHopping.csv";
+const char* kOlin = "motive/olin_legacy_format1.1_rowtyped_crlf.csv";
+
+/// One stream of `file` (absolute) with the YAML lines `spec` (indented four spaces).
+struct OneStream {
+  TempDir d;
+  Mapping m;
+  OneStream(const std::string& file, const std::string& format, const std::string& spec) {
+    m = load_mapping(d.write("map.yaml", "streams:\n  s:\n    file: " + file + "\n    format: " + format + "\n" + spec));
+  }
+  StreamData read() const { return read_stream(m, m.streams[0]); }
+};
+
+/// A column of a RawTable by key (the test fails when it is absent or ambiguous).
+const std::vector<double>& col(const detail::RawTable& t, const std::string& key) {
+  const int i = detail::find_key(t, key);
+  EXPECT_GE(i, 0) << key;
+  static const std::vector<double> none;
+  return i >= 0 ? t.cols[static_cast<std::size_t>(i)] : none;
+}
+
+bool has_note(const std::vector<std::string>& notes, const std::string& part) {
+  for (const auto& n : notes)
+    if (n.find(part) != std::string::npos) return true;
+  return false;
+}
+
+// ---- OptiTrack Motive -------------------------------------------------------------------------
+
+TEST(RealMotive, Format121QuaternionMetresUnlabelledRowsQuotedIdsAndExtraColumns) {
+  SKIP_WITHOUT_REALFILES();
+  const detail::RawTable t = detail::read_motive(real(kHmv));
+  EXPECT_EQ(t.time_key, "Time");  // 1.21 writes "Time", not "Time (Seconds)"
+  ASSERT_EQ(t.lines.size(), 250u);
+  EXPECT_EQ(t.cols[0].front(), 0.0);
+  EXPECT_DOUBLE_EQ(t.cols[0].back(), 2.075);
+  ASSERT_EQ(t.bodies.size(), 1u);
+  EXPECT_EQ(t.bodies[0].name, "Rigid Body 1");
+  EXPECT_EQ(t.bodies[0].id, "CF5107FCB3ED11E565670A50E6808782");  // quoted in the file
+  EXPECT_EQ(t.bodies[0].axes, "XYZW");
+  // Metres (Length Units): no scaling; the per-body extras with a blank axis cell are columns.
+  EXPECT_DOUBLE_EQ(col(t, "Rigid Body 1/Position/X")[0], 0.060002);
+  EXPECT_DOUBLE_EQ(col(t, "Rigid Body/CF5107FCB3ED11E565670A50E6808782/Position/Z")[249], 0.076408);
+  EXPECT_DOUBLE_EQ(col(t, "Rigid Body 1/Error Per Marker")[0], 0.000004);
+  EXPECT_DOUBLE_EQ(col(t, "Rigid Body 1_1/Marker Quality")[0], 0.998795);
+  EXPECT_DOUBLE_EQ(col(t, "Rigid Body 1/Rotation/W")[0], -1.0);
+  // W = -1: the sign-flipped identity. Rotation vector about -2 (x, y, z) of frame 0's
+  // (0.000035, 0.000016, -0.000030) in Motive's axes, i.e. roll -7.0e-5, pitch -6.0e-5, yaw
+  // -3.2e-5 rad in wallpush's (x = X, y = -Z, z = Y), by name, by ID and as a quaternion.
+  for (const std::string spec : {"    rigid_body: Rigid Body 1\n", "    rigid_body: {id: CF5107FCB3ED11E565670A50E6808782}\n",
+                                 "    quaternion: {w: Rigid Body 1/Rotation/W, x: Rigid Body 1/Rotation/X, y: Rigid Body "
+                                 "1/Rotation/Y, z: Rigid Body 1/Rotation/Z, frame: motive}\n"}) {
+    const StreamData s = OneStream(real(kHmv), "motive", spec).read();
+    ASSERT_EQ(s.t.size(), 250u) << spec;
+    EXPECT_NEAR(s.t[1], 0.008333, 1e-12);
+    ASSERT_EQ(s.names.size(), 3u);
+    EXPECT_NEAR(s.values[0][0], -7.0e-5, 3e-6) << spec;
+    EXPECT_NEAR(s.values[1][0], -6.0e-5, 3e-6) << spec;
+    EXPECT_NEAR(s.values[2][0], -3.2e-5, 3e-6) << spec;
+  }
+}
+
+TEST(RealMotive, Format122EulerWithoutUnitsOrRotationTypeAndARowOfCommas) {
+  SKIP_WITHOUT_REALFILES();
+  const detail::RawTable t = detail::read_motive(real(kRbm));
+  EXPECT_EQ(t.time_key, "Time (Seconds)");
+  ASSERT_EQ(t.lines.size(), 227u);
+  EXPECT_EQ(t.cols[0].front(), 0.0);
+  EXPECT_DOUBLE_EQ(t.cols[0].back(), 3.766667);
+  ASSERT_EQ(t.bodies.size(), 2u);
+  EXPECT_EQ(t.bodies[1].name, "RigidBody 02");
+  EXPECT_EQ(t.bodies[1].id, "5CDD43C6912211E942374A447B10D786");
+  EXPECT_EQ(t.bodies[0].axes, "XYZ");
+  // No Length Units: millimetres inferred (positions of ~155) and said; degrees to rad.
+  EXPECT_TRUE(has_note(t.notes, "no Length Units: millimetres inferred")) << t.notes.size();
+  EXPECT_TRUE(has_note(t.notes, "Euler angles in the order XYZ"));
+  EXPECT_NEAR(col(t, "RigidBody 01/Position/X")[0], -0.010650912, 1e-15);
+  EXPECT_NEAR(col(t, "RigidBody 02/Position/Z")[0], 0.174712875, 1e-15);
+  EXPECT_NEAR(col(t, "RigidBody 01/Rotation/Y")[0], 29.923708 * kDeg, 1e-15);
+  // Intrinsic XYZ (the axis row's order) through Motive's Y-up frame.
+  const StreamData s = OneStream(real(kRbm), "motive", "    rigid_body: RigidBody 01\n").read();
+  ASSERT_EQ(s.t.size(), 227u);
+  EXPECT_NEAR(median_step(s.t), 1.0 / 60, 1e-6);  // the export rate (the capture was 240 Hz)
+  EXPECT_NEAR(s.values[0][0], -0.0893882060, 1e-8);
+  EXPECT_NEAR(s.values[1][0], 0.0111075447, 1e-8);
+  EXPECT_NEAR(s.values[2][0], 0.5235801427, 1e-8);
+}
+
+TEST(RealMotive, Format124EulerYxzAttitudesPutTheBodysMarkersWhereTheyWereMeasured) {
+  // The convention check on measured data: with Coordinate Space Local the rigid-body marker
+  // columns hold each marker in its body's frame, the Marker columns where the cameras saw it.
+  // The attitude read (Euler YXZ, intrinsic) must carry the first into the second, over a take
+  // that turns the body upside down, for 5 of the 6 markers (the 4th sits 17 mm off its model):
+  // median miss 2.3 mm, 650 of the 652 checks within 10 mm (two at 13 and 30 mm, mid-flip).
+  // Read in another order the same cells miss by a median of 17 mm (XYZ) or 11 mm (ZXY), 471
+  // and 353 of the checks beyond 10 mm, up to 146 mm.
+  SKIP_WITHOUT_REALFILES();
+  const detail::RawTable t = detail::read_motive(real(kHop));
+  ASSERT_EQ(t.lines.size(), 666u);
+  EXPECT_DOUBLE_EQ(t.cols[0].back(), 5.541667);
+  EXPECT_EQ(t.bodies[0].axes, "YXZ");
+  EXPECT_TRUE(has_note(t.notes, "Coordinate Space Local"));
+  const StreamData s = OneStream(real(kHop), "motive", "    rigid_body: RED_WShip\n").read();
+  ASSERT_EQ(s.t.size(), 666u);
+  EXPECT_NEAR(s.values[0][0], -0.9353691873, 1e-8);
+  EXPECT_NEAR(s.values[1][0], -0.0940956000, 1e-8);
+  EXPECT_NEAR(s.values[2][0], -0.0719004213, 1e-8);
+  Eigen::Matrix3d A;  // wallpush from Motive axes: x = X, y = -Z, z = Y
+  A << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  const std::string body = "Rigid Body/RED_WShip/Position/";
+  std::vector<double> misses;
+  for (std::size_t r = 0; r < 666; r += 5) {
+    const Eigen::Matrix3d Rw = (Eigen::AngleAxisd(s.values[2][r], Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(s.values[1][r], Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(s.values[0][r], Eigen::Vector3d::UnitX()))
+                                   .toRotationMatrix();
+    const Eigen::Matrix3d Rm = A.transpose() * Rw * A;
+    const Eigen::Vector3d p(col(t, body + "X")[r], col(t, body + "Y")[r], col(t, body + "Z")[r]);
+    for (const char* m : {"001", "002", "003", "005", "006"}) {
+      const std::string local = std::string("Rigid Body Marker/RED_WShip:Marker ") + m + "/Position/";
+      const std::string seen = std::string("Marker/RED_WShip:Marker ") + m + "/Position/";
+      const Eigen::Vector3d l(col(t, local + "X")[r], col(t, local + "Y")[r], col(t, local + "Z")[r]);
+      const Eigen::Vector3d g(col(t, seen + "X")[r], col(t, seen + "Y")[r], col(t, seen + "Z")[r]);
+      if (!g.allFinite()) continue;  // occluded
+      misses.push_back((p + Rm * l - g).cwiseAbs().maxCoeff());
+    }
+  }
+  ASSERT_EQ(misses.size(), 652u);
+  std::sort(misses.begin(), misses.end());
+  EXPECT_LT(misses[misses.size() / 2], 0.003);
+  EXPECT_GT(misses[misses.size() / 2], 0.001);  // real measurement error, not a copy of the body's pose
+  EXPECT_LT(misses[misses.size() - 3], 0.010);  // all but the two mid-flip outliers
+}
+
+TEST(RealMotive, Format124SharedNameIsAnErrorListingTheIdsAndAnIdSelectsTheBody) {
+  SKIP_WITHOUT_REALFILES();
+  // Two rigid bodies named Red_body (cols 101-106 and 143-148).
+  OneStream by_name(real(kPad), "motive", "    rigid_body: Red_body\n");
+  const InputError e = expect_input_error([&] { by_name.read(); });
+  EXPECT_EQ(e.file(), by_name.m.file);
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.key(), "streams.s.rigid_body");
+  const std::string what = e.what();
+  EXPECT_NE(what.find("B65408EF411911F0E78EDBA142A85DBE"), std::string::npos) << what;
+  EXPECT_NE(what.find("1D37FD0542B911F0E78EDBA142A85EBE"), std::string::npos) << what;
+  const StreamData s =
+      OneStream(real(kPad), "motive", "    rigid_body: {id: 1D37FD0542B911F0E78EDBA142A85EBE}\n").read();
+  ASSERT_EQ(s.t.size(), 647u);
+  EXPECT_DOUBLE_EQ(s.t.back(), 5.383333);
+  EXPECT_NEAR(s.values[0][0], -0.8710808269, 1e-8);
+  EXPECT_NEAR(s.values[1][0], -0.0837994021, 1e-8);
+  EXPECT_NEAR(s.values[2][0], -0.0737812207, 1e-8);
+  // A column named through the shared name is ambiguous, with the ID keys to choose from; the
+  // ID key reads the body's column (mm to m).
+  OneStream amb(real(kPad), "motive", "    columns: {ee_y: Red_body/Position/X}\n");
+  const InputError ea = expect_input_error([&] { amb.read(); });
+  EXPECT_NE(std::string(ea.what()).find("Rigid Body/B65408EF411911F0E78EDBA142A85DBE/Position/X"), std::string::npos)
+      << ea.what();
+  const StreamData x =
+      OneStream(real(kPad), "motive", "    columns: {ee_y: Rigid Body/1D37FD0542B911F0E78EDBA142A85EBE/Position/X}\n").read();
+  EXPECT_NEAR(x.values[0][0], -0.126323326, 1e-15);
+}
+
+TEST(RealMotive, Format124UntrackedBodyWrittenAsZerosIsDropoutsNotAnAttitude) {
+  SKIP_WITHOUT_REALFILES();
+  // small_stone is all exact zeros for the whole take: every frame a dropout, so nothing to read.
+  OneStream s(real(kPad), "motive", "    rigid_body: small_stone\n");
+  const InputError e = expect_input_error([&] { s.read(); });
+  EXPECT_EQ(e.file(), real(kPad));
+  EXPECT_NE(std::string(e.what()).find("untracked (exact zeros) in 647 of 647 frames"), std::string::npos) << e.what();
+  // The same through a quaternion-less column mapping is still the exact zeros the file holds.
+  const detail::RawTable t = detail::read_motive(real(kPad));
+  EXPECT_EQ(col(t, "Rigid Body/CA440411D8B011EFE78EDBA142A854BE/Rotation/Y")[100], 0.0);
+}
+
+TEST(RealMotive, EulerExportMappedAsAQuaternionIsRefusedWithTheWayToMapIt) {
+  SKIP_WITHOUT_REALFILES();
+  OneStream s(real(kHop), "motive",
+              "    quaternion: {w: RED_WShip/Rotation/W, x: RED_WShip/Rotation/X, y: RED_WShip/Rotation/Y, "
+              "z: RED_WShip/Rotation/Z, frame: motive}\n");
+  const InputError e = expect_input_error([&] { s.read(); });
+  EXPECT_NE(std::string(e.what()).find("Euler angles (YXZ)"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("rigid_body: RED_WShip"), std::string::npos) << e.what();
+}
+
+TEST(RealMotive, LegacyRowTypedFormat11IsRefusedInOneLine) {
+  SKIP_WITHOUT_REALFILES();
+  TempDir d;
+  d.write("map.yaml", "streams:\n  s:\n    file: " + real(kOlin) + "\n    format: motive\n    rigid_body: Rigid Body 1\n");
+  const auto r = wallpush::test::run_cli({"fit", "--map", d.file("map.yaml"), "-o", d.file("out"), "-q"});
+  EXPECT_EQ(wallpush::test::refusal_problem(r, real(kOlin) + ":1:", d.path() / "out"), "");
+  EXPECT_NE(r.err.find("legacy row-typed Motive export (format 1.1"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace wallpush::fit

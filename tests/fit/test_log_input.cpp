@@ -295,8 +295,9 @@ TEST(Formats, AtiSequenceJumpBeyondAnyIntegerIsCountedNotCast) {
                                               "    columns: {force_normal: {column: Fz, scale: -1}}\n");
   const Mapping m = load_mapping(map);
   const StreamData s = read_stream(m, m.streams[0]);
-  ASSERT_EQ(s.warnings.size(), 1u);
+  ASSERT_EQ(s.warnings.size(), 2u);
   EXPECT_EQ(s.warnings[0], "1e+69 lost packet(s) (gaps in RDT Sequence)");
+  EXPECT_EQ(s.warnings[1], "time from RDT Sequence / RDT Sample Rate (1000 Hz); the host-clock Time column is not used");
 }
 
 TEST(Formats, HeaderRowsWithoutDataAreAnInputError) {

@@ -15,6 +15,7 @@
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
 #include "wallpush/fit/formats/motive.hpp"
+#include "wallpush/fit/formats/ulog2csv.hpp"
 #include "wallpush/fit/streams.hpp"
 
 namespace wallpush::fit {
@@ -229,6 +230,90 @@ TEST(RealMotive, LegacyRowTypedFormat11IsRefusedInOneLine) {
   const auto r = wallpush::test::run_cli({"fit", "--map", d.file("map.yaml"), "-o", d.file("out"), "-q"});
   EXPECT_EQ(wallpush::test::refusal_problem(r, real(kOlin) + ":1:", d.path() / "out"), "");
   EXPECT_NE(r.err.find("legacy row-typed Motive export (format 1.1"), std::string::npos) << r.err;
+}
+
+// ---- force/torque ------------------------------------------------------------------------------
+
+const char* kAxia = "ati/sarahreade_ati_netft_axia_demo_2026-07-07_18-58-54_FT47397_EXCERPT.csv";
+const char* kRros = "ati/rros_ati_netft_pylogger_ft_113_dupts.csv";
+const char* kRrosEmpty = "ati/rros_ati_netft_pylogger_ft_156_headeronly.csv";
+const char* kNidaq = "ati/navidfeizi_ati_nidaq_Output_badheader_truncated.csv";
+const char* kJr3 = "ati/timbuko_jr3_6axis_Single_Motor_2021_03_15_03_FT.csv";
+
+TEST(RealForceTorque, AtiDemoCsvSeparatorsTrailingFieldHexStatusUnitsAndSequenceTime) {
+  SKIP_WITHOUT_REALFILES();
+  // Before: "row has 11 cells, the header has 10" (every row ends in ", ").
+  const StreamData s =
+      OneStream(real(kAxia), "ati", "    columns: {force_normal: {column: Fz, scale: -1}, force_lateral: Fy, torque_yaw: Tz}\n")
+          .read();
+  ASSERT_EQ(s.t.size(), 20u);
+  // Time from RDTSequence / 100 Hz (607359 .. 607378), not the host clock's repeated ticks.
+  EXPECT_NEAR(s.t.front(), 6073.59, 1e-9);
+  EXPECT_NEAR(s.t.back(), 6073.78, 1e-9);
+  EXPECT_NEAR(median_step(s.t), 0.01, 1e-9);
+  // Values as written (N, N m): the counts per unit 1000000 of the metadata is not applied.
+  EXPECT_DOUBLE_EQ(s.values[0][0], 17.06591);
+  EXPECT_DOUBLE_EQ(s.values[0][19], 17.00284);
+  EXPECT_DOUBLE_EQ(s.values[1][0], -17.46591);
+  EXPECT_DOUBLE_EQ(s.values[2][19], 0.050218);
+  EXPECT_TRUE(has_note(s.warnings, "have decimals, so they are not counts")) << s.warnings.size();
+  EXPECT_TRUE(has_note(s.warnings, "time from RDTSequence / RDT Sample Rate (100 Hz)"));
+  // Both spellings of the sequence name the column; the status (hex, no "0x") is all zero.
+  for (const char* seq : {"RDTSequence", "RDT Sequence"}) {
+    const StreamData q = OneStream(real(kAxia), "ati", std::string("    columns: {force_normal: \"") + seq + "\"}\n").read();
+    EXPECT_DOUBLE_EQ(q.values[0][19], 607378) << seq;
+  }
+  const StreamData st = OneStream(real(kAxia), "ati", "    columns: {force_normal: \"Status (hex)\"}\n").read();
+  EXPECT_EQ(st.values[0][5], 0.0);
+}
+
+TEST(RealForceTorque, PythonLoggerUnitsInNamesCrLfAndADuplicatedRow) {
+  SKIP_WITHOUT_REALFILES();
+  const StreamData s = OneStream(real(kRros), "csv",
+                                 "    time: {column: Time Elapsed (s), unit: s}\n"
+                                 "    columns: {force_normal: {column: Fz (N), scale: -1}, torque_yaw: Tz (Nm)}\n")
+                           .read();
+  ASSERT_EQ(s.t.size(), 5309u);  // 5310 rows, line 1963 repeats line 1962
+  EXPECT_DOUBLE_EQ(s.t.front(), 0.005000114440917969);
+  EXPECT_DOUBLE_EQ(s.t.back(), 22.134000062942505);
+  EXPECT_DOUBLE_EQ(s.values[0][0], 13.097618);
+  EXPECT_DOUBLE_EQ(s.values[0].back(), 12.111856);
+  EXPECT_DOUBLE_EQ(s.values[1][0], 0.083122);
+  EXPECT_TRUE(has_note(s.warnings, "1 duplicated row(s)"));
+}
+
+TEST(RealForceTorque, HeaderOnlyAndShortHeaderLogsAreRefusedInOneLineEach) {
+  SKIP_WITHOUT_REALFILES();
+  TempDir d;
+  const auto refusal = [&](const char* file, const std::string& stream) {
+    d.write("map.yaml", "streams:\n  s:\n    file: " + real(file) + "\n" + stream);
+    return wallpush::test::run_cli({"fit", "--map", d.file("map.yaml"), "-o", d.file("out"), "-q"});
+  };
+  auto r = refusal(kRrosEmpty, "    time: {column: Time Elapsed (s), unit: s}\n    columns: {force_normal: Fz (N)}\n");
+  EXPECT_EQ(wallpush::test::refusal_problem(r, real(kRrosEmpty) + ": the file has no data rows", d.path() / "out"), "");
+  // The NI-DAQ writer's header "Fx,Fy,FzTx,Ty,Tz" (a comma missing) over rows of 6 values: the
+  // first row says so (the truncated last row is never reached).
+  r = refusal(kNidaq, "    time: Fx\n    columns: {force_normal: Fy}\n");
+  EXPECT_EQ(wallpush::test::refusal_problem(
+                r, real(kNidaq) + ":2: row has 6 cells, the header has 5 names (Fx, Fy, FzTx, Ty, Tz)", d.path() / "out"),
+            "");
+}
+
+TEST(RealForceTorque, Jr3UnnamedTimeColumnIsReadAndItsRepeatedZeroTimesRefused) {
+  SKIP_WITHOUT_REALFILES();
+  // ",fx,fy,...": the unnamed first column is "column 1"; its first three times are all 0.0
+  // with different forces, which no reader can order: refused, naming the row.
+  OneStream s(real(kJr3), "csv", "    time: {column: column 1, unit: s}\n    columns: {force_normal: fz}\n");
+  const InputError e = expect_input_error([&] { s.read(); });
+  EXPECT_EQ(e.file(), real(kJr3));
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "column 1");
+  EXPECT_NE(std::string(e.what()).find("time does not increase"), std::string::npos) << e.what();
+  const detail::RawTable t = detail::read_plain(real(kJr3));
+  ASSERT_EQ(t.lines.size(), 465u);
+  EXPECT_EQ(t.keys[0], "column 1");
+  EXPECT_DOUBLE_EQ(t.cols[0].back(), 55.787450537026565);
+  EXPECT_DOUBLE_EQ(col(t, "fz")[0], 0.396728515625);
 }
 
 }  // namespace

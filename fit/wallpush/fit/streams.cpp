@@ -29,6 +29,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// no longer fits an integer or memory, so the mapping is refused with the count.
 constexpr double kMaxSamples = 1e9;
 
+/// True when rows `a` and `b` of `t` hold the same cells (blank cells equal blank cells).
+bool same_row(const RawTable& t, std::size_t a, std::size_t b) {
+  for (const auto& c : t.cols)
+    if (!(c[a] == c[b] || (std::isnan(c[a]) && std::isnan(c[b])))) return false;
+  return true;
+}
+
 }  // namespace
 
 StreamData read_stream(const Mapping& m, const StreamSpec& s) {
@@ -108,7 +115,7 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
   d.values.resize(d.names.size());
   const bool motive = s.format == "motive";
   if (motive && s.quaternion) body = quat;
-  std::size_t dropouts = 0, untracked = 0;
+  std::size_t dropouts = 0, untracked = 0, duplicates = 0, last = 0;
   for (std::size_t r = 0; r < n; ++r) {
     const int line = raw.lines[r];
     if (!std::isfinite(t[r])) throw InputError(s.file, line, time_column, "time is NaN or empty");
@@ -129,6 +136,10 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
       ++untracked;
       continue;
     }
+    if (!d.t.empty() && t[r] + s.clock_offset == d.t.back() && same_row(raw, r, last)) {
+      ++duplicates;  // a logger that wrote one sample twice (Python loggers on a stalled socket)
+      continue;
+    }
     if (!d.t.empty() && !(t[r] + s.clock_offset > d.t.back()))
       throw InputError(s.file, line, time_column, "time does not increase: " + num(t[r]) + " after " +
                                                       num(d.t.back() - s.clock_offset));
@@ -137,6 +148,7 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
     if (!std::isfinite(t[r] + s.clock_offset))
       throw InputError(s.file, line, time_column, "time " + num(t[r]) + " s + clock_offset overflows");
     d.t.push_back(t[r] + s.clock_offset);
+    last = r;
     for (std::size_t c = 0; c < src.size(); ++c) {
       const double v = s.columns[c].scale * (*src[c])[r] + s.columns[c].offset;
       if (!std::isfinite(v))
@@ -159,6 +171,7 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
     }
   }
   if (dropouts) d.warnings.push_back(std::to_string(dropouts) + " occluded sample(s) (blank cells)");
+  if (duplicates) d.warnings.push_back(std::to_string(duplicates) + " duplicated row(s) (the same time and cells as the row before) left out");
   if (untracked) d.warnings.push_back(std::to_string(untracked) + " untracked sample(s) (the rigid body written as exact zeros)");
   if (d.t.size() < 2)
     throw InputError(s.file, 0, attitude_key,

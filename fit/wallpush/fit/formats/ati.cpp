@@ -1,5 +1,5 @@
-// wallpush/fit/formats/ati.cpp: the ATI reader: metadata rows, counts to N and N m, sensor
-// faults and lost packets, time from the sequence.
+// wallpush/fit/formats/ati.cpp: the ATI reader: metadata rows, counts to N and N m (or units as
+// written), sensor faults and lost packets, time from the sequence.
 #include "wallpush/fit/formats/ati.hpp"
 
 #include <cmath>
@@ -21,6 +21,9 @@ RawTable read_ati(const std::string& file) {
       const std::string first = lower(trim_cell(cells.empty() ? std::string_view() : cells[0]));
       if (first.rfind("status", 0) == 0) {
         for (auto c : cells) t.keys.emplace_back(trim_cell(c));
+        if (t.keys.size() > 1 && t.keys.back().empty()) t.keys.pop_back();  // a header ending in a separator
+        t.size_columns();
+        t.hex[0] = true;  // "Status (hex)": hexadecimal with or without "0x"
         header = true;
         return true;
       }
@@ -49,13 +52,38 @@ RawTable read_ati(const std::string& file) {
   const double cpf = find_meta("counts per unit force").value_or(1.0);
   const double cpt = find_meta("counts per unit torque").value_or(1.0);
   const auto rate = find_meta("sample rate");
+  // Counts or units: ATI's manuals describe Fx..Tz as counts (divide by the counts per unit),
+  // but the demo program writes them already in N and N m ("13.82354") beside a counts per unit
+  // of 1000000. Counts are integers: cells with decimals are taken as units as written.
+  std::vector<std::size_t> ft;
+  bool integers = true;
   for (std::size_t i = 0; i < t.keys.size(); ++i) {
     const std::string& k = t.keys[i];
-    const double d = (k == "Fx" || k == "Fy" || k == "Fz") ? cpf : (k == "Tx" || k == "Ty" || k == "Tz") ? cpt : 1.0;
-    if (d != 1.0)
-      for (double& v : t.cols[i]) v /= d;
+    if (k.size() != 2 || (k[0] != 'F' && k[0] != 'T') || (k[1] != 'x' && k[1] != 'y' && k[1] != 'z')) continue;
+    ft.push_back(i);
+    for (double v : t.cols[i]) integers = integers && !(std::isfinite(v) && v != std::floor(v));
   }
-  const int seq = t.index("RDT Sequence");
+  if (!ft.empty() && (cpf != 1.0 || cpt != 1.0)) {
+    if (integers) {
+      for (std::size_t i : ft)
+        for (double& v : t.cols[i]) v /= t.keys[i][0] == 'F' ? cpf : cpt;
+      t.notes.push_back("Fx..Tz are integer counts: divided by the counts per unit force " + num(cpf) + " and torque " +
+                        num(cpt));
+    } else {
+      t.notes.push_back("Fx..Tz have decimals, so they are not counts: read as N and N m as written (the counts per "
+                        "unit force " + num(cpf) + " and torque " + num(cpt) + " not applied)");
+    }
+  }
+  // "RDT Sequence" or "RDTSequence" (the demo program writes both): either name finds it.
+  int seq = -1;
+  for (std::size_t i = 0; i < t.keys.size() && seq < 0; ++i) {
+    std::string k = lower(t.keys[i]);
+    std::erase(k, ' ');
+    if (k == "rdtsequence") {
+      seq = static_cast<int>(i);
+      t.alt_keys[i] = t.keys[i] == "RDT Sequence" ? "RDTSequence" : "RDT Sequence";
+    }
+  }
   if (seq >= 0 && !t.lines.empty()) {
     const auto& s = t.cols[static_cast<std::size_t>(seq)];
     double lost = 0;  // a double: sequence cells can be any number
@@ -92,6 +120,11 @@ RawTable read_ati(const std::string& file) {
       t.derived_time.resize(s.size());
       for (std::size_t r = 0; r < s.size(); ++r) t.derived_time[r] = s[r] / *rate;
       t.time_key = "sequence";
+      // The Time column is the receiving computer's clock (hh:mm:ss.mmm in 15.6 ms ticks on
+      // Windows: repeated values), so the sensor's sequence is the time.
+      if (t.index("Time") >= 0)
+        t.notes.push_back("time from " + t.keys[static_cast<std::size_t>(seq)] + " / RDT Sample Rate (" + num(*rate) +
+                          " Hz); the host-clock Time column is not used");
     }
   }
   if (t.time_key.empty()) t.time_key = "Time";

@@ -27,21 +27,30 @@ std::string num(double v) {
 void add_row(RawTable& t, std::span<const std::string_view> cells, int line, const std::string& file,
              std::size_t first_cell) {
   t.size_columns();
+  // Rows ending in a separator (ATI's demo: every row ends in ", "): one blank cell more.
+  if (cells.size() == first_cell + t.keys.size() + 1 && trim_cell(cells.back()).empty()) cells = cells.first(cells.size() - 1);
   // Short rows (trailing empty cells dropped by some exporters) are padded with NaN.
   if (cells.size() > first_cell + t.keys.size()) {
     throw InputError(file, line, "", "row has " + std::to_string(cells.size()) + " cells, the header has " +
-                                         std::to_string(first_cell + t.keys.size()));
+                                         std::to_string(first_cell + t.keys.size()) + " names (" + t.key_list() +
+                                         "): a name is missing from the header, or rows and header disagree");
   }
   for (std::size_t i = 0; i < t.keys.size(); ++i) {
     double v = std::numeric_limits<double>::quiet_NaN();
-    if (first_cell + i < cells.size() && !parse_cell(cells[first_cell + i], &v)) {
-      // Hexadecimal status words ("0x00000000", at most 64 bits) are numbers too.
+    if (first_cell + i < cells.size() && (t.hex[i] || !parse_cell(cells[first_cell + i], &v))) {
+      // Hexadecimal status words ("0x00000000", at most 64 bits; in a hex column also without
+      // the "0x": ATI's demo writes "0002A000") are numbers too.
       const std::string_view c = trim_cell(cells[first_cell + i]);
+      if (c.empty()) {  // a blank cell of a hex column: missing, like any blank cell
+        t.cols[i].push_back(v);
+        continue;
+      }
+      const bool prefix = c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X');
+      const std::string_view digits = prefix ? c.substr(2) : t.hex[i] ? c : std::string_view();
       std::uint64_t word = 0;
-      const auto hex = c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X')
-                           ? std::from_chars(c.data() + 2, c.data() + c.size(), word, 16)
-                           : std::from_chars_result{c.data(), std::errc::invalid_argument};
-      if (hex.ec == std::errc() && hex.ptr == c.data() + c.size()) {
+      const auto hex = !digits.empty() ? std::from_chars(digits.data(), digits.data() + digits.size(), word, 16)
+                                       : std::from_chars_result{c.data(), std::errc::invalid_argument};
+      if (hex.ec == std::errc() && hex.ptr == digits.data() + digits.size()) {
         v = static_cast<double>(word);
       } else {
         v = std::numeric_limits<double>::quiet_NaN();  // an error only if the mapping uses this column (check_numeric)

@@ -35,6 +35,7 @@ struct RawTable {
   double time_unit = 1.0;           ///< default unit of that column, s
   std::vector<double> derived_time; ///< a time the format computes itself (ATI sequence / rate)
   std::vector<std::pair<int, std::string>> bad;  ///< per column: first cell that is not a number
+  std::vector<bool> hex;            ///< per column: cells are hexadecimal words, "0x" or not (ATI status)
 
   /// Throws for a column used by the mapping that holds a cell that is not a number.
   void check_numeric(std::size_t col, const std::string& file) const {
@@ -48,6 +49,7 @@ struct RawTable {
     cols.resize(keys.size());
     bad.resize(keys.size(), {0, ""});
     alt_keys.resize(keys.size());
+    hex.resize(keys.size(), false);
   }
 
   int index(const std::string& key) const {
@@ -64,7 +66,8 @@ struct RawTable {
 };
 
 /// Appends a data row (cells from `first_cell` on); cells that are not numbers are noted (an
-/// error only when the mapping uses their column), hexadecimal status words are numbers.
+/// error only when the mapping uses their column), hexadecimal status words are numbers. A
+/// blank cell after the last column (rows ending in a separator) is not a cell.
 void add_row(RawTable& t, std::span<const std::string_view> cells, int line, const std::string& file,
              std::size_t first_cell = 0);
 

@@ -8,7 +8,9 @@
 
 namespace wallpush::fit::detail {
 
-/// A header row of column names, then data rows (short rows padded with NaN).
+/// A header row of column names, then data rows (short rows padded with NaN). An unnamed
+/// column is called "column N" (1-based), noted; a header ending in a separator loses its
+/// blank last name (add_row then drops the rows' blank last cell).
 RawTable read_plain(const std::string& file);
 
 }  // namespace wallpush::fit::detail

@@ -316,5 +316,90 @@ TEST(RealForceTorque, Jr3UnnamedTimeColumnIsReadAndItsRepeatedZeroTimesRefused) 
   EXPECT_DOUBLE_EQ(col(t, "fz")[0], 0.396728515625);
 }
 
+// ---- PX4 ulog2csv -------------------------------------------------------------------------------
+
+const char* kStanford = "ulog2csv/stanfordmsl_2021_FlightTest02_03_21_15_";
+const char* kInsFusion = "ulog2csv/insfusion_2018_09_26_14_";
+
+TEST(RealUlog2csv, OldLayoutCrLfRatesInTheAttitudeTopicAndFloatSecondFields) {
+  SKIP_WITHOUT_REALFILES();
+  const std::string att = real(std::string(kInsFusion) + "vehicle_attitude_0.csv");
+  const StreamData a = OneStream(att, "ulog2csv",
+                                 "    quaternion: {w: \"q[0]\", x: \"q[1]\", y: \"q[2]\", z: \"q[3]\", frame: frd}\n"
+                                 "    columns: {roll_rate: rollspeed}\n")
+                           .read();
+  ASSERT_EQ(a.t.size(), 3685u);
+  EXPECT_DOUBLE_EQ(a.t.front(), 38.428105);  // integer us since boot
+  EXPECT_DOUBLE_EQ(a.t.back(), 85.56556);
+  EXPECT_NEAR(median_step(a.t), 0.011626, 0.0005);  // the attitude topic's own rate, about 86 Hz
+  EXPECT_DOUBLE_EQ(a.values[0][0], -0.000929156);
+  // q = (0.999374, -0.00496929, -0.021949, 0.0272891), w first, FRD: ZYX angles of A R A with
+  // A = diag(1, -1, -1) (wallpush's FLU: pitch and yaw change sign).
+  EXPECT_NEAR(a.values[1][0], -0.0111411249, 1e-9);
+  EXPECT_NEAR(a.values[2][0], 0.0436131499, 1e-9);
+  EXPECT_NEAR(a.values[3][0], -0.0548418107, 1e-9);
+  const StreamData s = OneStream(real(std::string(kInsFusion) + "sensor_combined_0.csv"), "ulog2csv",
+                                 "    columns: {force_normal: gyro_integral_dt, force_lateral: magnetometer_timestamp_relative}\n")
+                           .read();
+  ASSERT_EQ(s.t.size(), 10427u);
+  EXPECT_NEAR(median_step(s.t), 0.004, 1e-6);  // 250 Hz
+  EXPECT_DOUBLE_EQ(s.values[0][0], 0.004001);  // float seconds in this PX4 generation
+  EXPECT_DOUBLE_EQ(s.values[1][0], -4741);     // negative relative timestamps are numbers
+}
+
+TEST(RealUlog2csv, NewLayoutIntegerMicrosecondFieldsAndInfTokensInUnusedColumns) {
+  SKIP_WITHOUT_REALFILES();
+  const StreamData s = OneStream(real(std::string(kStanford) + "sensor_combined_0.csv"), "ulog2csv",
+                                 "    columns: {force_normal: {column: gyro_integral_dt, scale: 1e-6}}\n")
+                           .read();
+  ASSERT_EQ(s.t.size(), 5243u);
+  EXPECT_DOUBLE_EQ(s.t.front(), 317.88843);
+  EXPECT_DOUBLE_EQ(s.t.back(), 351.695871);
+  EXPECT_NEAR(s.values[0][0], 0.005075, 1e-15);  // integer us in this PX4 generation
+  // vxy_max, vz_max, hagl_min, hagl_max hold "inf" in every row: unused, they do not matter;
+  // mapped, they are refused with the row and column.
+  const std::string pos = real(std::string(kStanford) + "vehicle_local_position_0.csv");
+  const StreamData p = OneStream(pos, "ulog2csv", "    columns: {ee_y: y}\n").read();
+  ASSERT_EQ(p.t.size(), 248u);
+  EXPECT_DOUBLE_EQ(p.values[0][0], 0.013152827);
+  EXPECT_NEAR(median_step(p.t), 0.1015, 0.001);  // about 10 Hz
+  const InputError e = expect_input_error([&] { OneStream(pos, "ulog2csv", "    columns: {ee_y: vxy_max}\n").read(); });
+  EXPECT_EQ(e.file(), pos);
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.key(), "vxy_max");
+}
+
+TEST(RealUlog2csv, DropoutsSplitTheFlightIntoManySegmentsAndTheSuggestedMaxGapJoinsThem) {
+  // Before: 39 segments and no hint. The topics stand in for the canonical columns (this is a
+  // hover flight, not a push): what is tested is where the log splits.
+  SKIP_WITHOUT_REALFILES();
+  const auto mapping = [](const std::string& max_gap) {
+    const std::string f = real(kStanford);
+    return max_gap + "streams:\n"
+           "  att:\n    file: " + f + "vehicle_attitude_0.csv\n    format: ulog2csv\n"
+           "    quaternion: {w: \"q[0]\", x: \"q[1]\", y: \"q[2]\", z: \"q[3]\", frame: frd}\n"
+           "  act:\n    file: " + f + "actuator_outputs_0.csv\n    format: ulog2csv\n"
+           "    columns: {thrust: \"output[0]\", torque_roll: \"output[1]\", torque_pitch: \"output[2]\", "
+           "torque_yaw: \"output[3]\", contact_pitch: {column: \"output[4]\", scale: 0}}\n"
+           "  sens:\n    file: " + f + "sensor_combined_0.csv\n    format: ulog2csv\n"
+           "    columns: {force_normal: \"accelerometer_m_s2[0]\", force_lateral: \"accelerometer_m_s2[1]\", "
+           "force_vertical: \"accelerometer_m_s2[2]\"}\n";
+  };
+  TempDir d;
+  const Log split = read_mapped_log(load_mapping(d.write("map.yaml", mapping(""))));
+  EXPECT_GT(split.segments.size(), 20u);
+  std::string hint;
+  for (const auto& w : split.warnings)
+    if (w.find("`max_gap: ") != std::string::npos) hint = w;
+  // The 4 dropouts (1.02, 0.49, 0.47, 0.31 s) in each of the 3 topics: 12 steps; the next
+  // longest is 0.142 s, so 1.1 times it: 0.16 s.
+  EXPECT_NE(hint.find("with `max_gap: 0.16` (s) it would split only at the 12 stream step(s) of 0.31"), std::string::npos)
+      << hint;
+  const Log joined = read_mapped_log(load_mapping(d.write("map2.yaml", mapping("max_gap: 0.16\n"))));
+  EXPECT_GE(joined.segments.size(), 3u);
+  EXPECT_LE(joined.segments.size(), 5u);
+  EXPECT_GT(joined.size(), 0.9 * split.size());
+}
+
 }  // namespace
 }  // namespace wallpush::fit

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include "wallpush/error.hpp"
@@ -34,6 +35,32 @@ bool same_row(const RawTable& t, std::size_t a, std::size_t b) {
   for (const auto& c : t.cols)
     if (!(c[a] == c[b] || (std::isnan(c[a]) && std::isnan(c[b])))) return false;
   return true;
+}
+
+/// More segments than this and the log's warnings suggest a max_gap (max_gap_hint).
+constexpr std::size_t kSegmentsBeforeHint = 5;
+
+/// A `max_gap` that would split the log only at its dropouts, as the end of a message ("; with
+/// `max_gap: 0.16` ..."), or "" when there is nothing to suggest. The streams' steps longer than
+/// their max_gap (what splits the log now), longest first, are cut after the k-th (k <= 20)
+/// where one step is most times the next (dropouts against timing jitter); the suggestion is
+/// 1.1 times the longest step left joined, rounded up to 2 significant digits, s.
+std::string max_gap_hint(const std::vector<StreamData>& data) {
+  std::vector<double> steps;
+  for (const auto& d : data)
+    for (std::size_t i = 1; i < d.t.size(); ++i)
+      if (d.t[i] - d.t[i - 1] > d.max_gap) steps.push_back(d.t[i] - d.t[i - 1]);
+  if (steps.size() < 2) return "";
+  std::sort(steps.begin(), steps.end(), std::greater<>());
+  std::size_t k = 1;
+  for (std::size_t j = 2; j < std::min<std::size_t>(steps.size(), 21); ++j)
+    if (steps[j - 1] / steps[j] > steps[k - 1] / steps[k]) k = j;
+  const double digit = std::pow(10.0, std::floor(std::log10(1.1 * steps[k])) - 1);
+  double gap = std::ceil(1.1 * steps[k] / digit) * digit;
+  if (!(gap < steps[k - 1])) gap = 0.5 * (steps[k] + steps[k - 1]);
+  return "; with `max_gap: " + num(gap) + "` (s) it would split only at the " + std::to_string(k) +
+         " stream step(s) of " + num(steps[k - 1]) + " to " + num(steps[0]) + " s (the next longest is " +
+         num(steps[k]) + " s)";
 }
 
 }  // namespace
@@ -310,7 +337,15 @@ Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
   // Clamped before the cast: min_segment may be any finite number of seconds.
   const auto min_samples = static_cast<std::size_t>(std::clamp(m.min_segment / h, 10.0, kMaxSamples + 1));
   log.segments = split_at_gaps(log.t, 1.5 * h, min_samples, &log.warnings);
-  if (log.segments.empty()) throw InputError(m.file, 0, "streams", "no gap-free segment of at least " + num(m.min_segment) + " s");
+  // Many segments: logging dropouts and timing jitter both split the log; say which max_gap
+  // would split it at the dropouts only.
+  const std::string hint =
+      log.segments.empty() || log.segments.size() > kSegmentsBeforeHint ? max_gap_hint(data) : "";
+  if (log.segments.empty())
+    throw InputError(m.file, 0, m.max_gap > 0 ? "max_gap" : "streams",
+                     "no gap-free segment of at least " + num(m.min_segment) + " s" + hint);
+  if (!hint.empty())
+    log.warnings.push_back("the log splits into " + std::to_string(log.segments.size()) + " segments" + hint);
   return log;
 }
 

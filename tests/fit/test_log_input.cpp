@@ -3,6 +3,7 @@
 // offsets and the bad-log errors (file, row, column).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -352,6 +353,61 @@ TEST(Formats, ScaledValuesThatOverflowAndZeroQuaternionsAreErrors) {
   const StreamData s = read_stream(m2, m2.streams[0]);
   EXPECT_NEAR(s.values[1][2], -0.2, 1e-9);
   EXPECT_NEAR(s.values[1][1], -0.2, 1e-9);
+}
+
+TEST(Formats, MotiveRotationTypeMustAgreeWithTheAxisRow) {
+  // Line 1's Rotation Type names the Euler order; the axis row lists the rotation columns in
+  // that order (issue 15): a file where they disagree cannot be read either way.
+  TempDir d;
+  const auto take = [](const char* type, const char* axes) {
+    return std::string("Format Version,1.24,Rotation Type,") + type +
+           ",Length Units,Meters\n\n,Type,Rigid Body,Rigid Body,Rigid Body,Rigid Body,Rigid Body,Rigid Body\n"
+           ",Name,Box,Box,Box,Box,Box,Box\n,ID,7,7,7,7,7,7\n,,Rotation,Rotation,Rotation,Position,Position,Position\n"
+           "Frame,Time (Seconds)," + axes + ",X,Y,Z\n0,0,10,20,30,1,2,3\n1,0.01,10,20,30,1,2,3\n2,0.02,0,0,0,0,0,0\n"
+           "3,0.03,10,20,30,1,2,3\n";
+  };
+  const std::string map = d.write("map.yaml", "streams:\n  m:\n    file: take.csv\n    format: motive\n"
+                                              "    rigid_body: {id: \"7\"}\n");
+  const Mapping m = load_mapping(map);
+  d.write("take.csv", take("YXZ", "X,Y,Z"));
+  const InputError e = expect_input_error([&] { read_stream(m, m.streams[0]); });
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_EQ(e.key(), "Rotation Type");
+  EXPECT_NE(std::string(e.what()).find("in the order XYZ"), std::string::npos) << e.what();
+  // Agreeing: ZXY intrinsic, 10/20/30 degrees about Z, X, Y; frame 2 (exact zeros) untracked.
+  d.write("take.csv", take("ZXY", "Z,X,Y"));
+  const StreamData s = read_stream(m, m.streams[0]);
+  ASSERT_EQ(s.t.size(), 3u);
+  EXPECT_NEAR(s.t[2], 0.03, 1e-15);
+  const Eigen::Matrix3d Rm = (Eigen::AngleAxisd(10 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(20 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()) *
+                              Eigen::AngleAxisd(30 * std::numbers::pi / 180, Eigen::Vector3d::UnitY()))
+                                 .toRotationMatrix();
+  Eigen::Matrix3d A;  // wallpush from Motive axes: x = X, y = -Z, z = Y
+  A << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  const Eigen::Matrix3d Rw = A * Rm * A.transpose();
+  EXPECT_NEAR(s.values[0][0], std::atan2(Rw(2, 1), Rw(2, 2)), 1e-12);
+  EXPECT_NEAR(s.values[1][0], std::asin(-Rw(2, 0)), 1e-12);
+  EXPECT_NEAR(s.values[2][0], std::atan2(Rw(1, 0), Rw(0, 0)), 1e-12);
+  EXPECT_GT(std::abs(s.values[0][0]), 0.1);
+  bool untracked = false;
+  for (const auto& w : s.warnings) untracked = untracked || w.find("1 untracked sample") != std::string::npos;
+  EXPECT_TRUE(untracked);
+}
+
+TEST(Mapping, RigidBodyIsForMotiveStreamsAndNotBesideAQuaternion) {
+  TempDir d;
+  d.write("a.yaml", "streams:\n  s:\n    file: x.csv\n    format: ulog2csv\n    rigid_body: Box\n");
+  InputError e = expect_input_error([&] { load_mapping(d.file("a.yaml")); });
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_NE(std::string(e.what()).find("is for `format: motive` streams"), std::string::npos) << e.what();
+  d.write("b.yaml", "streams:\n  s:\n    file: x.csv\n    format: motive\n"
+                    "    quaternion: {w: a, x: b, y: c, z: d}\n    rigid_body: Box\n");
+  e = expect_input_error([&] { load_mapping(d.file("b.yaml")); });
+  EXPECT_NE(std::string(e.what()).find("either `quaternion` or `rigid_body`"), std::string::npos) << e.what();
+  d.write("c.yaml", "streams:\n  s:\n    file: x.csv\n    format: motive\n    rigid_body: {name: Box, id: \"7\"}\n");
+  e = expect_input_error([&] { load_mapping(d.file("c.yaml")); });
+  EXPECT_NE(std::string(e.what()).find("either `name` or `id`"), std::string::npos) << e.what();
 }
 
 // ---- mapping errors ---------------------------------------------------------------------------

@@ -9,8 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
+
+#include <unistd.h>
 
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
@@ -41,13 +44,24 @@ const char* kPad = "motive/saito_motive1.24_eulerYXZ_mm_local_ja-PM_crlf_NormalP
 const char* kHop = "motive/saito_motive1.24_eulerYXZ_mm_local_ja-PM_crlf_WshipHopping.csv";
 const char* kOlin = "motive/olin_legacy_format1.1_rowtyped_crlf.csv";
 
-/// One stream of `file` (absolute) with the YAML lines `spec` (indented four spaces).
+/// One stream of `file` (absolute) with the YAML lines `spec` (indented four spaces), its
+/// mapping in a folder of its own (several may live in one test).
 struct OneStream {
-  TempDir d;
+  fs::path dir;
   Mapping m;
   OneStream(const std::string& file, const std::string& format, const std::string& spec) {
-    m = load_mapping(d.write("map.yaml", "streams:\n  s:\n    file: " + file + "\n    format: " + format + "\n" + spec));
+    static int made = 0;
+    dir = fs::temp_directory_path() / ("wallpush-real-" + std::to_string(::getpid()) + "-" + std::to_string(++made));
+    fs::create_directories(dir);
+    std::ofstream(dir / "map.yaml") << "streams:\n  s:\n    file: " + file + "\n    format: " + format + "\n" + spec;
+    m = load_mapping((dir / "map.yaml").string());
   }
+  ~OneStream() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  OneStream(const OneStream&) = delete;
+  OneStream& operator=(const OneStream&) = delete;
   StreamData read() const { return read_stream(m, m.streams[0]); }
 };
 

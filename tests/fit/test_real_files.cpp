@@ -252,6 +252,7 @@ const char* kAxia = "ati/sarahreade_ati_netft_axia_demo_2026-07-07_18-58-54_FT47
 const char* kRros = "ati/rros_ati_netft_pylogger_ft_113_dupts.csv";
 const char* kRrosEmpty = "ati/rros_ati_netft_pylogger_ft_156_headeronly.csv";
 const char* kNidaq = "ati/navidfeizi_ati_nidaq_Output_badheader_truncated.csv";
+const char* kNano = "ati/duyipai_ati_daq_measurement_1row_noheader.txt";
 const char* kJr3 = "ati/timbuko_jr3_6axis_Single_Motor_2021_03_15_03_FT.csv";
 
 TEST(RealForceTorque, AtiDemoCsvSeparatorsTrailingFieldHexStatusUnitsAndSequenceTime) {
@@ -296,7 +297,7 @@ TEST(RealForceTorque, PythonLoggerUnitsInNamesCrLfAndADuplicatedRow) {
   EXPECT_TRUE(has_note(s.warnings, "1 duplicated row(s)"));
 }
 
-TEST(RealForceTorque, HeaderOnlyAndShortHeaderLogsAreRefusedInOneLineEach) {
+TEST(RealForceTorque, HeaderOnlyShortHeaderAndHeaderlessLogsAreRefusedInOneLineEach) {
   SKIP_WITHOUT_REALFILES();
   TempDir d;
   const auto refusal = [&](const char* file, const std::string& stream) {
@@ -311,6 +312,10 @@ TEST(RealForceTorque, HeaderOnlyAndShortHeaderLogsAreRefusedInOneLineEach) {
   EXPECT_EQ(wallpush::test::refusal_problem(
                 r, real(kNidaq) + ":2: row has 6 cells, the header has 5 names (Fx, Fy, FzTx, Ty, Tz)", d.path() / "out"),
             "");
+  // The Nano17 writer's one space-separated row without a header or a final line break: a CSV
+  // whose last line has no line break is refused as truncated (it keeps that check).
+  r = refusal(kNano, "    time: t\n    columns: {force_normal: Fz}\n");
+  EXPECT_EQ(wallpush::test::refusal_problem(r, real(kNano) + ":1: the last line has no line break", d.path() / "out"), "");
 }
 
 TEST(RealForceTorque, Jr3UnnamedTimeColumnIsReadAndItsRepeatedZeroTimesRefused) {

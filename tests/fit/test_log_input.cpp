@@ -395,6 +395,20 @@ TEST(Formats, MotiveRotationTypeMustAgreeWithTheAxisRow) {
   EXPECT_TRUE(untracked);
 }
 
+TEST(Mapping, AColumnNamedTwiceInAHeaderIsAmbiguousNotTheFirst) {
+  // Before: the first of two "Fz" columns was read without a word.
+  TempDir d;
+  d.write("ft.csv", "time,Fz,Fz\n0,1,2\n0.001,1,2\n0.002,1,2\n");
+  const Mapping m = load_mapping(
+      d.write("map.yaml", "streams:\n  s:\n    file: ft.csv\n    time: time\n    columns: {force_normal: Fz}\n"));
+  const InputError e = expect_input_error([&] { read_stream(m, m.streams[0]); });
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.key(), "streams.s.columns.force_normal");
+  EXPECT_NE(std::string(e.what()).find("ambiguous in " + d.file("ft.csv") + ": it may be Fz, Fz; write one of these keys in full"),
+            std::string::npos)
+      << e.what();
+}
+
 TEST(Mapping, RigidBodyIsForMotiveStreamsAndNotBesideAQuaternion) {
   TempDir d;
   d.write("a.yaml", "streams:\n  s:\n    file: x.csv\n    format: ulog2csv\n    rigid_body: Box\n");

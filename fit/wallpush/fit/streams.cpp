@@ -83,7 +83,10 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
     if (i == -2)
       throw InputError(m.file, line, "streams." + s.name + "." + key,
                        "column '" + col + "' is ambiguous in " + s.file + ": it may be " +
-                           detail::key_candidates(raw, col) + "; write one of these keys (or the ID form in brackets)");
+                           detail::key_candidates(raw, col) + "; write one of these keys in full" +
+                           (std::any_of(raw.alt_keys.begin(), raw.alt_keys.end(), [](const std::string& k) { return !k.empty(); })
+                                ? " (or its ID form, in brackets)"
+                                : ""));
     if (i < 0) missing(col, key, line);
     raw.check_numeric(static_cast<std::size_t>(i), s.file);
     used[static_cast<std::size_t>(i)] = true;

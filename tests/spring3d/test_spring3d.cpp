@@ -281,8 +281,11 @@ TEST(Spring3dPlant, SlipStartsAtMuStaticAndSlidesAtMuKineticInEveryDirection) {
   // vertical load follows the arm's inclination; a heavier model leaves the vehicle above the
   // contact (contact pitch +0.18 rad at 1.8 kg) and pushes the tip down, a lighter one lets it
   // sag below (-0.29 rad at 1.0 kg) and pushes it up); the
-  // tip must start to slide when the force ratio reaches mu_s (within 1 %), in the direction of
-  // the load (within 0.02 rad), slide at mu_k (within 1 %) and move that way.
+  // tip must start to slide when the force ratio reaches mu_s (within 1 %), slide at mu_k
+  // (within 1 %) and move along its first-slip direction. That direction is near the load's but
+  // not on it (within 0.2 rad): the tip's apparent mass is anisotropic (light across the arm in
+  // the vertical plane, the servo hinge being free), so the slide starts where the acceleration
+  // friction leaves points along the motion (Spring3dPlant::set_consistent_direction).
   struct Case {
     const char* name;
     std::vector<std::string> sets;
@@ -307,10 +310,10 @@ TEST(Spring3dPlant, SlipStartsAtMuStaticAndSlidesAtMuKineticInEveryDirection) {
     EXPECT_GT(dir, k.direction_lo) << k.name;
     EXPECT_LT(dir, k.direction_hi) << k.name;
     EXPECT_NEAR(o.ratio / o.mu_s, 1.0, 0.01) << k.name;
-    EXPECT_NEAR(std::remainder(o.slip_direction - o.load_direction, 2 * pi), 0.0, 0.02) << k.name;
+    EXPECT_NEAR(std::remainder(o.slip_direction - o.load_direction, 2 * pi), 0.0, 0.2) << k.name;
     EXPECT_LT(o.sliding_ratio_error, 0.01) << k.name;
     EXPECT_GT(o.moved, 1e-6) << k.name;
-    EXPECT_GT(o.moved_along, 0.8 * o.moved) << k.name;  // it turns as the controller answers
+    EXPECT_GT(o.moved_along, 0.99 * o.moved) << k.name;
   }
 }
 

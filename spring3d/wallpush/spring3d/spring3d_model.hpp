@@ -158,35 +158,27 @@ Spring3dAccelerations<T> spring3d_accelerations(const X& x, ContactMode mode, co
   const T e0[4] = {T(1), T(0), T(0), T(0)}, e1[4] = {T(0), T(1), T(0), T(0)};
   out.h0 = ldlt4_solve(L, e0);
   out.h1 = ldlt4_solve(L, e1);
-  // (S5) M_a in the body frame, then R M_a R^T.
+  // (S5) M_a = R M_b R^T, column j = R M_b r_j with r_j = R^T e_j (R's row j), and
+  // M_b v = (m + m_e) v - m u (u . v) - m^2 J H J^T v (never formed: three products).
   const T H00 = out.h0[0], H01 = out.h1[0], H11 = out.h1[1];
   const T m2 = m * m;
-  Mat3<T> Mb;
-  #pragma GCC unroll 3
-  for (int i = 0; i < 3; ++i)
+  const auto Mb = [&](const Vec3<T>& v) -> Vec3<T> {
+    const T uv = dot(k.b3, v), j0 = dot(s.Jb[0], v), j1 = dot(s.Jb[1], v);
+    const T c0 = m2 * (H00 * j0 + H01 * j1), c1 = m2 * (H01 * j0 + H11 * j1);
+    Vec3<T> r;
     #pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j) {
-      const T JHJ = H00 * s.Jb[0][i] * s.Jb[0][j] + H01 * (s.Jb[0][i] * s.Jb[1][j] + s.Jb[1][i] * s.Jb[0][j]) +
-                    H11 * s.Jb[1][i] * s.Jb[1][j];
-      Mb[3 * i + j] = (i == j ? m + c.ee_mass : T(0)) - m * k.b3[i] * k.b3[j] - m2 * JHJ;
-    }
-  Mat3<T> MR, Ma;  // Mb R^T, then R (Mb R^T)
-  #pragma GCC unroll 3
-  for (int i = 0; i < 3; ++i)
-    #pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j)
-      MR[3 * i + j] = Mb[3 * i + 0] * out.R[3 * j + 0] + Mb[3 * i + 1] * out.R[3 * j + 1] + Mb[3 * i + 2] * out.R[3 * j + 2];
-  #pragma GCC unroll 3
-  for (int i = 0; i < 3; ++i)
-    #pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j)
-      Ma[3 * i + j] = out.R[3 * i + 0] * MR[0 + j] + out.R[3 * i + 1] * MR[3 + j] + out.R[3 * i + 2] * MR[6 + j];
+    for (int i = 0; i < 3; ++i) r[i] = (m + c.ee_mass) * v[i] - m * k.b3[i] * uv - c0 * s.Jb[0][i] - c1 * s.Jb[1][i];
+    return r;
+  };
+  const auto column = [&](int j) { return mul(out.R, Mb(Vec3<T>{out.R[3 * j], out.R[3 * j + 1], out.R[3 * j + 2]})); };
+  const Vec3<T> M1 = column(1), M2 = column(2);
   // (S6), (S7).
   if (mode == ContactMode::lifted) {
-    out.a_e = solve3(Ma, b);
+    const Vec3<T> M0 = column(0);
+    out.a_e = solve3(Mat3<T>{M0[0], M1[0], M2[0], M0[1], M1[1], M2[1], M0[2], M1[2], M2[2]}, b);
     out.contact = {T(0), T(0), T(0)};
   } else {
-    const Mat3<T> A{Ma[1], Ma[2], T(1), Ma[4], Ma[5], mu_k * d_y, Ma[7], Ma[8], mu_k * d_z};
+    const Mat3<T> A{M1[0], M2[0], T(1), M1[1], M2[1], mu_k * d_y, M1[2], M2[2], mu_k * d_z};
     const Vec3<T> z = solve3(A, b);
     out.a_e = {T(0), z[0], z[1]};
     out.contact = {-z[2], -z[2] * mu_k * d_y, -z[2] * mu_k * d_z};

@@ -75,34 +75,62 @@ void Spring3dPlant::set_tip_velocity(State& y, const Spring3dAccelerations<doubl
   y.q[kTipZRate] = v[2];
 }
 
-void Spring3dPlant::transition(State& y, const Command& u) const {
-  Spring3dAccelerations<double> a = accelerations(y, y.mode, u);
+void Spring3dPlant::set_consistent_direction(State& y, const Command& u, double start) const {
+  // Newton on g(phi) = a_t x d(phi), the part of the tip's in-plane acceleration across
+  // d = (cos phi, sin phi), from the direction opposite the friction the tip would need.
+  const auto across = [&](double phi, double* along) {
+    y.dir_y = std::cos(phi);
+    y.dir_z = std::sin(phi);
+    const auto a = accelerations(y, ContactMode::sliding, u);
+    *along = a.a_e[1] * y.dir_y + a.a_e[2] * y.dir_z;
+    return a.a_e[2] * y.dir_y - a.a_e[1] * y.dir_z;
+  };
+  double phi = start, along = 0;
+  for (int it = 0; it < 20; ++it) {
+    const double g = across(phi, &along), e = 1e-7;
+    double unused;
+    const double slope = (across(phi + e, &unused) - g) / e;
+    if (std::abs(g) <= 1e-12 * std::max(std::abs(along), 1.0) || !(std::abs(slope) > 0)) break;
+    phi -= std::clamp(g / slope, -0.5, 0.5);
+  }
+  (void)across(phi, &along);
+  if (!(along > 0)) {  // no consistent direction found: start against the needed friction
+    y.dir_y = std::cos(start);
+    y.dir_z = std::sin(start);
+  }
+}
+
+Spring3dAccelerations<double> Spring3dPlant::transition(State& y, const Command& u) const {
   const ContactMode before = y.mode;
+  Spring3dAccelerations<double> a;
   switch (y.mode) {
     case ContactMode::stuck: {
+      a = accelerations(y, y.mode, u);
       const double N = -a.contact[0], Ft = std::hypot(a.contact[1], a.contact[2]);
       if (!(N > 0)) y.mode = ContactMode::lifted;
       else if (Ft > cfg_.friction_static(y.t) * N) {
-        y.mode = ContactMode::sliding;  // the tip moves against the friction it would need
-        y.dir_y = -a.contact[1] / Ft;
-        y.dir_z = -a.contact[2] / Ft;
+        y.mode = ContactMode::sliding;
+        set_consistent_direction(y, u, std::atan2(-a.contact[2], -a.contact[1]));
       }
       break;
     }
     case ContactMode::sliding: {
-      const double N = -a.contact[0];
       const double vy = y.q[kTipYRate], vz = y.q[kTipZRate], speed = std::hypot(vy, vz);
-      if (!(N > 0)) y.mode = ContactMode::lifted;
-      else if (vy * y.dir_y + vz * y.dir_z <= 0 || (speed < cfg_.stick_velocity && vy * a.a_e[1] + vz * a.a_e[2] <= 0)) {
-        set_tip_velocity(y, a, {0, 0, 0});  // it stops (reversed, or slow and slowing down)
-        y.mode = ContactMode::stuck;
-      } else {
+      const bool reversed = !(vy * y.dir_y + vz * y.dir_z > 0);
+      if (!reversed) {  // the direction follows the velocity
         y.dir_y = vy / speed;
         y.dir_z = vz / speed;
+      }
+      a = accelerations(y, y.mode, u);
+      if (!(-a.contact[0] > 0)) y.mode = ContactMode::lifted;
+      else if (reversed || (speed < cfg_.stick_velocity && vy * a.a_e[1] + vz * a.a_e[2] <= 0)) {
+        set_tip_velocity(y, a, {0, 0, 0});  // it stops (reversed, or slow and slowing down)
+        y.mode = ContactMode::stuck;
       }
       break;
     }
     case ContactMode::lifted: {
+      a = accelerations(y, y.mode, u);
       if (y.q[kTipX] >= 0) {  // back on the wall: a plastic impact
         y.q[kTipX] = 0;
         const double vy = y.q[kTipYRate], vz = y.q[kTipZRate], speed = std::hypot(vy, vz);
@@ -119,10 +147,11 @@ void Spring3dPlant::transition(State& y, const Command& u) const {
       break;
     }
   }
-  if (y.mode != before) a = accelerations(y, y.mode, u);
+  if (y.mode != before) a = accelerations(y, y.mode, u);  // the new mode (and velocities, after an impulse)
   y.contact_x = a.contact[0];
   y.contact_y = a.contact[1];
   y.contact_z = a.contact[2];
+  return a;
 }
 
 Spring3dState Spring3dPlant::step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
@@ -130,12 +159,20 @@ Spring3dState Spring3dPlant::step(const State& x, const Command& u, const Angula
   State y = x;
   const double wq[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
   double left = h, hs = h / substeps(y.mode);
+  // The accelerations at the sub-step's start when the last event check computed them there
+  // (a moving tip's), for the integrator's first stage.
+  bool have_first = false;
+  Spring3dAccelerations<double> first;
   while (true) {
     const double hi = left < 1.5 * hs ? left : hs;
     const ContactMode mode = y.mode;
+    bool at_start = true;
     const auto f = [&](const Array& xs) {
-      const auto a = spring3d_accelerations<double>(xs, mode, cfg_.friction_kinetic(y.t), y.dir_y, y.dir_z, u.thrust,
-                                                    u.torque_roll, u.torque_pitch, u.torque_yaw, coeff_, false);
+      const auto a = at_start && have_first
+                         ? first
+                         : spring3d_accelerations<double>(xs, mode, cfg_.friction_kinetic(y.t), y.dir_y, y.dir_z, u.thrust,
+                                                          u.torque_roll, u.torque_pitch, u.torque_yaw, coeff_, false);
+      at_start = false;
       Array d{};
       for (int i = 0; i < 4; ++i) {
         d[2 * i] = xs[2 * i + 1];
@@ -163,7 +200,11 @@ Spring3dState Spring3dPlant::step(const State& x, const Command& u, const Angula
     y.t = x.t + (h - left);
     // A stuck tip's cone is checked once a step (onset resolved to h); a moving tip's events
     // after every sub-step (a reversal or a landing within the sub-step).
-    if (mode != ContactMode::stuck || !(left > 0)) transition(y, u);
+    have_first = false;
+    if (mode != ContactMode::stuck || !(left > 0)) {
+      first = transition(y, u);
+      have_first = true;
+    }
     if (!(left > 0)) break;
     if (y.mode != mode) hs = std::min(hs, h / substeps(y.mode));
   }

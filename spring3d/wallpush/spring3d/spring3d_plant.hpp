@@ -108,8 +108,16 @@ class Spring3dPlant {
   };
 
  private:
-  /// The mode's events at the end of a sub-step at time t (s), under u.
-  void transition(State& y, const Command& u) const;
+  /// The mode's events at the end of a sub-step (at y.t), under u. Returns (S2)-(S8) at the
+  /// resulting state in its resulting mode and direction, contact force included: the next
+  /// sub-step's first stage.
+  Spring3dAccelerations<double> transition(State& y, const Command& u) const;
+  /// The sliding direction at break-away (the tip at rest): the unit d in the wall plane along
+  /// which (S7)'s sliding acceleration points, so that the friction -mu_k N d opposes the
+  /// motion it starts (the tip's apparent mass is anisotropic: far lighter across the arm in
+  /// the vertical plane, the servo hinge being free). Newton's method on the angle from
+  /// `start` (rad), the direction opposite the friction the stuck tip needed.
+  void set_consistent_direction(State& y, const Command& u, double start) const;
   /// The tip's velocity set to v (W, m/s) by an impulse at the tip, the vehicle's velocities
   /// changed with it by the linear map of (S5) (a.h0, a.h1, a.J0, a.J1, a.R, a.u_b at y).
   void set_tip_velocity(State& y, const Spring3dAccelerations<double>& a, const Vec3<double>& v) const;

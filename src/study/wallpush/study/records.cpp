@@ -74,6 +74,8 @@ RunRecord classify(const RunEvents& e, double saturation_threshold) {
   r.slip_events = plant_metric(s, "slip_events");
   r.max_slip_distance = plant_metric(s, "max_slip_distance");
   r.time_slipping = plant_metric(s, "time_slipping");
+  for (const auto& [k, v] : s.plant_metrics)
+    if (k == "first_slip_direction" && std::isfinite(v)) r.first_slip_direction = v;
   r.unstable = !s.stable;
   r.slipped = r.slip_events > 0;
   r.saturated = s.saturation_fraction > saturation_threshold && s.saturated_updates > 0;
@@ -102,7 +104,7 @@ std::string runs_header(const std::vector<std::string>& axis_keys) {
   for (const auto& k : axis_keys) h += "," + k;
   h += ",outcome,first_event_time,unstable,slipped,saturated,diverged_at,max_abs_contact_yaw,max_abs_roll,"
        "max_abs_contact_pitch,settling_time_contact_yaw,force_mean,force_min,force_max,saturation_fraction,steps,"
-       "slip_events,max_slip_distance,time_slipping\n";
+       "slip_events,max_slip_distance,time_slipping,first_slip_direction\n";
   return h;
 }
 
@@ -123,12 +125,14 @@ void append_run_row(std::string& o, const RunRecord& r) {
   for (double v : {r.force_mean, r.force_min, r.force_max, r.saturation_fraction}) o += ',', append_number(o, v);
   o += ',' + std::to_string(r.steps);
   for (double v : {r.slip_events, r.max_slip_distance, r.time_slipping}) o += ',', append_number(o, v);
+  o += ',';
+  opt(o, r.first_slip_direction);
   o += '\n';
 }
 
 RunRecord parse_run_row(const std::string& line, std::size_t n_axes) {
   const auto f = split(line);
-  if (f.size() != 21 + n_axes) throw std::runtime_error("a runs row has " + std::to_string(f.size()) + " fields, not " + std::to_string(21 + n_axes));
+  if (f.size() != 22 + n_axes) throw std::runtime_error("a runs row has " + std::to_string(f.size()) + " fields, not " + std::to_string(22 + n_axes));
   RunRecord r;
   std::size_t i = 0;
   r.point = parse_num<std::uint64_t>(f[i++]);
@@ -157,6 +161,7 @@ RunRecord parse_run_row(const std::string& line, std::size_t n_axes) {
   r.slip_events = parse_num<double>(f[i++]);
   r.max_slip_distance = parse_num<double>(f[i++]);
   r.time_slipping = parse_num<double>(f[i++]);
+  r.first_slip_direction = parse_opt(f[i++]);
   return r;
 }
 
@@ -174,8 +179,8 @@ PointStats aggregate(const std::vector<RunRecord>& runs) {
   PointStats p;
   p.n = static_cast<std::int64_t>(runs.size());
   if (runs.empty()) return p;
-  double t_sum = 0;
-  std::int64_t t_n = 0;
+  double t_sum = 0, dir_sin = 0, dir_cos = 0;
+  std::int64_t t_n = 0, dir_n = 0;
   p.min_force = std::numeric_limits<double>::infinity();
   for (const auto& r : runs) {
     p.held += r.outcome == Outcome::held;
@@ -195,6 +200,7 @@ PointStats aggregate(const std::vector<RunRecord>& runs) {
     p.mean_max_slip_distance += r.max_slip_distance;
     p.steps += r.steps;
     if (r.first_event_time) t_sum += *r.first_event_time, ++t_n;
+    if (r.first_slip_direction) dir_sin += std::sin(*r.first_slip_direction), dir_cos += std::cos(*r.first_slip_direction), ++dir_n;
   }
   const double n = static_cast<double>(p.n);
   p.mean_max_abs_contact_yaw /= n;
@@ -203,6 +209,7 @@ PointStats aggregate(const std::vector<RunRecord>& runs) {
   p.mean_saturation_fraction /= n;
   p.mean_max_slip_distance /= n;
   p.mean_first_event_time = t_n ? t_sum / static_cast<double>(t_n) : kNaN;
+  p.mean_first_slip_direction = dir_n ? std::atan2(dir_sin, dir_cos) : kNaN;
   return p;
 }
 

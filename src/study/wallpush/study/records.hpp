@@ -44,6 +44,9 @@ struct RunRecord {
   double saturation_fraction = 0;
   std::int64_t steps = 0;
   double slip_events = 0, max_slip_distance = 0, time_slipping = 0;
+  /// Direction of the first slip in the wall plane, rad (0 = +y, pi/2 = up), from plants that
+  /// report it (spring3d's `first_slip_direction`); empty when the run did not slip.
+  std::optional<double> first_slip_direction;
 };
 
 /// Classifies a run (see the formula block) into a record (point, repeat, seed, values unset).
@@ -69,6 +72,8 @@ struct PointStats {
   double mean_max_abs_contact_yaw = 0, max_max_abs_contact_yaw = 0, mean_max_abs_roll = 0;
   double mean_force = 0, min_force = 0, mean_saturation_fraction = 0, mean_max_slip_distance = 0;
   double mean_first_event_time = 0;  ///< over runs with an event (NaN if none)
+  /// Circular mean atan2(sum sin, sum cos) of the runs' first-slip directions, rad (NaN if none).
+  double mean_first_slip_direction = 0;
   std::int64_t steps = 0;
   /// The most frequent first event among the runs that did not hold ("none" if all held).
   std::string limit() const;

@@ -94,7 +94,7 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
     pc += std::string(",") + m + "," + m + "_lo," + m + "_hi";
   pc += ",first_saturated,first_slipped,first_unstable,limit,mean_first_event_time,mean_max_abs_contact_yaw,"
         "max_max_abs_contact_yaw,mean_max_abs_roll,mean_force,min_force,mean_saturation_fraction,"
-        "mean_max_slip_distance,actuator_margin,friction_margin\n";
+        "mean_max_slip_distance,actuator_margin,friction_margin,mean_first_slip_direction\n";
   AtomicFile points_csv(out / "points.csv");  // streamed row by row, as runs.csv
   points_csv.write(pc);
   std::vector<MapCell> cells;
@@ -117,6 +117,8 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
                      st.min_force, st.mean_saturation_fraction, st.mean_max_slip_distance, sb.actuator_margin,
                      sb.friction_margin})
       pc += ',', append_number(pc, v);
+    pc += ',';
+    if (!std::isnan(st.mean_first_slip_direction)) append_number(pc, st.mean_first_slip_direction);
     pc += '\n';
     points_csv.write(pc);
     if (!p.boundary) cells.push_back({p.values, st, sb.actuator_margin, sb.friction_margin});

@@ -75,6 +75,8 @@ class ContactController : public Controller {
   double period() const override { return period_; }
   Command update(double t, const Measurement& y, const Setpoints& sp) override;
   const ContactGains& gains() const { return g_; }
+  /// The controller's vehicle model (its mass gives eq. 11 and the thrust feed-forward).
+  const VehicleParams& model() const { return model_; }
 
  protected:
   VehicleParams model_;

@@ -341,13 +341,19 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
   return s;
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets) {
+YAML::Node load_scenario_tree(const std::string& path, const std::vector<std::string>& sets, YamlOrigin* origin) {
   YAML::Node root = load_yaml_file(path);
-  YamlOrigin origin{path, {}};
+  *origin = YamlOrigin{path, {}};
   if (!root.IsMap())
     throw InputError(path, yaml_line(root), "",
                      root.IsNull() ? "is empty: a scenario is a map of keys" : "a scenario must be a map of keys");
-  apply_overrides(root, sets, &origin);
+  apply_overrides(root, sets, origin);
+  return root;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets) {
+  YamlOrigin origin;
+  const YAML::Node root = load_scenario_tree(path, sets, &origin);
   return parse_scenario(root, origin, fs::path(path).parent_path().string());
 }
 

@@ -85,6 +85,9 @@ VehicleParams load_vehicle_file(const std::string& path);
 
 /// Loads and validates a scenario file, applying --set overrides first.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets = {});
+/// The first half of load_scenario: the file's YAML map with the overrides applied, and its
+/// origin (for parse_scenario; relative files in it are against the file's folder).
+YAML::Node load_scenario_tree(const std::string& path, const std::vector<std::string>& sets, YamlOrigin* origin);
 /// Parses a scenario from a YAML node (inline scenarios of sweeps); `origin.file` names it.
 Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const std::string& base_dir);
 

@@ -1,6 +1,7 @@
 # wallpush: simulator and identification toolkit for multirotor aerial manipulators pushing
 # against walls. Modules: src/ (core library + program), sim2d/ (Box2D spring plant),
-# fit/ (Ceres identification), tests/, bench/. Dependencies run one way, towards src/.
+# fit/ (Ceres identification), python/ (the Python package), tests/, bench/. Dependencies run
+# one way, towards src/.
 cmake_minimum_required(VERSION 3.25)
 project(wallpush VERSION 0.1.0 LANGUAGES CXX)
 
@@ -14,6 +15,17 @@ endif()
 
 option(WALLPUSH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WALLPUSH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python package (python/): built against the Debian interpreter (not a pyenv one on the PATH,
+# which may lack NumPy); on by default when pybind11 and Python's headers are found.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the Python package is built for")
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python_FOUND)
+  set(wallpush_python_default ON)
+else()
+  set(wallpush_python_default OFF)
+endif()
+option(WALLPUSH_PYTHON "Build the Python package (python/, needs pybind11-dev, python3-dev)" ${wallpush_python_default})
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindLibCSV.cmake
@@ -43,6 +55,13 @@ if(WALLPUSH_BUILD_TESTS)
 endif()
 if(WALLPUSH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(WALLPUSH_PYTHON)
+  if(NOT pybind11_FOUND OR NOT Python_FOUND)
+    message(FATAL_ERROR "WALLPUSH_PYTHON is on but pybind11 or Python's headers were not found "
+                        "(Debian: pybind11-dev, python3-dev); turn it off with -DWALLPUSH_PYTHON=OFF")
+  endif()
+  add_subdirectory(python)  # binds everything above; its pytest suite runs under ctest
 endif()
 
 # find_package(wallpush [COMPONENTS sim2d fit study]) for users who link their own controller

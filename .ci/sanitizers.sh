@@ -7,7 +7,8 @@
 #               tests/study (build-tsan/)
 #   fuzz        clang libFuzzer + ASan + UBSan fuzz targets; each executes its corpus and
 #               regression inputs once (-runs=0; no live fuzzing in CI) (build-fuzz/)
-# Prints each preset's wall time. Needs the packages of .ci/setup.sh (clang, libclang-rt-14-dev).
+# The Python package is off in all three (WALLPUSH_PYTHON=OFF: an instrumented extension would
+# need an instrumented interpreter); .ci/test.sh tests it. Prints each preset's wall time. Needs the packages of .ci/setup.sh (clang, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"

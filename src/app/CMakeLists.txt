@@ -2,6 +2,7 @@
 # wallpush_modules: the program's module list (modules.cpp), shared with the tests that run
 # scenarios on every registered plant.
 add_library(wallpush_modules STATIC modules.cpp)
+set_target_properties(wallpush_modules PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
 target_include_directories(wallpush_modules PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wallpush_modules PUBLIC wallpush::core wallpush::sim2d wallpush::multibody)
 

@@ -1,0 +1,532 @@
+// python/src/module.cpp: the extension wallpush._wallpush (pybind11): scenarios, runs and
+// controllers of the C++ core for Python. The pure-Python package (python/wallpush/__init__.py)
+// wraps it; every number is SI (s, m, kg, N, N m, rad, rad/s) as in the C++ structs.
+//
+// It reuses the core for everything it returns: the scenario parser (a dict becomes a yaml-cpp
+// node parsed by the same strict parser), summary_json (the summary dict is summary.json's
+// object), the registry (register_modules, as the program does) and the loop (a Python
+// controller runs through run_on_plant like a built-in one). The loop runs with the GIL
+// released; a Python controller takes it back for each update.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <csignal>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "modules.hpp"
+#include "wallpush/contact_controller.hpp"
+#include "wallpush/error.hpp"
+#include "wallpush/interrupt.hpp"
+#include "wallpush/registry.hpp"
+#include "wallpush/run.hpp"
+#include "wallpush/scenario.hpp"
+#include "wallpush/version.hpp"
+
+namespace py = pybind11;
+using namespace wallpush;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// InputError: a Python exception (a ValueError) with the C++ InputError's file, line, key and
+// problem; its message is InputError::what(), the line the program prints after "wallpush: error: ".
+
+/// The Python class (created once at import, kept for the process's life).
+PyObject* input_error_type = nullptr;
+
+/// Raises the Python InputError for `e`.
+void raise_input_error(const InputError& e) {
+  py::object exc = py::reinterpret_steal<py::object>(PyObject_CallOneArg(input_error_type, py::str(e.what()).ptr()));
+  if (!exc) return;  // the call set a Python error already
+  exc.attr("file") = e.file();
+  exc.attr("line") = e.line();
+  exc.attr("key") = e.key();
+  exc.attr("problem") = e.problem();
+  PyErr_SetObject(input_error_type, exc.ptr());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Python data <-> YAML nodes and JSON.
+
+/// Python data (dict with str keys, list/tuple, str, bool, int, float, None, NumPy scalars and
+/// arrays) as a yaml-cpp node, so a dict scenario goes through the same parser as a file.
+/// `where` is the dotted key, for the error naming what cannot be converted.
+YAML::Node to_yaml(py::handle o, const std::string& where) {
+  if (o.is_none()) return YAML::Node(YAML::NodeType::Null);
+  if (py::isinstance<py::bool_>(o)) return YAML::Node(o.cast<bool>() ? "true" : "false");
+  if (py::isinstance<py::int_>(o) || (!py::isinstance<py::float_>(o) && py::hasattr(o, "__index__") &&
+                                      !py::isinstance<py::str>(o) && !py::isinstance<py::sequence>(o)))
+    return YAML::Node(py::str(py::int_(py::reinterpret_borrow<py::object>(o))).cast<std::string>());
+  if (py::isinstance<py::float_>(o)) {
+    // repr: the shortest text that reads back to the same double (yaml-cpp parses it exactly).
+    const double v = o.cast<double>();
+    if (std::isnan(v)) return YAML::Node(".nan");
+    if (std::isinf(v)) return YAML::Node(v > 0 ? ".inf" : "-.inf");
+    return YAML::Node(py::repr(o).cast<std::string>());
+  }
+  if (py::isinstance<py::str>(o)) {
+    YAML::Node n(o.cast<std::string>());
+    n.SetTag("!");  // a string stays a string (as a quoted scalar in a file)
+    return n;
+  }
+  if (py::isinstance<py::dict>(o)) {
+    YAML::Node n(YAML::NodeType::Map);
+    for (auto [k, v] : py::reinterpret_borrow<py::dict>(o)) {
+      if (!py::isinstance<py::str>(k))
+        throw InputError("", 0, where, "a scenario's keys are strings, not " + py::repr(k).cast<std::string>());
+      const std::string key = k.cast<std::string>();
+      n[key] = to_yaml(v, where.empty() ? key : where + "." + key);
+    }
+    return n;
+  }
+  if (py::hasattr(o, "tolist") && !py::isinstance<py::sequence>(o)) return to_yaml(o.attr("tolist")(), where);
+  if (py::isinstance<py::sequence>(o)) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (py::handle v : py::reinterpret_borrow<py::sequence>(o)) n.push_back(to_yaml(v, where));
+    return n;
+  }
+  throw InputError("", 0, where,
+                   "cannot be given as " + py::str(py::type::of(o).attr("__name__")).cast<std::string>() +
+                       " (use a dict, list, str, bool, int, float or None)");
+}
+
+/// A YAML node as plain Python data: maps to dicts, sequences to lists, and a scalar to bool,
+/// int, float or None when YAML would read it so (a quoted scalar stays a str).
+py::object from_yaml(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: {
+      py::dict d;
+      for (const auto& kv : n) d[py::str(kv.first.Scalar())] = from_yaml(kv.second);
+      return d;
+    }
+    case YAML::NodeType::Sequence: {
+      py::list l;
+      for (const auto& v : n) l.append(from_yaml(v));
+      return l;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& s = n.Scalar();
+      if (n.Tag() == "!") return py::str(s);
+      if (s == "true" || s == "True" || s == "TRUE") return py::bool_(true);
+      if (s == "false" || s == "False" || s == "FALSE") return py::bool_(false);
+      if (s == "~" || s == "null" || s == "Null" || s == "NULL") return py::none();
+      long long i;
+      if (YAML::convert<long long>::decode(n, i)) return py::int_(i);
+      double x;
+      if (YAML::convert<double>::decode(n, x)) return py::float_(x);
+      return py::str(s);
+    }
+    default:
+      return py::none();
+  }
+}
+
+/// A JSON value (summary.json's object) as Python data.
+py::object from_json(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::object: {
+      py::dict d;
+      for (const auto& [k, v] : j.items()) d[py::str(k)] = from_json(v);
+      return d;
+    }
+    case nlohmann::json::value_t::array: {
+      py::list l;
+      for (const auto& v : j) l.append(from_json(v));
+      return l;
+    }
+    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
+    default: return py::none();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scenarios.
+
+/// A scenario's YAML tree with the `sets` overrides ("key=value", as `--set`) applied, and where
+/// it came from: a path (file, its folder for relative vehicle files) or a dict (file "", the
+/// current folder).
+struct ScenarioSource {
+  YAML::Node root;
+  YamlOrigin origin;
+  std::string base_dir;
+};
+
+/// Reads `scenario` (a path: str or os.PathLike; or a dict) and applies `sets`, as the program's
+/// load_scenario does for a file.
+ScenarioSource read_source(py::handle scenario, const std::vector<std::string>& sets) {
+  ScenarioSource src;
+  if (py::isinstance<py::dict>(scenario)) {
+    src.root = to_yaml(scenario, "");
+    apply_overrides(src.root, sets, &src.origin);
+  } else {
+    const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario)).cast<std::string>();
+    src.root = load_scenario_tree(path, sets, &src.origin);
+    src.base_dir = std::filesystem::path(path).parent_path().string();
+  }
+  return src;
+}
+
+/// Parses a source with the strict parser (which also resolves the gains).
+Scenario parse_source(const ScenarioSource& src) { return parse_scenario(src.root, src.origin, src.base_dir); }
+
+/// load_scenario: the validated scenario tree, after the overrides, as plain data; a file's gets
+/// its `name` (the file stem unless given), so that running the dict gives the file's summary.
+py::dict load_scenario_py(py::handle scenario, const std::vector<std::string>& sets) {
+  ScenarioSource src = read_source(scenario, sets);
+  const Scenario s = parse_source(src);  // the same validation as a run's
+  if (const YAML::Node& root = src.root; !root["name"]) {
+    YAML::Node name(s.name);
+    name.SetTag("!");
+    src.root["name"] = name;
+  }
+  return from_yaml(src.root);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Controllers written in Python.
+
+/// The trampoline of wallpush.Controller: a Python subclass gives `period` (s; an attribute, a
+/// property or a method) and `update(t, y, sp) -> Command`, optionally `reset()`. Each call takes
+/// the GIL. A Python exception inside update is kept (to be re-raised with its traceback once
+/// the run returns) and reported to the loop as a C++ exception, which ends the run with the
+/// summary's `failure` entry.
+class PyController : public Controller {
+ public:
+  using Controller::Controller;
+
+  /// The period set from Python through the base class's `period` property (NaN: unset).
+  double period_value = std::nan("");
+  /// The first Python exception an update raised (kept with its traceback).
+  std::shared_ptr<py::error_already_set> pending;
+
+  std::string name() const override {
+    py::gil_scoped_acquire gil;
+    return py::str(py::type::of(self()).attr("__name__")).cast<std::string>();
+  }
+  double period() const override {
+    py::gil_scoped_acquire gil;
+    py::object p = self().attr("period");
+    if (PyCallable_Check(p.ptr())) p = p();
+    if (p.is_none()) throw py::type_error("a wallpush.Controller needs its period (s): set self.period or define it");
+    return p.cast<double>();
+  }
+  void reset() override {
+    py::gil_scoped_acquire gil;
+    pending.reset();
+    if (py::function f = py::get_override(static_cast<const Controller*>(this), "reset")) f();
+  }
+  Command update(double t, const Measurement& y, const Setpoints& sp) override {
+    py::gil_scoped_acquire gil;
+    try {  // every Python call (a pending Ctrl-C is raised by any of them, not only by update's code)
+      py::function f = py::get_override(static_cast<const Controller*>(this), "update");
+      if (!f) {
+        PyErr_SetString(PyExc_TypeError, "a wallpush.Controller subclass must define update(self, t, y, sp)");
+        throw py::error_already_set();
+      }
+      py::object c = f(t, y, sp);
+      if (!py::isinstance<Command>(c)) {
+        PyErr_SetString(PyExc_TypeError, ("update must return a wallpush.Command, not " +
+                                          py::str(py::type::of(c).attr("__name__")).cast<std::string>())
+                                             .c_str());
+        throw py::error_already_set();
+      }
+      return c.cast<Command>();
+    } catch (py::error_already_set& e) {
+      const std::string what = py::str(e.type().attr("__name__")).cast<std::string>() + ": " +
+                               py::str(e.value()).cast<std::string>();
+      if (!pending) pending = std::make_shared<py::error_already_set>(std::move(e));
+      throw std::runtime_error(what);
+    }
+  }
+
+ private:
+  /// The Python object of this controller (the GIL held).
+  py::object self() const {
+    return py::reinterpret_borrow<py::object>(
+        py::detail::get_object_handle(static_cast<const Controller*>(this), py::detail::get_type_info(typeid(Controller))));
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Runs.
+
+/// A SampleSink keeping every column in memory (the numbers timeseries.csv would hold).
+struct ColumnSink : SampleSink {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> data;
+  void columns(const std::vector<std::string>& n) override {
+    names = n;
+    data.assign(n.size(), {});
+  }
+  void row(std::span<const double> v) override {
+    for (std::size_t i = 0; i < v.size(); ++i) data[i].push_back(v[i]);
+  }
+};
+
+/// SIGINT during runs: while at least one run is in the C++ loop, SIGINT sets the core's
+/// interrupt request (the loop polls it, as the program's handler makes it do) and is passed on
+/// to the handler it replaced (Python's, which raises KeyboardInterrupt in the main thread).
+class SigintGuard {
+ public:
+  SigintGuard() {
+    std::lock_guard lock(mutex());
+    if (active()++ == 0) {
+      struct sigaction sa {};
+      sa.sa_handler = &SigintGuard::on_sigint;
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGINT, &sa, &previous());
+      if (previous().sa_handler == SIG_IGN) sigaction(SIGINT, &previous(), nullptr);  // ignored: stays so
+    }
+  }
+  ~SigintGuard() {
+    std::lock_guard lock(mutex());
+    if (--active() == 0) {
+      if (previous().sa_handler != SIG_IGN) sigaction(SIGINT, &previous(), nullptr);
+      interrupt_requested() = false;  // every run has seen it
+      interrupt_signal() = 0;
+    }
+  }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& active() {
+    static int n = 0;
+    return n;
+  }
+  static struct sigaction& previous() {
+    static struct sigaction p {};
+    return p;
+  }
+  static void on_sigint(int sig) {
+    interrupt_requested() = true;
+    interrupt_signal() = sig;
+    const struct sigaction& p = previous();
+    if (!(p.sa_flags & SA_SIGINFO) && p.sa_handler != SIG_DFL && p.sa_handler != SIG_IGN) p.sa_handler(sig);
+  }
+};
+
+/// run: the scenario (path or dict, with `sets`) on the plant it names, with the scenario's
+/// controller or `controller`; returns (summary dict, column names, columns as NumPy arrays).
+py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Controller* controller) {
+  Scenario s = parse_source(read_source(scenario, sets));
+  const ContactYawDesign design = resolve_gains(s);  // as `wallpush run`: the design summary.json reports
+  ColumnSink sink;
+  RunSummary r;
+  auto* py_controller = dynamic_cast<PyController*>(controller);
+  {
+    SigintGuard guard;
+    py::gil_scoped_release release;
+    r = run_on_plant(s, s.output.rate > 0 ? &sink : nullptr, controller);
+  }
+  if (py_controller && py_controller->pending) {
+    auto e = std::move(py_controller->pending);
+    if (r.failure) {  // the update's exception, with its traceback and the run's summary
+      const py::object summary = from_json(summary_json(s, r, design, s.plant));
+      try {
+        e->value().attr("wallpush_summary") = summary;
+        e->value().attr("add_note")("wallpush: the run ended at t = " + format_number(r.failure->time) +
+                                    " s: " + r.failure->quantity + " (" + r.failure->source + ")");
+      } catch (py::error_already_set&) {  // an exception type that takes no attributes: as it is
+      }
+      throw *e;
+    }
+  }
+  if (r.interrupted) {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // the main thread: Python's handler
+    PyErr_SetNone(PyExc_KeyboardInterrupt);  // another thread (or no Python handler): the same
+    throw py::error_already_set();
+  }
+  py::object summary = from_json(summary_json(s, r, design, s.plant));
+  py::list names;
+  py::list columns;
+  for (std::size_t i = 0; i < sink.names.size(); ++i) {
+    names.append(sink.names[i]);
+    const auto& c = sink.data[i];
+    py::array_t<double> a(static_cast<py::ssize_t>(c.size()));
+    std::copy(c.begin(), c.end(), a.mutable_data());
+    columns.append(a);
+  }
+  return py::make_tuple(summary, names, columns);
+}
+
+/// The scenario's contact controller (its vehicle model, designed gains and rate), for Python;
+/// `vehicle` (a built-in name, a file or a map) and `rate` (Hz), when given, replace the
+/// scenario's `vehicle` and `controller.rate`.
+std::unique_ptr<ContactController> contact_controller_of(py::handle scenario, const std::vector<std::string>& sets,
+                                                         py::handle vehicle, py::handle rate) {
+  ScenarioSource src = read_source(scenario, sets);
+  if (!vehicle.is_none()) src.root["vehicle"] = to_yaml(vehicle, "vehicle");
+  if (!rate.is_none()) src.root["controller"]["rate"] = to_yaml(rate, "controller.rate");
+  Scenario s = parse_source(src);
+  std::unique_ptr<Controller> c = make_controller(s);
+  if (auto* cc = dynamic_cast<ContactController*>(c.get())) {
+    (void)c.release();
+    return std::unique_ptr<ContactController>(cc);
+  }
+  throw InputError(s.file, 0, "controller.type",
+                   "is " + s.controller.type + ": a ContactController needs type contact or contact-rate");
+}
+
+/// A 2-D NumPy array of an Eigen matrix.
+template <class M>
+py::array_t<double> matrix_array(const M& m) {
+  py::array_t<double> a({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
+  auto v = a.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < m.rows(); ++i)
+    for (py::ssize_t j = 0; j < m.cols(); ++j) v(i, j) = m(i, j);
+  return a;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_wallpush, m) {
+  m.doc() = "wallpush's C++ core (pybind11); use the package `wallpush`. Units: SI and radians.";
+  app::register_modules();  // every plant and controller the program knows
+  m.attr("__version__") = WALLPUSH_VERSION;
+
+  input_error_type = PyErr_NewExceptionWithDoc(
+      "wallpush.InputError",
+      "Bad input (a scenario key, type or value): the message is the line `wallpush` prints after "
+      "'wallpush: error: '; attributes file (path, '' for a dict), line (1-based, 0 unknown), key (dotted), problem.",
+      PyExc_ValueError, nullptr);
+  m.attr("InputError") = py::handle(input_error_type);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      raise_input_error(e);
+    }
+  });
+
+  py::class_<Measurement>(m, "Measurement",
+                          "What a controller measures (C++ Measurement): angles in rad, rates in rad/s, "
+                          "the centre of mass x, y, z in m and vx, vy, vz in m/s (wall frame).")
+      .def(py::init<>())
+      .def_readwrite("contact_yaw", &Measurement::contact_yaw)
+      .def_readwrite("contact_yaw_rate", &Measurement::contact_yaw_rate)
+      .def_readwrite("contact_pitch", &Measurement::contact_pitch)
+      .def_readwrite("contact_pitch_rate", &Measurement::contact_pitch_rate)
+      .def_readwrite("roll", &Measurement::roll)
+      .def_readwrite("roll_rate", &Measurement::roll_rate)
+      .def_readwrite("pitch", &Measurement::pitch)
+      .def_readwrite("pitch_rate", &Measurement::pitch_rate)
+      .def_readwrite("yaw", &Measurement::yaw)
+      .def_readwrite("yaw_rate", &Measurement::yaw_rate)
+      .def_readwrite("x", &Measurement::x)
+      .def_readwrite("y", &Measurement::y)
+      .def_readwrite("z", &Measurement::z)
+      .def_readwrite("vx", &Measurement::vx)
+      .def_readwrite("vy", &Measurement::vy)
+      .def_readwrite("vz", &Measurement::vz);
+
+  py::class_<Setpoints>(m, "Setpoints",
+                        "Setpoints at one instant (C++ Setpoints): force (N), contact_yaw (rad), "
+                        "altitude (m above the contact point), lateral (m along the wall).")
+      .def(py::init<>())
+      .def_readwrite("force", &Setpoints::force)
+      .def_readwrite("contact_yaw", &Setpoints::contact_yaw)
+      .def_readwrite("altitude", &Setpoints::altitude)
+      .def_readwrite("lateral", &Setpoints::lateral);
+
+  py::class_<Command>(m, "Command", "A controller's command: collective thrust (N) and body torques (N m).")
+      .def(py::init([](double thrust, double torque_roll, double torque_pitch, double torque_yaw) {
+             return Command{thrust, torque_roll, torque_pitch, torque_yaw};
+           }),
+           py::arg("thrust") = 0.0, py::arg("torque_roll") = 0.0, py::arg("torque_pitch") = 0.0,
+           py::arg("torque_yaw") = 0.0)
+      .def_readwrite("thrust", &Command::thrust)
+      .def_readwrite("torque_roll", &Command::torque_roll)
+      .def_readwrite("torque_pitch", &Command::torque_pitch)
+      .def_readwrite("torque_yaw", &Command::torque_yaw)
+      .def("__repr__", [](const Command& c) {
+        return "Command(thrust=" + py::repr(py::float_(c.thrust)).cast<std::string>() +
+               ", torque_roll=" + py::repr(py::float_(c.torque_roll)).cast<std::string>() +
+               ", torque_pitch=" + py::repr(py::float_(c.torque_pitch)).cast<std::string>() +
+               ", torque_yaw=" + py::repr(py::float_(c.torque_yaw)).cast<std::string>() + ")";
+      });
+
+  py::class_<Controller, PyController>(
+      m, "Controller",
+      "Base of a controller written in Python: set `period` (s, a whole multiple of the scenario's time_step) "
+      "and define update(self, t, y, sp) -> Command (t in s, y a Measurement, sp the Setpoints); optionally "
+      "reset(self). Passed as run(..., controller=c) it runs through the same loop, mixer and saturation as a "
+      "built-in one.")
+      .def(py::init<>())
+      .def_property(
+          "period",
+          [](const Controller& c) -> py::object {
+            if (const auto* p = dynamic_cast<const PyController*>(&c))
+              return std::isnan(p->period_value) ? py::object(py::none()) : py::object(py::float_(p->period_value));
+            return py::float_(c.period());
+          },
+          [](Controller& c, double v) {
+            auto* p = dynamic_cast<PyController*>(&c);
+            if (!p) throw py::attribute_error("a built-in controller's period is set by its scenario");
+            if (!(std::isfinite(v) && v > 0)) throw py::value_error("period must be a positive number of seconds");
+            p->period_value = v;
+          },
+          "Update period, s.")
+      .def_property_readonly("name", &Controller::name, "Short name (the class name for a Python controller).")
+      .def("reset", &Controller::reset, "Restores the initial internal state (the loop calls it before a run).")
+      .def("update", &Controller::update, py::arg("t"), py::arg("y"), py::arg("sp"),
+           "The command for the next period: t (s), y (Measurement), sp (Setpoints).");
+
+  py::class_<ContactController, Controller>(
+      m, "ContactController",
+      "The report's contact controller (torque form, fig. 9) of a scenario: its vehicle model, designed LQR "
+      "gains and rate. A Python Controller may hold one and call its update.")
+      .def(py::init([](py::object scenario, const std::vector<std::string>& sets, py::object vehicle, py::object rate) {
+             return contact_controller_of(scenario.is_none() ? py::dict() : scenario, sets, vehicle, rate);
+           }),
+           py::arg("scenario") = py::none(), py::arg("sets") = std::vector<std::string>{},
+           py::arg("vehicle") = py::none(), py::arg("rate") = py::none(),
+           "From a scenario (path or dict; None: the defaults) and `--set` style overrides; vehicle (a built-in "
+           "name, a vehicle file or a dict) and rate (Hz) replace the scenario's.")
+      .def_property_readonly(
+          "gains",
+          [](const ContactController& c) {
+            const ContactGains& g = c.gains();
+            py::dict d;
+            d["K"] = matrix_array(g.K);
+            d["N"] = matrix_array(g.N);
+            d["pitch_kp"] = g.pitch_kp;
+            d["pitch_kd"] = g.pitch_kd;
+            d["altitude_kp"] = g.altitude_kp;
+            d["altitude_kd"] = g.altitude_kd;
+            return d;
+          },
+          "K (2x4: N m/rad, N m s/rad), N (2x2, N m/rad), pitch_kp (N m/rad), pitch_kd (N m s/rad), "
+          "altitude_kp (N/m), altitude_kd (N s/m).")
+      .def_property_readonly(
+          "model_weight", [](const ContactController& c) { return c.model().mass * kGravity; },
+          "m g of the controller's vehicle model, N.")
+      .def(
+          "pitch_setpoint", [](const ContactController& c, double force) { return pitch_for_force(c.model(), force); },
+          py::arg("force"), "Eq. 11: the pitch setpoint (rad) for a wall force (N).");
+
+  m.def("load_scenario", &load_scenario_py, py::arg("scenario"), py::arg("sets") = std::vector<std::string>{},
+        "The validated scenario (path or dict) with the `--set` overrides applied, as plain data.");
+  m.def("run", &run_py, py::arg("scenario"), py::arg("sets") = std::vector<std::string>{},
+        py::arg("controller") = nullptr,
+        "Runs a scenario; returns (summary, column names, columns). Use wallpush.run.");
+  m.def("common_columns", &common_columns, "The time-series columns every plant writes, in order.");
+  m.def("plant_names", &plant_names, "The registered plants.");
+  m.def("controller_names", &controller_names, "The registered controllers.");
+}

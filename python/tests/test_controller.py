@@ -1,0 +1,190 @@
+"""wallpush.Controller: controllers written in Python run through the same loop, mixer and
+saturation as the built-in ones; exceptions inside update end the run and are re-raised."""
+
+import math
+import traceback
+
+import numpy as np
+import pytest
+
+import wallpush
+from conftest import SCENARIOS
+
+
+class PythonContact(wallpush.Controller):
+    """The report's contact controller (torque form, fig. 9) re-implemented in Python from the
+    built-in one's gains: eqs. 11, 19, 27 and the altitude PD with its feed-forward."""
+
+    def __init__(self, builtin):
+        super().__init__()
+        self.period = builtin.period
+        g = builtin.gains
+        self.K, self.N = g["K"], g["N"]
+        self.kp, self.kd = g["pitch_kp"], g["pitch_kd"]
+        self.kpz, self.kdz = g["altitude_kp"], g["altitude_kd"]
+        self.weight = builtin.model_weight  # m g, N
+        self.builtin = builtin
+
+    def update(self, t, y, sp):
+        K, N = self.K, self.N
+        tilt = max(math.cos(y.pitch) * math.cos(y.roll), 0.1)
+        thrust = (self.weight + self.kpz * (sp.altitude - y.z) - self.kdz * y.vz) / tilt
+        x = (y.contact_yaw, y.contact_yaw_rate, y.roll, y.roll_rate)
+        roll = (N[0, 0] + N[0, 1]) * sp.contact_yaw - sum(K[0, j] * x[j] for j in range(4))
+        yaw = (N[1, 0] + N[1, 1]) * sp.contact_yaw - sum(K[1, j] * x[j] for j in range(4))
+        theta_sp = math.atan(sp.force / self.weight)  # eq. 11
+        pitch = self.kp * (theta_sp - y.pitch) - self.kd * y.pitch_rate
+        return wallpush.Command(thrust=thrust, torque_roll=roll, torque_pitch=pitch, torque_yaw=yaw)
+
+
+class Wrapping(wallpush.Controller):
+    """A Python controller that holds a built-in one and passes its commands on."""
+
+    def __init__(self, inner):
+        super().__init__()
+        self.inner = inner
+        self.period = inner.period
+        self.updates = 0
+
+    def update(self, t, y, sp):
+        self.updates += 1
+        return self.inner.update(t, y, sp)
+
+
+PLANTS = [
+    ("report-contact-pitch.yaml", ["duration=4"]),  # rigid, disturbance, contact pitch moving
+    ("spring-step-response.yaml", ["duration=3"]),  # spring2d
+]
+
+
+@pytest.mark.parametrize("scenario, sets", PLANTS, ids=["rigid", "spring2d"])
+def test_python_contact_controller_gives_the_builtin_series(scenario, sets):
+    path = SCENARIOS / scenario
+    builtin = wallpush.run(path, sets=sets)
+    mine = wallpush.run(path, sets=sets, controller=PythonContact(wallpush.ContactController(path, sets)))
+    assert builtin.summary["stable"] and mine.summary["stable"]
+    assert list(mine.timeseries) == list(builtin.timeseries)
+    for name, column in builtin.timeseries.items():
+        np.testing.assert_allclose(mine.timeseries[name], column, rtol=0, atol=1e-12, err_msg=name)
+    # The run moved: a comparison of constants would prove nothing.
+    assert np.ptp(builtin.timeseries["torque_roll"]) > 1e-3
+
+
+@pytest.mark.parametrize("scenario, sets", PLANTS, ids=["rigid", "spring2d"])
+def test_a_wrapped_builtin_is_the_builtin_to_the_bit(scenario, sets):
+    path = SCENARIOS / scenario
+    builtin = wallpush.run(path, sets=sets)
+    w = Wrapping(wallpush.ContactController(path, sets))
+    wrapped = wallpush.run(path, sets=sets, controller=w)
+    for name, column in builtin.timeseries.items():
+        np.testing.assert_array_equal(wrapped.timeseries[name], column, err_msg=name)
+    assert w.updates == 50 * float(sets[0].split("=")[1]) + 1  # 50 Hz, and the final row's update
+    assert wrapped.summary["max_abs_contact_yaw"] == builtin.summary["max_abs_contact_yaw"]
+
+
+def test_the_python_controller_goes_through_the_mixer_and_saturation():
+    class FullThrust(wallpush.Controller):
+        period = 0.02
+
+        def update(self, t, y, sp):
+            return wallpush.Command(thrust=1000.0)  # far beyond 4 x 8.5 N
+
+    sets = ["duration=0.2", "saturation=true"]
+    r = wallpush.run(SCENARIOS / "report-step-response.yaml", controller=FullThrust(), sets=sets)
+    assert r.summary["saturation_fraction"] == 1.0
+    assert r.timeseries["thrust"][0] == pytest.approx(4 * 8.5, abs=1e-9)  # what the motors deliver
+    assert np.all(r.timeseries["saturated"] == 1.0)
+
+
+def test_an_exception_in_update_ends_the_run_and_is_reraised():
+    path = SCENARIOS / "report-step-response.yaml"
+
+    class Failing(wallpush.Controller):
+        def __init__(self):
+            super().__init__()
+            self.inner = wallpush.ContactController(path)
+            self.period = 0.02
+            self.calls = 0
+
+        def update(self, t, y, sp):
+            self.calls += 1
+            if t >= 0.5:
+                raise ZeroDivisionError("no more commands")
+            return self.inner.update(t, y, sp)
+
+    c = Failing()
+    with pytest.raises(ZeroDivisionError, match="no more commands") as e:
+        wallpush.run(path, controller=c)
+    assert c.calls == 26  # t = 0, 0.02, ..., 0.5: the run ended at the first failing update
+    frames = traceback.extract_tb(e.value.__traceback__)
+    assert frames[-1].name == "update" and frames[-1].filename == __file__
+    failure = e.value.wallpush_summary["failure"]
+    assert failure == {"quantity": "exception: ZeroDivisionError: no more commands", "time": 0.5,
+                       "source": "controller Failing"}
+    assert e.value.wallpush_summary["stable"] is False
+
+
+def test_bad_controllers_are_refused():
+    class NoPeriod(wallpush.Controller):
+        def update(self, t, y, sp):
+            return wallpush.Command()
+
+    with pytest.raises(TypeError, match="period"):
+        wallpush.run(SCENARIOS / "report-step-response.yaml", controller=NoPeriod(), sets=["duration=0.1"])
+
+    class WrongReturn(wallpush.Controller):
+        period = 0.02
+
+        def update(self, t, y, sp):
+            return (1.0, 0.0, 0.0, 0.0)
+
+    with pytest.raises(TypeError, match="wallpush.Command"):
+        wallpush.run(SCENARIOS / "report-step-response.yaml", controller=WrongReturn(), sets=["duration=0.1"])
+
+    class OddPeriod(wallpush.Controller):
+        period = 0.0105  # not a whole multiple of the 1 ms step
+
+        def update(self, t, y, sp):
+            return wallpush.Command()
+
+    with pytest.raises(ValueError, match="whole multiple"):
+        wallpush.run(SCENARIOS / "report-step-response.yaml", controller=OddPeriod(), sets=["duration=0.1"])
+
+
+def test_measurement_and_setpoints_fields():
+    seen = {}
+
+    class Recorder(wallpush.Controller):
+        period = 0.02
+
+        def update(self, t, y, sp):
+            if not seen:
+                seen.update(t=t, y={f: getattr(y, f) for f in MEASUREMENT}, sp={f: getattr(sp, f) for f in SETPOINTS})
+            return wallpush.Command(thrust=13.7)
+
+    MEASUREMENT = ["contact_yaw", "contact_yaw_rate", "contact_pitch", "contact_pitch_rate", "roll", "roll_rate",
+                   "pitch", "pitch_rate", "yaw", "yaw_rate", "x", "y", "z", "vx", "vy", "vz"]
+    SETPOINTS = ["force", "contact_yaw", "altitude", "lateral"]
+    wallpush.run(SCENARIOS / "report-contact-pitch.yaml", controller=Recorder(), sets=["duration=0.1"])
+    assert seen["t"] == 0.0
+    assert seen["y"]["contact_pitch"] == pytest.approx(0.1, abs=1e-12)  # the scenario's initial state
+    assert seen["sp"]["force"] == pytest.approx(7.27, abs=1e-12)
+
+
+def test_the_contact_controller_is_the_scenarios():
+    path = SCENARIOS / "report-step-response.yaml"
+    c = wallpush.ContactController(path)
+    design = wallpush.run(path, sets=["duration=0.1"]).summary["design"]
+    np.testing.assert_array_equal(c.gains["K"], np.array(design["K"]))
+    np.testing.assert_array_equal(c.gains["N"], np.array(design["N"]))
+    assert c.period == 0.02 and c.name == "contact"
+    assert c.model_weight == pytest.approx(1.4 * 9.81, rel=1e-15)  # the report's vehicle, m g
+    assert c.pitch_setpoint(7.27) == pytest.approx(0.487, abs=5e-4)  # eq. 11
+    assert wallpush.ContactController(rate=25).period == pytest.approx(0.04, rel=1e-15)
+    heavier = wallpush.ContactController(vehicle={"mass": 1.6})
+    assert heavier.model_weight == pytest.approx(1.6 * 9.81, rel=1e-15)
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.ContactController(path, ["controller.type=baseline"])
+    assert e.value.key == "controller.type"
+    with pytest.raises(AttributeError):
+        c.period = 0.01  # a built-in controller's period is its scenario's

@@ -25,6 +25,7 @@
 #include "wallpush/contact_controller.hpp"
 #include "wallpush/error.hpp"
 #include "wallpush/interrupt.hpp"
+#include "wallpush/limits.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/scenario.hpp"
@@ -264,11 +265,13 @@ class PyController : public Controller {
 
 /// A SampleSink keeping every column in memory (the numbers timeseries.csv would hold).
 struct ColumnSink : SampleSink {
+  std::size_t expected_rows = 0;  ///< reserved per column
   std::vector<std::string> names;
   std::vector<std::vector<double>> data;
   void columns(const std::vector<std::string>& n) override {
     names = n;
     data.assign(n.size(), {});
+    for (auto& c : data) c.reserve(expected_rows);
   }
   void row(std::span<const double> v) override {
     for (std::size_t i = 0; i < v.size(); ++i) data[i].push_back(v[i]);
@@ -322,12 +325,30 @@ class SigintGuard {
   }
 };
 
+/// The time series' rows of a run (0 without one); refuses, before the run, one whose columns
+/// would take more than the memory budget (half the usable memory, limits.hpp) at 8 B a number.
+std::size_t checked_rows(const Scenario& s) {
+  if (s.output.rate <= 0) return 0;
+  const double rows = std::floor(s.duration * s.output.rate + 1e-9) + 1;
+  const auto cols = static_cast<double>(common_columns().size() + plant_of(s).extra_columns);
+  const double need = rows * cols * sizeof(double);
+  if (const std::uint64_t budget = default_memory_budget(); need > static_cast<double>(budget))
+    throw InputError(s.file, 0, "output.rate",
+                     "the time series would take about " + bytes_text(need) + " of memory (" + count_text(rows) +
+                         " rows at output.rate " + format_number(s.output.rate) + " Hz over duration " +
+                         format_number(s.duration) + " s, " + count_text(cols) + " columns of 8 B), more than " +
+                         bytes_text(static_cast<double>(budget)) + " (half of this machine's " +
+                         bytes_text(static_cast<double>(usable_memory_bytes())) + " of memory): lower output_rate (0 keeps no time series) or shorten the run");
+  return static_cast<std::size_t>(rows);
+}
+
 /// run: the scenario (path or dict, with `sets`) on the plant it names, with the scenario's
 /// controller or `controller`; returns (summary dict, column names, columns as NumPy arrays).
 py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Controller* controller) {
   Scenario s = parse_source(read_source(scenario, sets));
   const ContactYawDesign design = resolve_gains(s);  // as `wallpush run`: the design summary.json reports
   ColumnSink sink;
+  sink.expected_rows = checked_rows(s);
   RunSummary r;
   auto* py_controller = dynamic_cast<PyController*>(controller);
   {

@@ -85,3 +85,11 @@ def test_runs_in_threads_equal_the_sequential_runs():
     # Different seeds, different noise: the comparison above can fail.
     assert not np.array_equal(expected[1].timeseries["contact_yaw"], expected[2].timeseries["contact_yaw"])
 
+
+
+def test_a_time_series_beyond_the_memory_is_refused_before_the_run():
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.run(SCENARIOS / "report-step-response.yaml", output_rate=1000, sets=["duration=1e7"])
+    assert e.value.key == "output.rate"
+    assert "1e+10 rows" in e.value.problem or "10000000001 rows" in e.value.problem
+    assert "of memory" in str(e.value)

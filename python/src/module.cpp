@@ -342,6 +342,15 @@ std::size_t checked_rows(const Scenario& s) {
   return static_cast<std::size_t>(rows);
 }
 
+/// summary.json's object of a run (summary_json); a run with a caller's controller names it
+/// under "controller" (its name(): the class name of a Python one) instead of the scenario's type.
+nlohmann::json run_summary_json(const Scenario& s, const RunSummary& r, const ContactYawDesign& d,
+                                const Controller* controller) {
+  nlohmann::json j = summary_json(s, r, d, s.plant);
+  if (controller) j["controller"] = controller->name();
+  return j;
+}
+
 /// run: the scenario (path or dict, with `sets`) on the plant it names, with the scenario's
 /// controller or `controller`; returns (summary dict, column names, columns as NumPy arrays).
 py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Controller* controller) {
@@ -359,7 +368,7 @@ py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Cont
   if (py_controller && py_controller->pending) {
     auto e = std::move(py_controller->pending);
     if (r.failure) {  // the update's exception, with its traceback and the run's summary
-      const py::object summary = from_json(summary_json(s, r, design, s.plant));
+      const py::object summary = from_json(run_summary_json(s, r, design, controller));
       try {
         e->value().attr("wallpush_summary") = summary;
         e->value().attr("add_note")("wallpush: the run ended at t = " + format_number(r.failure->time) +
@@ -374,7 +383,7 @@ py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Cont
     PyErr_SetNone(PyExc_KeyboardInterrupt);  // another thread (or no Python handler): the same
     throw py::error_already_set();
   }
-  py::object summary = from_json(summary_json(s, r, design, s.plant));
+  py::object summary = from_json(run_summary_json(s, r, design, controller));
   py::list names;
   py::list columns;
   for (std::size_t i = 0; i < sink.names.size(); ++i) {

@@ -63,6 +63,7 @@ def test_python_contact_controller_gives_the_builtin_series(scenario, sets):
     builtin = wallpush.run(path, sets=sets)
     mine = wallpush.run(path, sets=sets, controller=PythonContact(wallpush.ContactController(path, sets)))
     assert builtin.summary["stable"] and mine.summary["stable"]
+    assert builtin.summary["controller"] == "contact" and mine.summary["controller"] == "PythonContact"
     assert list(mine.timeseries) == list(builtin.timeseries)
     for name, column in builtin.timeseries.items():
         np.testing.assert_allclose(mine.timeseries[name], column, rtol=0, atol=1e-12, err_msg=name)

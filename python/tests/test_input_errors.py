@@ -55,15 +55,17 @@ def test_input_error_says_what_the_program_says(wallpush_exe, tmp_path, what, te
     assert str(d.value) == f"key '{key}': {file_error.problem}"
 
 
-def test_a_bad_set_is_an_input_error(wallpush_exe, tmp_path):
+@pytest.mark.parametrize("bad_set, key", [("controller.rate=-5", "controller.rate"), ("controller.rte=3", "controller.rte"),
+                                          ("duration", "duration")])
+def test_a_bad_set_is_an_input_error(wallpush_exe, tmp_path, bad_set, key):
     path = tmp_path / "ok.yaml"
     path.write_text(BASE)
-    out = run_cli(wallpush_exe, "run", path, "-o", tmp_path / "out", "--no-plots", "-q", "--set", "controller.rate=-5")
+    out = run_cli(wallpush_exe, "run", path, "-o", tmp_path / "out", "--no-plots", "-q", "--set", bad_set)
     assert out.returncode == 2
     with pytest.raises(wallpush.InputError) as e:
-        wallpush.run(path, sets=["controller.rate=-5"])
+        wallpush.run(path, sets=[bad_set])
     assert out.stderr == f"wallpush: error: {e.value}\n"
-    assert e.value.key == "controller.rate"
+    assert e.value.key == key
 
 
 def test_a_missing_file_and_an_unconvertible_value(wallpush_exe, tmp_path):
@@ -75,3 +77,38 @@ def test_a_missing_file_and_an_unconvertible_value(wallpush_exe, tmp_path):
     with pytest.raises(wallpush.InputError) as e:
         wallpush.load_scenario({"setpoints": {"force": object()}})
     assert e.value.key == "setpoints.force"
+
+
+# The scenario cases of the program's own suite (tests/core/test_cli_errors.cpp), each a file.
+CLI_SUITE = [
+    ("yaml syntax", "duration: 1\nsetpoints:\n  force: [1, 2\n"),
+    ("unknown key", "duration: 1\ncontroller:\n  type: contact\n  rte: 50\n"),
+    ("not a number", "duration: fast\n"),
+    ("not a boolean", "saturation: maybe\n"),
+    ("negative mass", "vehicle:\n  mass: -1.4\n"),
+    ("period not a multiple", "time_step: 0.003\ncontroller:\n  rate: 50\n"),
+    ("nan", "setpoints:\n  force: .nan\n"),
+    ("unknown plant", "plant: soft\n"),
+    ("spring block on rigid", "spring:\n  stiffness: 1000\n"),
+    ("contact-rate key on baseline", "controller:\n  type: baseline\n  rate: 50\n  inner_rate: 500\n"),
+    ("contact gains on baseline", "controller:\n  type: baseline\n  gains:\n    pitch_kp: 3\n"),
+    ("unknown design model", "controller:\n  lqr:\n    model: exact\n"),
+    ("unknown controller", "controller:\n  type: pid\n"),
+    ("empty file", ""),
+    ("not a map", "- 1\n- 2\n"),
+    ("truncated file", "duration: 1"),
+]
+
+
+@pytest.mark.parametrize("what, text", CLI_SUITE, ids=[c[0] for c in CLI_SUITE])
+def test_the_programs_suite_cases(wallpush_exe, tmp_path, what, text):
+    path = tmp_path / "s.yaml"
+    path.write_text(text)
+    out = run_cli(wallpush_exe, "run", path, "-o", tmp_path / "out", "--no-plots", "-q")
+    assert out.returncode == 2, out.stderr
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.run(path)
+    assert out.stderr == f"wallpush: error: {e.value}\n"
+    assert e.value.file == str(path)
+    assert str(e.value).startswith(f"{path}:{e.value.line}: " if e.value.line > 0 else f"{path}: ")
+    assert e.value.key == "" or f"key '{e.value.key}': " in str(e.value)

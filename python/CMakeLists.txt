@@ -28,10 +28,10 @@ install(TARGETS _wallpush LIBRARY DESTINATION ${WALLPUSH_PYTHON_SITE}/wallpush C
 install(FILES ${WALLPUSH_PYTHON_SOURCES} DESTINATION ${WALLPUSH_PYTHON_SITE}/wallpush COMPONENT python EXCLUDE_FROM_ALL)
 
 if(WALLPUSH_BUILD_TESTS)
-  # The pytest suite (python/tests), with the build's package first on the path and the program
-  # it compares with.
+  # The pytest suite (python/tests), with the build's package first on the path, no __pycache__
+  # written into the source tree, and the program it compares with.
   add_test(NAME python_pytest
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_pytest PROPERTIES LABELS python
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WALLPUSH_EXE=$<TARGET_FILE:wallpush>;WALLPUSH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WALLPUSH_EXE=$<TARGET_FILE:wallpush>;WALLPUSH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

@@ -23,6 +23,7 @@
 
 #include "modules.hpp"
 #include "wallpush/contact_controller.hpp"
+#include "wallpush/design.hpp"
 #include "wallpush/error.hpp"
 #include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
@@ -414,6 +415,31 @@ std::unique_ptr<ContactController> contact_controller_of(py::handle scenario, co
                    "is " + s.controller.type + ": a ContactController needs type contact or contact-rate");
 }
 
+/// design: the contact-yaw LQR design of `wallpush design --json` for a vehicle (None: the
+/// report's; an existing file: read as --vehicle reads it; else a built-in name or a dict, read
+/// as a scenario's `vehicle:`), the force range (N), the diagonals of Q and R and the model.
+py::object design_py(py::object vehicle, std::pair<double, double> force_range, const std::vector<double>& q,
+                     const std::vector<double>& r, const std::string& model) {
+  VehicleParams v;
+  std::string file;
+  if (!vehicle.is_none()) {
+    const bool path_like = py::isinstance<py::str>(vehicle) || py::hasattr(vehicle, "__fspath__");
+    if (path_like) file = py::str(py::module_::import("os").attr("fspath")(vehicle)).cast<std::string>();
+    if (path_like && std::filesystem::is_regular_file(file)) {
+      v = load_vehicle_file(file);
+    } else {
+      py::dict scenario;
+      scenario["vehicle"] = vehicle;
+      v = parse_source(read_source(scenario, {})).vehicle;
+      file.clear();
+    }
+  }
+  const DesignInputs in = design_inputs(force_range.first, force_range.second, q, r, model);
+  const ContactYawDesign d = design_contact_yaw(v, in);
+  if (!d.ok()) throw InputError(file, 0, "", "the contact-yaw LQR design failed: " + d.message);
+  return from_json(design_json(d, v.name));
+}
+
 /// A 2-D NumPy array of an Eigen matrix.
 template <class M>
 py::array_t<double> matrix_array(const M& m) {
@@ -556,6 +582,8 @@ PYBIND11_MODULE(_wallpush, m) {
   m.def("run", &run_py, py::arg("scenario"), py::arg("sets") = std::vector<std::string>{},
         py::arg("controller") = nullptr,
         "Runs a scenario; returns (summary, column names, columns). Use wallpush.run.");
+  m.def("design", &design_py, py::arg("vehicle"), py::arg("force_range"), py::arg("Q"), py::arg("R"), py::arg("model"),
+        "The contact-yaw LQR design as `wallpush design --json` gives it (plain data). Use wallpush.design.");
   m.def("common_columns", &common_columns, "The time-series columns every plant writes, in order.");
   m.def("plant_names", &plant_names, "The registered plants.");
   m.def("controller_names", &controller_names, "The registered controllers.");

@@ -23,7 +23,7 @@ from ._wallpush import (  # noqa: F401  (re-exported)
 )
 
 __all__ = [
-    "__version__", "InputError", "load_scenario", "run", "Result", "Controller", "ContactController",
+    "__version__", "InputError", "load_scenario", "run", "Result", "design", "Controller", "ContactController",
     "Command", "Measurement", "Setpoints", "plant_names", "controller_names",
 ]
 
@@ -103,6 +103,41 @@ def run(scenario, seed=None, controller=None, output_rate=None, sets=None):
         extra.append(f"output.rate={_yaml_value(float(output_rate))}")
     summary, names, columns = _wallpush.run(_source(scenario), extra, controller)
     return Result(summary, names, columns)
+
+
+def design(vehicle=None, force_range=(2, 15), Q=None, R=None, model="report"):
+    """The contact-yaw LQR design (report sections 4.2 and 5.1), as `wallpush design --json`.
+
+    vehicle: None (the report's), a vehicle file, a built-in name or a dict of vehicle keys;
+    force_range: (LO, HI) in N whose pitch extremes are averaged (eq. 12); Q, R: the diagonals of
+    the weights of x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s] (default 1 0 1 0) and
+    u = [tau_phi, tau_psi] N m (default 1 5); model: "report" (eq. 17) or a plant that linearises
+    itself ("multibody"). Returns a dict: A, B, Q, R, K, N as 2-D NumPy arrays,
+    closed_loop_poles as a complex NumPy array (1/s), theta_bar (rad), thrust (N), and the JSON's
+    riccati_residual, model, vehicle and units. Bad inputs raise InputError naming the
+    program's option (--force-range, --Q, --R, --model).
+    """
+    import numpy as np
+
+    def diagonal(w, default, name):
+        """A weight as its diagonal: a 1-D sequence, or a diagonal matrix."""
+        if w is None:
+            return default
+        w = np.asarray(w, dtype=np.float64)
+        if w.ndim == 2:
+            if np.any(w != np.diag(np.diag(w))):
+                raise ValueError(f"{name} must be diagonal (the program's --{name} takes its diagonal)")
+            w = np.diag(w)
+        return [float(x) for x in np.ravel(w)]
+
+    q = diagonal(Q, [1.0, 0.0, 1.0, 0.0], "Q")
+    r = diagonal(R, [1.0, 5.0], "R")
+    lo, hi = force_range
+    d = _wallpush.design(vehicle, (float(lo), float(hi)), q, r, model)
+    for key in ("A", "B", "Q", "R", "K", "N"):
+        d[key] = np.array(d[key], dtype=np.float64)
+    d["closed_loop_poles"] = np.array([complex(re, im) for re, im in d["closed_loop_poles"]], dtype=np.complex128)
+    return d
 
 
 def plant_names():

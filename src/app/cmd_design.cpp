@@ -34,46 +34,14 @@ void report_matrices(DesignInputs* in) {
 
 int do_design(const DesignOptions& o) {
   const VehicleParams v = o.vehicle.empty() ? VehicleParams{} : load_vehicle_file(o.vehicle);
-  DesignInputs in;
-  if (!(o.force_range[0] > 0 && o.force_range[1] >= o.force_range[0]))
-    throw InputError("", 0, "--force-range", "must be LO HI in N with 0 < LO <= HI");
-  in.force_lo = o.force_range[0];
-  in.force_hi = o.force_range[1];
-  for (double x : o.q)
-    if (!(x >= 0)) throw InputError("", 0, "--Q", "diagonal weights must be >= 0");
-  for (double x : o.r)
-    if (!(x > 0)) throw InputError("", 0, "--R", "diagonal weights must be > 0");
-  in.Q = Eigen::Vector4d(o.q[0], o.q[1], o.q[2], o.q[3]).asDiagonal();
-  in.R = Eigen::Vector2d(o.r[0], o.r[1]).asDiagonal();
-  const auto models = design_model_names();
-  if (std::find(models.begin(), models.end(), o.model) == models.end()) {
-    std::string list;
-    for (const auto& m : models) list += (list.empty() ? "" : ", ") + m;
-    throw InputError("", 0, "--model", "must be one of " + list + ", not '" + o.model + "'");
-  }
-  in.model = o.model;
+  DesignInputs in = design_inputs(o.force_range[0], o.force_range[1], o.q, o.r, o.model);
   if (o.report_matrices && o.model != "report")
     throw InputError("", 0, "--report-matrices", "gives the report's printed matrices: it cannot go with --model " + o.model);
   if (o.report_matrices) report_matrices(&in);
   const ContactYawDesign d = design_contact_yaw(v, in);
   if (!d.ok()) throw InputError(o.vehicle, 0, "", "the contact-yaw LQR design failed: " + d.message);
   if (o.json) {
-    nlohmann::json j;
-    j["theta_bar"] = d.theta_bar;
-    j["thrust"] = d.thrust;
-    j["A"] = matrix_json(d.A);
-    j["B"] = matrix_json(d.B);
-    j["Q"] = matrix_json(d.Q);
-    j["R"] = matrix_json(d.R);
-    j["K"] = matrix_json(d.K);
-    j["N"] = matrix_json(d.N);
-    j["closed_loop_poles"] = nlohmann::json::array();
-    for (int i = 0; i < d.closed_loop_poles.size(); ++i)
-      j["closed_loop_poles"].push_back({d.closed_loop_poles[i].real(), d.closed_loop_poles[i].imag()});
-    j["riccati_residual"] = d.riccati_residual;
-    j["model"] = d.model_source;
-    j["vehicle"] = v.name;
-    j["units"] = "theta_bar rad, thrust N; x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s], u = [tau_phi, tau_psi] N m";
+    const nlohmann::json j = design_json(d, v.name);
     std::cout << j.dump(2) << "\n";
     return 0;
   }

@@ -1,9 +1,11 @@
 // wallpush/run.cpp: controller factory, rigid run and the rigid plant's registry entry, summary JSON and standard plots.
 #include "wallpush/run.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "wallpush/design.hpp"
+#include "wallpush/error.hpp"
 #include "wallpush/lockstep.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/rigid_plant.hpp"
@@ -74,6 +76,51 @@ nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const Contac
                  {"model", d.model_source}};
   j["units"] = "SI: s, rad, rad/s, N, N m; *_fraction in [0, 1]";
   j["warnings"] = s.warnings;
+  return j;
+}
+
+DesignInputs design_inputs(double force_lo, double force_hi, const std::vector<double>& q,
+                           const std::vector<double>& r, const std::string& model) {
+  DesignInputs in;
+  if (!(force_lo > 0 && force_hi >= force_lo))
+    throw InputError("", 0, "--force-range", "must be LO HI in N with 0 < LO <= HI");
+  in.force_lo = force_lo;
+  in.force_hi = force_hi;
+  if (q.size() != 4) throw InputError("", 0, "--Q", "must be the 4 diagonal weights of [Psi, Psi', phi, phi']");
+  if (r.size() != 2) throw InputError("", 0, "--R", "must be the 2 diagonal weights of [tau_phi, tau_psi]");
+  for (double x : q)
+    if (!(x >= 0)) throw InputError("", 0, "--Q", "diagonal weights must be >= 0");
+  for (double x : r)
+    if (!(x > 0)) throw InputError("", 0, "--R", "diagonal weights must be > 0");
+  in.Q = Eigen::Vector4d(q[0], q[1], q[2], q[3]).asDiagonal();
+  in.R = Eigen::Vector2d(r[0], r[1]).asDiagonal();
+  const auto models = design_model_names();
+  if (std::find(models.begin(), models.end(), model) == models.end()) {
+    std::string list;
+    for (const auto& m : models) list += (list.empty() ? "" : ", ") + m;
+    throw InputError("", 0, "--model", "must be one of " + list + ", not '" + model + "'");
+  }
+  in.model = model;
+  return in;
+}
+
+nlohmann::json design_json(const ContactYawDesign& d, const std::string& vehicle) {
+  nlohmann::json j;
+  j["theta_bar"] = d.theta_bar;
+  j["thrust"] = d.thrust;
+  j["A"] = matrix_json(d.A);
+  j["B"] = matrix_json(d.B);
+  j["Q"] = matrix_json(d.Q);
+  j["R"] = matrix_json(d.R);
+  j["K"] = matrix_json(d.K);
+  j["N"] = matrix_json(d.N);
+  j["closed_loop_poles"] = nlohmann::json::array();
+  for (int i = 0; i < d.closed_loop_poles.size(); ++i)
+    j["closed_loop_poles"].push_back({d.closed_loop_poles[i].real(), d.closed_loop_poles[i].imag()});
+  j["riccati_residual"] = d.riccati_residual;
+  j["model"] = d.model_source;
+  j["vehicle"] = vehicle;
+  j["units"] = "theta_bar rad, thrust N; x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s], u = [tau_phi, tau_psi] N m";
   return j;
 }
 

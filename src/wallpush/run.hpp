@@ -50,4 +50,13 @@ std::vector<PlotSpec> standard_plots(const Scenario& s);
 /// Matrix as nested JSON arrays (rows).
 nlohmann::json matrix_json(const Eigen::MatrixXd& M);
 
+/// The inputs of a contact-yaw design as `wallpush design` takes them (and wallpush.design):
+/// the force range LO HI (N, 0 < LO <= HI), the diagonals of Q (4, >= 0) and R (2, > 0) and the
+/// model A and B come from (design_model_names()). Throws InputError naming the program's
+/// option (--force-range, --Q, --R, --model).
+DesignInputs design_inputs(double force_lo, double force_hi, const std::vector<double>& q,
+                           const std::vector<double>& r, const std::string& model);
+/// `wallpush design --json`'s object of a design `d` for the vehicle named `vehicle`.
+nlohmann::json design_json(const ContactYawDesign& d, const std::string& vehicle);
+
 }  // namespace wallpush

@@ -10,6 +10,7 @@ add_library(wallpush_fit
   wallpush/fit/formats/raw_table.cpp
   wallpush/fit/formats/ati.cpp
   wallpush/fit/formats/motive.cpp
+  wallpush/fit/formats/ulog.cpp
   wallpush/fit/formats/ulog2csv.cpp
   wallpush/fit/mapping.cpp
   wallpush/fit/frames.cpp

@@ -18,6 +18,7 @@
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
 #include "wallpush/fit/formats/motive.hpp"
+#include "wallpush/fit/formats/ulog.hpp"
 #include "wallpush/fit/formats/ulog2csv.hpp"
 #include "wallpush/fit/streams.hpp"
 
@@ -418,6 +419,129 @@ TEST(RealUlog2csv, DropoutsSplitTheFlightIntoManySegmentsAndTheSuggestedMaxGapJo
   EXPECT_GE(joined.segments.size(), 3u);
   EXPECT_LE(joined.segments.size(), 5u);
   EXPECT_GT(joined.size(), 0.9 * split.size());
+}
+
+// ---- PX4 raw ULog -------------------------------------------------------------------------------
+// No CSV in realfiles comes from the same flight as a .ulg (SOURCES.md), so the values below were
+// checked with an independent struct-unpacking script (message counts, first and last timestamps,
+// field values), and each topic's columns against the ulog2csv header of the same PX4 generation.
+
+const char* kSmall = "ulog2csv/pyulog_test_sample_log_small.ulg";
+const char* kAppended = "ulog2csv/pyulog_test_sample_appended_multiple.ulg";
+
+/// The header of a ulog2csv CSV: its column names.
+std::vector<std::string> csv_header(const std::string& name) { return detail::read_plain(real(name)).keys; }
+
+/// A real log's header and identity: ULog version 1, its start time, the appended-data flag and
+/// the `ver_hw` and `ver_sw_branch` info values.
+void expect_log(const detail::UlogFile& u, std::uint64_t start_us, bool appended, const std::string& hw,
+                const std::string& branch) {
+  EXPECT_EQ(u.version, 1);
+  EXPECT_EQ(u.start_us, start_us);
+  EXPECT_EQ(u.appended, appended);
+  EXPECT_EQ(u.info.at("sys_name"), "PX4");
+  EXPECT_EQ(u.info.at("ver_hw"), hw);
+  EXPECT_EQ(u.info.at("ver_sw_branch"), branch);
+}
+
+TEST(RealUlog, SmallLogHeaderInfoParametersStringsAndTopics) {
+  SKIP_WITHOUT_REALFILES();
+  const detail::UlogFile u = detail::read_ulog(real(kSmall));
+  expect_log(u, 20309082, false, "CUBEPILOT_CUBEORANGE", "v1.11.2_w_rc_sysid");
+  EXPECT_EQ(u.info.at("ver_sw_release"), "17498624");  // a uint32_t info value
+  EXPECT_EQ(u.info.size(), 14u);
+  EXPECT_EQ(u.formats.size(), 82u);
+  EXPECT_EQ(u.topics.size(), 72u);
+  EXPECT_EQ(u.parameters.size(), 980u);
+  EXPECT_EQ(u.parameters.at("SYS_AUTOSTART"), 13014);            // int32_t
+  EXPECT_DOUBLE_EQ(u.parameters.at("MC_ROLLRATE_P"), 0.15f);     // float
+  EXPECT_EQ(u.multi_info.at("perf_top_preflight").size(), 1u);
+  ASSERT_EQ(u.logged.size(), 3u);
+  EXPECT_EQ(u.logged[0].text, "[commander] Takeoff detected");
+  EXPECT_EQ(u.logged[0].timestamp_us, 22683736u);
+  EXPECT_EQ(u.logged[2].text, "[commander] Disarmed by landing");
+  EXPECT_EQ(u.dropouts, 1u);
+  EXPECT_NEAR(u.dropout_s, 0.030, 1e-12);
+  EXPECT_EQ(u.syncs, 12u);
+  EXPECT_TRUE(u.notes.empty());
+  const auto* att = u.topic("vehicle_attitude_0");
+  ASSERT_NE(att, nullptr);
+  EXPECT_EQ(att->samples, 1298u);
+  EXPECT_EQ(att->first_us, 20326716u);
+  EXPECT_EQ(att->last_us, 26822868u);
+  EXPECT_DOUBLE_EQ(att->cols[1].front(), 0.9926282167434692);  // q[0], a float
+  EXPECT_DOUBLE_EQ(att->cols[4].back(), 0.01728854700922966);  // q[3]
+  const auto* act = u.topic("actuator_outputs_1");  // the second instance
+  ASSERT_NE(act, nullptr);
+  EXPECT_EQ(act->samples, 65u);
+  EXPECT_EQ(act->first_us, 20329151u);
+  EXPECT_EQ(act->last_us, 26727607u);
+  const auto* out0 = u.topic("actuator_outputs_0");
+  ASSERT_NE(out0, nullptr);
+  EXPECT_EQ(out0->cols[1].front(), 8);     // noutputs, uint32_t
+  EXPECT_EQ(out0->cols[2].front(), 1596);  // output[0]
+  EXPECT_EQ(out0->cols[6].back(), 900);    // output[4], disarmed
+  const auto* lp = u.topic("vehicle_local_position_0");
+  ASSERT_NE(lp, nullptr);
+  EXPECT_EQ(lp->samples, 636u);
+  EXPECT_TRUE(std::isinf(lp->cols[28].front()));  // vxy_max: the CSVs' "inf" tokens are floats here
+  EXPECT_EQ(u.topic("sensor_combined_0")->samples, 1298u);
+  EXPECT_EQ(u.topic("vehicle_angular_velocity_0")->samples, 1812u);
+}
+
+TEST(RealUlog, TopicsHaveTheColumnsUlog2csvWritesForTheSamePx4Generation) {
+  SKIP_WITHOUT_REALFILES();
+  const detail::UlogFile small = detail::read_ulog(real(kSmall), {});  // nothing decoded: layouts only
+  for (const char* topic : {"vehicle_attitude_0", "vehicle_angular_velocity_0", "actuator_outputs_0",
+                            "vehicle_local_position_0", "sensor_combined_0"}) {
+    ASSERT_NE(small.topic(topic), nullptr) << topic;
+    EXPECT_EQ(small.topic(topic)->columns, csv_header(std::string(kStanford) + topic + ".csv")) << topic;
+    EXPECT_TRUE(small.topic(topic)->cols.empty());
+  }
+  const detail::UlogFile old = detail::read_ulog(real(kAppended), {});
+  for (const char* topic : {"vehicle_attitude_0", "sensor_combined_0"})
+    EXPECT_EQ(old.topic(topic)->columns, csv_header(std::string(kInsFusion) + topic + ".csv")) << topic;
+}
+
+TEST(RealUlog, AppendedDataAtTheFlagBitsOffsetsIsRead) {
+  SKIP_WITHOUT_REALFILES();
+  const detail::UlogFile u = detail::read_ulog(real(kAppended));
+  expect_log(u, 12100461, true, "PX4FMU_V4PRO", "ulog_crash_dump");
+  EXPECT_EQ(u.appended_offsets, (std::vector<std::uint64_t>{434369, 451825, 469281}));
+  EXPECT_EQ(u.info.at("perf_top_preflight-23"), "");  // a char[0] value
+  // The three crash dumps, one per appended segment, each a char[17424].
+  ASSERT_EQ(u.multi_info.at("hardfault_plain").size(), 3u);
+  for (const auto& dump : u.multi_info.at("hardfault_plain")) EXPECT_EQ(dump.size(), 17424u);
+  EXPECT_EQ(u.formats.size(), 110u);
+  EXPECT_EQ(u.topics.size(), 44u);
+  EXPECT_EQ(u.parameters.size(), 750u);
+  const auto* s = u.topic("sensor_combined_0");
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->samples, 2373u);
+  EXPECT_EQ(s->first_us, 12262822u);
+  EXPECT_EQ(s->last_us, 21880422u);
+  EXPECT_DOUBLE_EQ(s->cols[4].front(), 0.004f);             // gyro_integral_dt, float s in this generation
+  EXPECT_DOUBLE_EQ(s->cols[15].front(), 328.78915405273438); // baro_alt_meter
+  EXPECT_EQ(s->cols[10].back(), -775);                       // magnetometer_timestamp_relative, int32_t
+  EXPECT_EQ(u.topic("vehicle_attitude_0")->samples, 306u);
+  EXPECT_EQ(u.topic("telemetry_status_0")->samples, 0u);  // subscribed, never written
+}
+
+TEST(RealUlog, MappingAUlog2csvStreamOntoTheUlogFormatChangesOnlyFileFormatAndTopic) {
+  SKIP_WITHOUT_REALFILES();
+  const StreamData a = OneStream(real(kSmall), "ulog",
+                                 "    topic: vehicle_attitude_0\n"
+                                 "    quaternion: {w: \"q[0]\", x: \"q[1]\", y: \"q[2]\", z: \"q[3]\", frame: frd}\n"
+                                 "    columns: {thrust: \"q[0]\"}\n")
+                           .read();
+  ASSERT_EQ(a.t.size(), 1298u);
+  EXPECT_DOUBLE_EQ(a.t.front(), 20.326716);  // timestamp in us, converted to s
+  EXPECT_DOUBLE_EQ(a.t.back(), 26.822868);
+  EXPECT_DOUBLE_EQ(a.values[0][0], 0.9926282167434692);
+  // FRD to FLU keeps the roll: atan2(2 (w x + y z), 1 - 2 (x^2 + y^2)) of the first quaternion.
+  EXPECT_NEAR(a.values[1][0], 0.018842751836956682, 1e-9);
+  const InputError e = expect_input_error([&] { OneStream(real(kSmall), "ulog", "    topic: vehicle_attitude\n    columns: {thrust: \"q[0]\"}\n").read(); });
+  EXPECT_NE(e.problem().find("vehicle_attitude_0"), std::string::npos) << e.what();  // lists the topics
 }
 
 }  // namespace

@@ -45,8 +45,13 @@ Mapping load_mapping(const std::string& path) {
     const std::string file = sr.string("file", "");
     if (file.empty()) sr.fail("file", "each stream needs `file`");
     s.file = (fs::path(file).is_relative() ? base / file : fs::path(file)).string();
-    s.format = sr.choice("format", "csv", {"csv", "ulog2csv", "ati", "motive"});
-    if (s.format == "ulog2csv") {
+    s.format = sr.choice("format", "csv", {"csv", "ulog2csv", "ulog", "ati", "motive"});
+    if (sr.has("topic") && s.format != "ulog") sr.fail("topic", "is for `format: ulog` streams (the topic of a .ulg file)");
+    if (s.format == "ulog") {
+      s.topic = sr.string("topic", "");
+      if (s.topic.empty()) sr.fail("topic", "a `format: ulog` stream needs `topic: <topic>_<multi_id>` (e.g. vehicle_attitude_0)");
+    } else sr.node("topic");
+    if (s.format == "ulog2csv" || s.format == "ulog") {
       s.time_column = "timestamp";
       s.time_unit = 1e-6;
     } else if (s.format == "ati") {

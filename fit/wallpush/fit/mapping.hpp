@@ -7,7 +7,8 @@
 //   streams:
 //     sensor:                                 # any name
 //       file: ft.csv                          # relative to the mapping file
-//       format: ati                           # csv | ulog2csv | ati | motive
+//       format: ati                           # csv | ulog2csv | ulog | ati | motive
+//       topic: vehicle_attitude_0             # ulog only: <topic>_<multi_id>, as ulog2csv names its files
 //       time: {column: sequence, unit: s}     # unit s|ms|us|ns; ati's "sequence" = RDT Sequence / rate
 //       clock_offset: 0.012                   # s added to the stream's clock, or `estimate`
 //       max_offset: 1.0                       # s, search range of an estimated offset
@@ -54,6 +55,7 @@ struct RigidBodyMap {
 /// One stream of the mapping.
 struct StreamSpec {
   std::string name, file, format = "csv";
+  std::string topic;               ///< ulog: the topic instance, "vehicle_attitude_0"
   std::string time_column = "t";  ///< "" = the format's own (Motive: "Time (Seconds)" or "Time")
   double time_unit = 1.0;          ///< s per unit of the time column
   double clock_offset = 0.0;       ///< s

@@ -13,6 +13,7 @@
 #include "wallpush/error.hpp"
 #include "wallpush/fit/formats/ati.hpp"
 #include "wallpush/fit/formats/motive.hpp"
+#include "wallpush/fit/formats/ulog.hpp"
 #include "wallpush/fit/formats/ulog2csv.hpp"
 #include "wallpush/fit/frames.hpp"
 #include "wallpush/limits.hpp"
@@ -68,6 +69,7 @@ std::string max_gap_hint(const std::vector<StreamData>& data) {
 StreamData read_stream(const Mapping& m, const StreamSpec& s) {
   RawTable raw = s.format == "ati"      ? detail::read_ati(s.file)
                  : s.format == "motive" ? detail::read_motive(s.file)
+                 : s.format == "ulog"   ? detail::read_ulog_topic(s.file, s.topic)
                                         : detail::read_plain(s.file);
   StreamData d;
   d.name = s.name;

@@ -11,7 +11,8 @@
 // Formats read as they come (formats/): ATI demo-software CSV (metadata rows, counts per unit,
 // status, sequence gaps = lost packets), OptiTrack Motive CSV (seven header rows, blank cells
 // for occlusions, lengths converted to m, columns named "Type/Name/Quantity/Component" or
-// "Name/Quantity/Component"), ulog2csv per-topic CSVs (timestamp in us).
+// "Name/Quantity/Component"), ulog2csv per-topic CSVs (timestamp in us), raw ULog files (a topic
+// per stream, named and with columns as ulog2csv names them; timestamp in us).
 #pragma once
 
 #include <cstdint>

@@ -9,7 +9,7 @@ set(WALLPUSH_FUZZ_SECONDS 0 CACHE STRING
   "Seconds of live fuzzing per target in the libFuzzer ctest run, after the replay (0: replay only)")
 
 set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(name IN ITEMS scenario vehicle sweep mapping canonical_log ati motive ulog2csv)
+foreach(name IN ITEMS scenario vehicle sweep mapping canonical_log ati motive ulog2csv ulog)
   set(t fuzz_${name})
   if(WALLPUSH_LIBFUZZER)
     add_executable(${t} ${t}.cpp ${PROJECT_SOURCE_DIR}/tests/register_modules.cpp)

@@ -19,7 +19,7 @@ while getopts "t:p:o:" opt; do
 done
 shift $((OPTIND - 1))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario vehicle sweep mapping canonical_log ati motive ulog2csv)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario vehicle sweep mapping canonical_log ati motive ulog2csv ulog)
 for t in "${targets[@]}"; do
   [ -x "$root/build-fuzz/tests/fuzz/fuzz_$t" ] || {
     echo "campaign.sh: $root/build-fuzz/tests/fuzz/fuzz_$t missing: build the fuzz preset first" >&2; exit 2; }

@@ -23,6 +23,13 @@ def seed(target, name, text):
     write(os.path.join(FUZZ, "corpus", target, "seed-" + name), text)
 
 
+def seed_bytes(target, name, data):
+    path = os.path.join(FUZZ, "corpus", target, "seed-" + name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(data)
+
+
 def head(path, seconds, time_col=0):
     """The header and the rows of a shipped CSV whose time is below `seconds`."""
     with open(path) as f:
@@ -98,6 +105,43 @@ def ulog(rows):
     for k in range(rows):
         o.append(f"{1000000 + k * 4000},0.01,{math.cos(0.1):.9f},0,{math.sin(0.1):.9f},0,0\n")
     return "".join(o)
+
+
+def ulog_binary(samples, appended=False, cut=0):
+    """A small raw ULog file (tests/fit/test_ulog.cpp's layout): a nested vec3, padding, two
+    attitude instances, a remove and re-subscribe, a string, a dropout, a sync; with
+    `appended` the last samples lie after a flag-bits appended-data offset; `cut` bytes cut off."""
+    import struct
+
+    def msg(t, payload):
+        return struct.pack("<HB", len(payload), ord(t)) + payload
+
+    def att(t_us, k):
+        c, s_ = math.cos(0.01 * k), math.sin(0.01 * k)
+        return struct.pack("<Q4f6fB", t_us, c, 0, 0, s_, 0.1, 0.2, 0.3, -0.1, -0.2, -0.3, k & 0xFF)
+
+    head = b"ULog\x01\x12\x35\x01" + struct.pack("<Q", 1000000)
+    flags = msg("B", bytes(8) + bytes([1 if appended else 0]) + bytes(7) + bytes(24))
+    body = msg("I", bytes([16]) + b"char[3] sys_name" + b"PX4")
+    body += msg("P", bytes([15]) + b"float MC_ROLL_P" + struct.pack("<f", 6.5))
+    body += msg("F", b"vec3:float x;float y;float z;")
+    body += msg("F", b"vehicle_attitude:uint64_t timestamp;float[4] q;vec3[2] rate;uint8_t counter;uint8_t[3] _padding0;")
+    body += msg("A", struct.pack("<BH", 0, 3) + b"vehicle_attitude") + msg("A", struct.pack("<BH", 1, 7) + b"vehicle_attitude")
+    body += msg("S", bytes([0x2F, 0x73, 0x13, 0x20, 0x25, 0x0C, 0xBB, 0x12]))
+    for k in range(samples):
+        body += msg("D", struct.pack("<H", 3) + att(2000000 + 4000 * k, k))
+        if k % 4 == 0:
+            body += msg("D", struct.pack("<H", 7) + att(2000100 + 4000 * k, k))
+    body += msg("O", struct.pack("<H", 120)) + msg("L", b"6" + struct.pack("<Q", 2500000) + b"hello")
+    body += msg("R", struct.pack("<H", 3)) + msg("A", struct.pack("<BH", 0, 4) + b"vehicle_attitude")
+    tail = b"".join(msg("D", struct.pack("<H", 4) + att(3000000 + 4000 * k, k)) for k in range(samples // 4))
+    data = head + flags + body
+    if appended:
+        offset = len(data) + 7  # a message cut off when logging stopped, then the appended data
+        data = head + flags[:19] + struct.pack("<Q", offset) + bytes(16) + body + b"\x2a\x00D\x03\x00\x00\x00"
+        assert len(data) == offset
+    data += tail
+    return data[:len(data) - cut]
 
 
 def main():
@@ -179,6 +223,9 @@ def main():
     seed("motive", "take.csv", motive(40))
     seed("motive", "take-metres.csv", motive(20, occluded=(0, 0), units="Meters"))
     seed("ulog2csv", "attitude.csv", ulog(40))
+    seed_bytes("ulog", "log.ulg", ulog_binary(24))
+    seed_bytes("ulog", "appended.ulg", ulog_binary(12, appended=True))
+    seed_bytes("ulog", "cut.ulg", ulog_binary(8, cut=5))
 
     fx = os.path.join(FUZZ, "fixtures")
     log = os.path.join(SCEN, "identification-log")

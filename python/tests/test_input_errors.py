@@ -96,8 +96,16 @@ CLI_SUITE = [
     ("unknown controller", "controller:\n  type: pid\n"),
     ("empty file", ""),
     ("not a map", "- 1\n- 2\n"),
-    ("truncated file", "duration: 1"),
 ]
+
+
+def test_a_file_without_a_final_line_break_runs_in_both(wallpush_exe, tmp_path):
+    # YAML without its last line break is read (issue 15 point 7), by the program and the package.
+    path = tmp_path / "s.yaml"
+    path.write_text("duration: 0.1\noutput:\n  rate: 0")
+    out = run_cli(wallpush_exe, "run", path, "-o", tmp_path / "out", "--no-plots", "-q")
+    assert out.returncode == 0, out.stderr
+    assert wallpush.run(path).summary["steps"] == 100
 
 
 @pytest.mark.parametrize("what, text", CLI_SUITE, ids=[c[0] for c in CLI_SUITE])

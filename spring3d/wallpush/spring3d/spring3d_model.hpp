@@ -32,8 +32,10 @@
 // The disturbance accelerates the four rotations by w (M8), after (S2)-(S7): the wall feels it
 // only through the motion it causes, as on the rigid and multibody plants.
 // Mode changes (spring3d_plant.cpp) are events between sub-steps: stuck -> sliding when
-// |F_c,t| > mu_s N (d = -F_c,t / |F_c,t|), -> lifted when N <= 0; sliding -> stuck when the
-// in-plane speed drops below stick_velocity or reverses (the tip's in-plane velocity set to
+// |F_c,t| > mu_s N (d: the direction in which (S7)'s sliding acceleration points along d,
+// found by Newton's method from -F_c,t / |F_c,t|; M_a is anisotropic), -> lifted when N <= 0;
+// sliding -> stuck when the in-plane velocity reverses, or is below stick_velocity and slowing
+// down (the tip's in-plane velocity set to
 // zero, the vehicle's velocities changed by the same linear map as (S5), an impulse at the
 // tip); lifted -> stuck or sliding when the tip reaches x = 0 (a plastic impact: x_e' -> 0).
 #pragma once

@@ -26,7 +26,7 @@ friction:                # the brake: on 0.8 / 0.6, released 0.3 / 0.2
   static: [[0, 0.8], [2, 0.8], [2, 0.3], [5, 0.3], [5, 0.8], [8, 0.8], [8, 0.3], [11, 0.3], [11, 0.8], [14, 0.8], [14, 0.3], [17, 0.3], [17, 0.8], [20, 0.8], [20, 0.3], [23, 0.3], [23, 0.8], [26, 0.8], [26, 0.3], [29, 0.3], [29, 0.8]]
   kinetic: [[0, 0.6], [2, 0.6], [2, 0.2], [5, 0.2], [5, 0.6], [8, 0.6], [8, 0.2], [11, 0.2], [11, 0.6], [14, 0.6], [14, 0.2], [17, 0.2], [17, 0.6], [20, 0.6], [20, 0.2], [23, 0.2], [23, 0.6], [26, 0.6], [26, 0.2], [29, 0.2], [29, 0.6]]
   stick_velocity: 0.001  # m/s
-wall_slide:              # slide mode while mu_s < release_below (sim2d wall_slide_controller.hpp)
+wall_slide:              # slide mode while mu_s < release_below (src/wallpush/wall_slide.hpp)
   release_below: 0.5
   kp: 1.5                # roll setpoint per m of tip error, rad/m
   kd: 1.0                # rad s/m

@@ -4,7 +4,6 @@ find_package(box2d REQUIRED GLOBAL)  # GLOBAL: bench/ links the bare world too
 
 add_library(wallpush_sim2d
   wallpush/sim2d/spring_plant.cpp
-  wallpush/sim2d/wall_slide_controller.cpp
 )
 add_library(wallpush::sim2d ALIAS wallpush_sim2d)
 set_target_properties(wallpush_sim2d PROPERTIES EXPORT_NAME sim2d POSITION_INDEPENDENT_CODE ON)

@@ -235,10 +235,11 @@ struct Onset {
   double thrust = 0, pitch = 0, roll = 0;  ///< on the last stuck row (N, rad)
 };
 
-Onset onset(std::vector<std::string> sets) {
-  // mu_s from 0.8 to 0 over 40 s (2e-5 a step), mu_k = 0.75 mu_s.
-  sets.insert(sets.end(), {"plant=spring3d", "duration=40", "output.rate=1000", "friction.static=[[0, 0.8], [40, 0]]",
-                           "friction.kinetic=[[0, 0.6], [40, 0]]"});
+/// The onset of the first slip on report-step-response.yaml under `sets`; unless
+/// `ramp_friction` is false, mu_s falls from 0.8 to 0 over 40 s (2e-5 a step), mu_k = 0.75 mu_s.
+Onset onset(std::vector<std::string> sets, bool ramp_friction = true) {
+  sets.insert(sets.end(), {"plant=spring3d", "duration=40", "output.rate=1000"});
+  if (ramp_friction) sets.insert(sets.end(), {"friction.static=[[0, 0.8], [40, 0]]", "friction.kinetic=[[0, 0.6], [40, 0]]"});
   RunSummary r;
   const Capture c = run("report-step-response.yaml", sets, &r);
   Onset o;
@@ -328,6 +329,55 @@ TEST(Spring3dPlant, VerticalSlipStartsAtTheStaticBound) {
   const double bound = std::abs(o.thrust * std::cos(o.pitch) * std::cos(o.roll) - m * kGravity) / (o.thrust * std::sin(o.pitch));
   std::printf("down: onset at mu_s %.4f; static bound |T cos(theta) - m g| / (T sin(theta)) = %.4f\n", o.mu_s, bound);
   EXPECT_NEAR(bound / o.mu_s, 1.0, 0.03);
+}
+
+TEST(Spring3dPlant, AFallingForceSlipsTheTipDownAtTheStaticBound) {
+  // Issue 13 point 4, the force ramp: the heavier controller model loads the tip down at a
+  // nearly constant vertical force while the normal force falls from 12 N to 3 N over 40 s
+  // (0.225 N/s) at a fixed mu_s = 0.27: the tip slips down where the cone no longer holds it,
+  // with the static bound at the onset within 3 % of mu_s (as above), at a normal force well
+  // inside the ramp (the rows of the last stuck step, not an end effect).
+  const Onset o = onset({"setpoints.contact_yaw=0", "controller.model.mass=1.8", "setpoints.force=[[0, 12], [40, 3]]",
+                         "friction.static=0.27", "friction.kinetic=0.2"},
+                        false);
+  ASSERT_TRUE(o.slipped);
+  const VehicleParams v;
+  const double m = v.mass + v.end_effector_mass;
+  const double bound = std::abs(o.thrust * std::cos(o.pitch) * std::cos(o.roll) - m * kGravity) / (o.thrust * std::sin(o.pitch));
+  std::printf("force ramp: onset at ratio %.4f (mu_s %.2f), static bound %.4f, slip direction %.3f rad\n", o.ratio, o.mu_s, bound,
+              o.slip_direction);
+  EXPECT_NEAR(o.mu_s, 0.27, 1e-12);
+  EXPECT_NEAR(o.ratio / o.mu_s, 1.0, 0.01);
+  EXPECT_NEAR(bound / o.mu_s, 1.0, 0.03);
+  EXPECT_NEAR(o.slip_direction, -std::numbers::pi / 2, 0.05);  // down the wall
+}
+
+TEST(Spring3dTraversal, SidewaysLandsAndHolds) {
+  // Issue 13 point 5 (the sideways part): spring3d-wall-traversal.yaml releases the brake at
+  // 2.5 s, slides the tip 0.3 m along the wall and engages the brake at 7 s. The tip must end
+  // within 1 cm of 0.3 m (measured: 2.3 mm) and not move after the brake is engaged (from 7.2 s
+  // on: less than 1 um; measured: 0). The height loop (W7) lets it rise 5.8 cm while sliding:
+  // asserted below 10 cm so that a change shows, not claimed as a result.
+  Capture c = run("spring3d-wall-traversal.yaml", {});
+  const int t = c.col("t"), ey = c.col("ee_y"), ez = c.col("ee_z"), stick = c.col("stick"), contact = c.col("contact");
+  ASSERT_GT(c.rows.size(), 1000u);
+  const auto& end = c.rows.back();
+  std::printf("traversal: tip at y = %.5f m (target 0.3), z = %.4f m\n", end[ey], end[ez]);
+  EXPECT_NEAR(end[ey], 0.3, 0.01);
+  EXPECT_LT(std::abs(end[ez]), 0.10);
+  double moved_after = 0, slid = 0;
+  const std::vector<double>* engaged = nullptr;
+  for (const auto& row : c.rows) {
+    EXPECT_EQ(row[contact], 1) << "at t = " << row[t];
+    if (row[stick] == 0) slid = std::max(slid, row[t]);
+    if (row[t] >= 7.2) {
+      if (!engaged) engaged = &row;
+      moved_after = std::max(moved_after, std::hypot(row[ey] - (*engaged)[ey], row[ez] - (*engaged)[ez]));
+    }
+  }
+  EXPECT_GT(slid, 5.0);  // it did slide while released
+  EXPECT_LT(slid, 7.2);  // and not after the brake
+  EXPECT_LT(moved_after, 1e-6);
 }
 
 TEST(Spring3dPlant, AStuckTipAtNinetyPercentOfTheConeDoesNotMoveForAMinute) {

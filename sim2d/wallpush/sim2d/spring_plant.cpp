@@ -10,7 +10,6 @@
 #include <numbers>
 
 #include "wallpush/run.hpp"
-#include "wallpush/sim2d/wall_slide_controller.hpp"
 
 namespace wallpush::sim2d {
 
@@ -367,11 +366,8 @@ RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* control
   const Spring2dConfig cfg = spring_config(s);
   const SpringPlant plant(s.vehicle, cfg, s.integrator);
   // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
-  if (!controller && cfg.wall_slide.enabled) {
-    WallSlideController slide(make_controller(s), s.vehicle.contact_distance, cfg.wall_slide, cfg.friction_static);
-    return run_scenario(s, plant, plant.initial_state(s.initial), sink, &slide);
-  }
-  return run_scenario(s, plant, plant.initial_state(s.initial), sink, controller);
+  const auto slide = controller ? nullptr : make_wall_slide(s, cfg.wall_slide, cfg.friction_static, false);
+  return run_scenario(s, plant, plant.initial_state(s.initial), sink, slide ? slide.get() : controller);
 }
 
 namespace {
@@ -424,20 +420,7 @@ Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
     sp.position_iterations = static_cast<int>(b.integer("position_iterations", sp.position_iterations, 1, 500));
     b.finish();
   } else r.node("box2d");
-  if (r.has("wall_slide")) {
-    const MapReader w = r.map("wall_slide");
-    auto& g = sp.wall_slide;
-    g.enabled = true;
-    g.release_below = w.number("release_below", g.release_below, 0, 10);
-    g.kp = w.number("kp", g.kp, 0, kInf);
-    g.kd = w.number("kd", g.kd, 0, kInf);
-    g.max_roll = w.number("max_roll", g.max_roll, 0, 0.5);
-    g.roll_kp = w.number("roll_kp", g.roll_kp, 0, kInf);
-    g.roll_kd = w.number("roll_kd", g.roll_kd, 0, kInf);
-    g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
-    g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
-    w.finish();
-  } else r.node("wall_slide");
+  read_wall_slide(r, sp.wall_slide);
   return sp;
 }
 

@@ -52,7 +52,7 @@
 #include "wallpush/scenario.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
-#include "wallpush/sim2d/wall_slide_controller.hpp"
+#include "wallpush/wall_slide.hpp"
 
 namespace wallpush::sim2d {
 

@@ -305,13 +305,16 @@ Spring3dConfig spring3d_config(const Scenario& s) {
 }
 
 RunSummary run_spring3d(const Scenario& s, SampleSink* sink, Controller* controller) {
-  const Spring3dPlant plant(s.vehicle, spring3d_config(s), s.integrator, s.time_step);
-  return run_scenario(s, plant, plant.initial_state(s.initial, s.setpoints.force(0)), sink, controller);
+  const Spring3dConfig cfg = spring3d_config(s);
+  const Spring3dPlant plant(s.vehicle, cfg, s.integrator, s.time_step);
+  // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
+  const auto slide = controller ? nullptr : make_wall_slide(s, cfg.wall_slide, cfg.friction_static, true);
+  return run_scenario(s, plant, plant.initial_state(s.initial, s.setpoints.force(0)), sink, slide ? slide.get() : controller);
 }
 
 namespace {
 
-/// The keys spring and friction of a scenario (README "Scenario reference").
+/// The keys spring, friction and wall_slide of a scenario (README "Scenario reference").
 Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Spring3dConfig c = spring3d_defaults(s.vehicle);
@@ -322,6 +325,7 @@ Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
     m.finish();
   } else r.node("spring");
   read_wall_friction(r, c.friction_static, c.friction_kinetic, c.stick_velocity);
+  read_wall_slide(r, c.wall_slide);
   if (!(s.vehicle.end_effector_mass > 0))
     r.fail("vehicle", "end_effector_mass must be positive on plant: spring3d (the tip is a point mass)");
   for (const double mass : {s.vehicle.mass, reduced_mass(s.vehicle)})
@@ -364,7 +368,7 @@ PlantModule spring3d_plant_module() {
   m.name = "spring3d";
   m.description =
       "the exact vehicle on a spring arm, the tip on the wall plane: sticks, slides at mu_k in any direction, lifts off";
-  m.keys = {"spring", "friction"};
+  m.keys = {"spring", "friction", "wall_slide"};
   m.parse = [](const MapReader& r, Scenario& s) -> std::any { return parse_spring3d(r, s); };
   m.run = run_spring3d;
   m.extra_columns = Spring3dPlant::kExtraColumns.size();

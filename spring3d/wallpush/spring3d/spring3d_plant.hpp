@@ -22,6 +22,7 @@
 #include "wallpush/spring3d/spring3d_model.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
+#include "wallpush/wall_slide.hpp"
 
 namespace wallpush {
 struct Scenario;
@@ -36,6 +37,7 @@ struct Spring3dConfig {
   double damping = 60.0;     ///< axial damping c, N s/m
   Schedule friction_static{kDefaultStaticFriction}, friction_kinetic{kDefaultKineticFriction};  ///< mu_s(t), mu_k(t) <= mu_s(t)
   double stick_velocity = 1e-3;  ///< in-plane tip speed below which a sliding tip sticks again, m/s
+  WallSlideConfig wall_slide;    ///< optional wall-traversal controller (wall_slide.hpp)
 };
 
 /// Sub-steps per plant step that resolve the arm's axial mode with the integrator: the mode's

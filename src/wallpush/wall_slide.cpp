@@ -1,0 +1,82 @@
+// wallpush/wall_slide.cpp: brake-on hold and released slide, W1-W8 (see header), and the
+// `wall_slide:` parser.
+#include "wallpush/wall_slide.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "wallpush/run.hpp"
+#include "wallpush/scenario.hpp"
+
+namespace wallpush {
+
+void read_wall_slide(const MapReader& root, WallSlideConfig& g) {
+  if (!root.has("wall_slide")) {
+    root.node("wall_slide");
+    return;
+  }
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const MapReader w = root.map("wall_slide");
+  g.enabled = true;
+  g.release_below = w.number("release_below", g.release_below, 0, 10);
+  g.kp = w.number("kp", g.kp, 0, kInf);
+  g.kd = w.number("kd", g.kd, 0, kInf);
+  g.max_roll = w.number("max_roll", g.max_roll, 0, 0.5);
+  g.roll_kp = w.number("roll_kp", g.roll_kp, 0, kInf);
+  g.roll_kd = w.number("roll_kd", g.roll_kd, 0, kInf);
+  g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
+  g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
+  g.vertical_kp = w.number("vertical_kp", g.vertical_kp, 0, kInf);
+  g.vertical_kd = w.number("vertical_kd", g.vertical_kd, 0, kInf);
+  g.max_contact_pitch = w.number("max_contact_pitch", g.max_contact_pitch, 0, 1.0);
+  g.contact_pitch_kp = w.number("contact_pitch_kp", g.contact_pitch_kp, 0, kInf);
+  g.contact_pitch_kd = w.number("contact_pitch_kd", g.contact_pitch_kd, 0, kInf);
+  w.finish();
+}
+
+std::unique_ptr<Controller> make_wall_slide(const Scenario& s, const WallSlideConfig& cfg, const Schedule& brake,
+                                            bool vertical) {
+  if (!cfg.enabled) return nullptr;
+  return std::make_unique<WallSlideController>(make_controller(s), s.vehicle.contact_distance,
+                                               vertical ? &s.controller.model : nullptr, cfg, brake);
+}
+
+WallSlideController::WallSlideController(std::unique_ptr<Controller> inner, double arm_length, const VehicleParams* model,
+                                         const WallSlideConfig& gains, Schedule brake)
+    : inner_(std::move(inner)),
+      r_(arm_length),
+      tip_weight_(model ? model->end_effector_mass * kGravity : std::numeric_limits<double>::quiet_NaN()),
+      weight_(model ? (model->mass + model->end_effector_mass) * kGravity : std::numeric_limits<double>::quiet_NaN()),
+      g_(gains),
+      brake_(std::move(brake)) {}
+
+Command WallSlideController::update(double t, const Measurement& y, const Setpoints& sp) {
+  const bool vertical = !std::isnan(weight_);
+  const double s_theta = std::sin(y.contact_pitch), c_theta = std::cos(y.contact_pitch);
+  const double tip_z = y.z - r_ * s_theta, tip_z_rate = y.vz - r_ * c_theta * y.contact_pitch_rate;  // W3
+  const double theta_hold = vertical ? -std::atan(tip_weight_ / std::max(sp.force, 0.1)) : 0.0;       // W7's first term
+  if (brake_(t) >= g_.release_below) {
+    if (!vertical) return inner_->update(t, y, sp);
+    Setpoints held = sp;
+    held.altitude = tip_z + r_ * std::sin(theta_hold);  // W9: ride at the angle that carries the tip
+    return inner_->update(t, y, held);
+  }
+  Command c = inner_->update(t, y, sp);
+  const double s_psi = std::sin(y.contact_yaw), c_psi = std::cos(y.contact_yaw);
+  const double tilt = std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1);
+  const double tip = y.y + r_ * c_theta * s_psi;                                                                       // W1
+  const double tip_rate = y.vy + r_ * c_theta * c_psi * y.contact_yaw_rate - r_ * s_theta * s_psi * y.contact_pitch_rate;  // W2
+  const double roll_sp = -std::clamp(g_.kp * (sp.lateral - tip) - g_.kd * tip_rate, -g_.max_roll, g_.max_roll);  // W4
+  c.torque_roll = g_.roll_kp * (roll_sp - y.roll) - g_.roll_kd * y.roll_rate;                                   // W5
+  c.torque_yaw = -(g_.yaw_kp * y.contact_yaw + g_.yaw_kd * y.contact_yaw_rate) / tilt;                          // W6
+  if (vertical) {
+    const double lift = g_.vertical_kp * (sp.altitude - tip_z) - g_.vertical_kd * tip_z_rate;
+    const double theta_sp = theta_hold + std::clamp(lift, -g_.max_contact_pitch, g_.max_contact_pitch);  // W7
+    const double hold = g_.contact_pitch_kp * (theta_sp - y.contact_pitch) - g_.contact_pitch_kd * y.contact_pitch_rate;
+    c.thrust = (weight_ + std::clamp(hold, -0.4 * weight_, 0.4 * weight_)) / tilt;  // W8
+  }
+  return c;
+}
+
+}  // namespace wallpush

@@ -1,0 +1,111 @@
+// wallpush/wall_slide.hpp: a simple, replaceable wall-traversal controller (report section
+// 10.1, generalised to the wall plane) around the full contact controller, and the parser of
+// its `wall_slide:` block, shared by the plants whose tip can slide (spring2d, spring3d).
+//
+// The brake is planned, not sensed: the controller is given the scenario's mu_s(t) schedule (the
+// same one the plant uses, as if the controller commanded the brake; Command is unchanged) and
+// slides only while mu_s(t) < release_below. The targets are the tip's: setpoints.lateral is
+// the tip's y and, while sliding, setpoints.altitude the tip's z (with the brake on it is the
+// centre of mass's height, as for the contact controller).
+//   brake on : the contact controller, unchanged (it needs the sticking contact: roll turns the
+//              vehicle about the contact point, eq. 8).
+//   released, along the wall (y): the tip slides, so roll no longer turns the vehicle about it;
+//              the lateral thrust moves the whole vehicle, and the arm, stiff in yaw, the tip.
+//              With the tip sliding, a compressed arm at contact yaw Psi puts the torque
+//              r N (S_Psi - mu_k C_Psi sign v) on the vehicle's yaw, unstable with gradient r N
+//              (3.6 N m/rad at 7.27 N), so yaw is held by the yaw torque with yaw_kp > r N.
+//   released, up the wall (z; spring3d): the arm turns freely on the servo hinge in the
+//              vertical plane, so it pushes the tip only along itself: with compression C the
+//              tip feels -C S_Theta vertically (Theta > 0: the vehicle above the tip). A pushed
+//              stick on a slippery wall falls away: with the vehicle still, a tip of mass m_e
+//              leaves Theta = 0 at the rate sqrt(C / (m_e r)) (12 rad/s at 2.4 N), faster than
+//              the contact controller's altitude loop (6 rad/s). So while sliding the thrust
+//              holds the contact pitch itself (W8; its stiffness cp_kp, N/rad, must exceed
+//              the fall's M C / m_e), at the angle that carries the
+//              tip's weight m_e g at the force setpoint (tan Theta = -m_e g / F_sp), tilted by
+//              the tip's height error (W7): quasi-statically the tip's balance keeps Theta at
+//              that angle, so W7's tilt is an altitude PD on the tip of stiffness
+//              cp_kp vertical_kp (N/m).
+//     y_tip  = y + r C_Theta S_Psi                                  (W1, tip estimate)
+//     y_tip' = vy + r C_Theta C_Psi Psi' - r S_Theta S_Psi Theta'   (W2)
+//     z_tip  = z - r S_Theta,  z_tip' = vz - r C_Theta Theta'       (W3)
+//     phi_sp = -clamp(kp (y_sp - y_tip) - kd y_tip', -max_roll, max_roll)   (W4, F_y' = -S_phi T)
+//     tau_phi = roll_kp (phi_sp - phi) - roll_kd phi'                        (W5)
+//     tau_psi = -(yaw_kp Psi + yaw_kd Psi') / (C_theta C_phi)  (W6, eq. 3's projection undone)
+//     Theta_sp = -atan(m_e g / F_sp)
+//                - clamp(vertical_kp (z_sp - z_tip) - vertical_kd z_tip', -max_contact_pitch, max_contact_pitch)   (W7)
+//     T = ((m + m_e) g + clamp(cp_kp (Theta_sp - Theta) - cp_kd Theta', +-0.4 (m + m_e) g)) / (C_theta C_phi)   (W8)
+//   brake on (spring3d): the contact controller with its altitude setpoint at
+//     z_tip + r S(-atan(m_e g / F_sp))                                       (W9)
+//   so the vehicle always rides at the angle that carries the tip's weight and the release
+//   finds the tip balanced (released at Theta = 0, an unsupported tip falls at ~g).
+// The pitch torque stays the contact controller's (eq. 27: the force), and so does the thrust
+// along the wall only (spring2d).
+// On the planar spring2d plant (seen from above: no height) W7-W8 are off (`vertical` false)
+// and W1-W6, with Theta = Theta' = 0, are section 10.1's controller.
+#pragma once
+
+#include <memory>
+
+#include "wallpush/controller.hpp"
+#include "wallpush/schedule.hpp"
+#include "wallpush/vehicle.hpp"
+#include "wallpush/yaml_reader.hpp"
+
+namespace wallpush {
+
+struct Scenario;
+
+/// `wall_slide:` (plants spring2d, spring3d): the gains of the wall-slide controller wrapped
+/// around the scenario's contact controller. Released brake = mu_s(t) of the scenario's
+/// friction schedule below `release_below` (the controller plans the brake).
+struct WallSlideConfig {
+  bool enabled = false;       ///< true when the scenario has a `wall_slide:` block
+  double release_below = 0.3; ///< mu_s under which the brake counts as released (slide mode)
+  double kp = 1.5;            ///< roll setpoint per m of lateral tip error, rad/m
+  double kd = 1.0;            ///< roll setpoint per m/s of tip velocity, rad s/m
+  double max_roll = 0.03;     ///< largest |roll setpoint| while sliding, rad
+  double roll_kp = 3.0;       ///< roll PD while sliding, N m/rad
+  double roll_kd = 0.4;       ///< N m s/rad
+  double yaw_kp = 6.0;        ///< contact-yaw hold while sliding, N m/rad (> N r: see the header)
+  double yaw_kd = 0.8;        ///< N m s/rad
+  double vertical_kp = 0.135;  ///< contact-pitch tilt per m of vertical tip error, rad/m (W7)
+  double vertical_kd = 0.045;  ///< rad s/m
+  double max_contact_pitch = 0.05;  ///< largest |W7 tilt| while sliding, rad
+  double contact_pitch_kp = 400;   ///< W8 contact-pitch stiffness while sliding, N/rad (> M C / m_e r ... see header)
+  double contact_pitch_kd = 20;    ///< W8 damping, N s/rad
+};
+
+/// Reads the optional `wall_slide:` block of a plant's keys into `cfg` (enabled when present),
+/// or marks it read; bad values throw InputError naming the key.
+void read_wall_slide(const MapReader& root, WallSlideConfig& cfg);
+
+/// The wall-slide controller around the scenario's controller when `cfg` is enabled, else null
+/// (the run then makes the scenario's own). `brake`: the plant's mu_s(t); `vertical`: the plant
+/// has the wall's height (W7-W8 on), as spring3d; the planar spring2d has not.
+std::unique_ptr<Controller> make_wall_slide(const Scenario& s, const WallSlideConfig& cfg, const Schedule& brake,
+                                            bool vertical);
+
+/// The wall-slide controller (W1-W7): the contact controller `inner` while mu_s(t) >=
+/// release_below, the released-brake slide law otherwise.
+class WallSlideController : public Controller {
+ public:
+  /// `inner`: the contact controller to wrap; `arm_length`: r, m; `model`: the controller's
+  /// model of the vehicle (its weights for W7-W8), or null on a planar plant (W7-W8 off);
+  /// `brake`: mu_s(t).
+  WallSlideController(std::unique_ptr<Controller> inner, double arm_length, const VehicleParams* model,
+                      const WallSlideConfig& gains, Schedule brake);
+  std::string name() const override { return "wall-slide+" + inner_->name(); }
+  double period() const override { return inner_->period(); }
+  void reset() override { inner_->reset(); }
+  Command update(double t, const Measurement& y, const Setpoints& sp) override;
+
+ private:
+  std::unique_ptr<Controller> inner_;
+  double r_;
+  double tip_weight_, weight_;  ///< m_e g and (m + m_e) g of the model, N; NaN: W7-W8 off
+  WallSlideConfig g_;
+  Schedule brake_;
+};
+
+}  // namespace wallpush

@@ -24,6 +24,7 @@ add_library(wallpush_fit
   wallpush/fit/multibody_fit.cpp
   wallpush/fit/friction_fit.cpp
   wallpush/fit/fit_report.cpp
+  wallpush/fit/fit_request.cpp
 )
 add_library(wallpush::fit ALIAS wallpush_fit)
 set_target_properties(wallpush_fit PROPERTIES EXPORT_NAME fit POSITION_INDEPENDENT_CODE ON)

@@ -2,64 +2,30 @@
 // [--vehicle FILE] [--params FILE] [--fix name=value] [--free name] [--write-vehicle FILE]`:
 // identifies the inertias of the report's or the exact model (and optional command scales) and
 // the wall friction from a lab log.
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
-#include "wallpush/error.hpp"
-#include "wallpush/fit/fit_report.hpp"
-#include "wallpush/fit/streams.hpp"
-#include "wallpush/limits.hpp"
-#include "wallpush/output.hpp"
-#include "wallpush/scenario.hpp"
+#include "wallpush/fit/fit_request.hpp"
 
 namespace wallpush::app {
 
 namespace {
-struct FitOptions {
-  std::string log, map, out = "out/fit", vehicle, params, write_vehicle, model = "report";
-  std::vector<std::string> fix, free;
-  double smoothing = 0.05, slip_threshold = 0.01;
-  std::uint64_t max_memory = 0;  ///< bytes; 0 = the default budget (half of the memory)
+/// The command line's options: the library's request (fit_request.hpp) and the printing.
+struct FitOptions : fit::FitRequest {
   bool no_plots = false, quiet = false;
 };
 
-int do_fit(const FitOptions& o) {
+int do_fit(FitOptions o) {
+  o.plots = !o.no_plots;
+  const fit::FitOutcome r = fit::run_fit(o);
   const fit::FitModel model = fit::fit_model_from_name(o.model);
-  if (o.log.empty() == o.map.empty())
-    throw InputError("", 0, "LOG", "give either a canonical log file or --map MAP.yaml (not both)");
-  const VehicleParams vehicle = o.vehicle.empty() ? VehicleParams{} : load_vehicle_file(o.vehicle);
-  fit::FitParameters params = fit::default_parameters(vehicle, model);
-  if (!o.params.empty()) fit::apply_parameter_file(o.params, &params);
-  fit::apply_parameter_options(o.fix, o.free, &params);
-  fit::LogLimits limits;
-  limits.memory_budget = o.max_memory > 0 ? o.max_memory : default_memory_budget();
-  limits.budget_from_option = o.max_memory > 0;
-  const fit::Log log = fit::load_log(o.log, o.map, limits);
-  fit::InertiaFitOptions io;
-  io.smoothing = o.smoothing;
-  fit::FrictionFitOptions fo;
-  fo.slip_threshold = o.slip_threshold;
-  OutputDirectory dir(o.out, "fit.json");
-  fit::Identification id = fit::identify(log, vehicle, params, io, fo);
-  fit::write_fit_outputs(dir.path(), id, log, vehicle, io, !o.no_plots);
-  // The vehicle file is written (under a temporary name) before anything is published.
-  std::unique_ptr<OutputFile> vehicle_file;
-  if (!o.write_vehicle.empty()) {
-    vehicle_file = std::make_unique<OutputFile>(o.write_vehicle);
-    vehicle_file->write(fit::vehicle_yaml(vehicle, id));
-    vehicle_file->close();  // a write error (disk full, /dev/full) shows now, before publishing
-  }
-  dir.commit();
-  if (vehicle_file) vehicle_file->commit();
-  for (const auto& w : id.warnings) std::cerr << "wallpush: warning: " << w << "\n";
+  for (const auto& w : r.id.warnings) std::cerr << "wallpush: warning: " << w << "\n";
   if (!o.quiet) {
-    std::cout << "fit of " << log.source << ": " << log.size() << " samples, " << log.segments.size() << " segment(s), "
-              << (id.inertia.converged ? "converged" : "NOT converged") << "\n";
+    std::cout << "fit of " << r.log.source << ": " << r.log.size() << " samples, " << r.log.segments.size() << " segment(s), "
+              << (r.id.inertia.converged ? "converged" : "NOT converged") << "\n";
     for (int p : fit::model_parameters(model)) {
-      const auto& e = id.params[static_cast<std::size_t>(p)];
+      const auto& e = r.id.params[static_cast<std::size_t>(p)];
       if (e.fixed) continue;
       std::cout << "  " << fit::param_name(p) << " = " << e.value << " +- " << e.std << " " << fit::param_unit(p)
                 << (e.identifiable ? "" : "  (not identifiable: " + e.note + ")") << "\n";
@@ -72,6 +38,7 @@ int do_fit(const FitOptions& o) {
 
 void register_fit(CLI::App& app, Commands& cmds) {
   auto o = std::make_shared<FitOptions>();
+  o->out = "out/fit";
   CLI::App* c = app.add_subcommand(
       "fit", "Identify inertias (kg m^2), command scales and wall friction from a lab log; writes fit.json and plots to DIR.");
   c->add_option("log", o->log, "Canonical lab-log CSV (t in s, angles in rad, N, N m; see README: Identification)");

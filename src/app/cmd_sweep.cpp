@@ -9,7 +9,6 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "wallpush/limits.hpp"
 #include "wallpush/study/merge.hpp"
 #include "wallpush/study/sweep.hpp"
 
@@ -93,13 +92,6 @@ void print_report(const std::string& what, const study::SweepReport& r, const st
             << " jobs; wrote " << where << "\n";
 }
 
-study::SweepLimits limits(std::uint64_t max_memory) {
-  study::SweepLimits l;
-  l.memory_budget = max_memory > 0 ? max_memory : default_memory_budget();
-  l.from_option = max_memory > 0;
-  return l;
-}
-
 int do_sweep(const SweepCli& o) {
   study::SweepOptions opt;
   if (!o.shard.empty()) parse_shard(o.shard, &opt.shard, &opt.shards);
@@ -110,9 +102,8 @@ int do_sweep(const SweepCli& o) {
   opt.plots = !o.no_plots;
   opt.lockstep = !o.no_lockstep;
   opt.progress = progress_printer(o.quiet);
-  opt.limits = limits(o.max_memory);
-  const study::RunFunction run = [](const Scenario& s, SampleSink* sink) { return run_on_plant(s, sink); };
-  const auto r = study::run_sweep(spec, run, opt);
+  opt.limits = study::sweep_limits(o.max_memory);
+  const auto r = study::run_sweep(spec, study::registered_plants_run(), opt);
   if (!o.quiet)
     print_report(spec.name + (opt.shards > 1 ? " shard " + std::to_string(opt.shard) + "/" + std::to_string(opt.shards) : ""),
                  r, opt.out.string());
@@ -121,7 +112,7 @@ int do_sweep(const SweepCli& o) {
 
 int do_merge(const MergeCli& o) {
   std::vector<std::filesystem::path> parts(o.parts.begin(), o.parts.end());
-  const auto r = study::merge_parts(parts, o.out, !o.no_plots, limits(o.max_memory));
+  const auto r = study::merge_parts(parts, o.out, !o.no_plots, study::sweep_limits(o.max_memory));
   if (!o.quiet) print_report("merge", r, o.out);
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
 #include "wallpush/output.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/study/block_store.hpp"
 #include "wallpush/study/boundary.hpp"
 #include "wallpush/study/lockstep.hpp"
@@ -57,6 +58,17 @@ class EventSink : public SampleSink {
 };
 
 }  // namespace
+
+SweepLimits sweep_limits(std::uint64_t max_memory) {
+  SweepLimits l;
+  l.memory_budget = max_memory > 0 ? max_memory : default_memory_budget();
+  l.from_option = max_memory > 0;
+  return l;
+}
+
+RunFunction registered_plants_run() {
+  return [](const Scenario& s, SampleSink* sink) { return run_on_plant(s, sink); };
+}
 
 void check_sweep_size(const SweepSpec& s, const SweepLimits& limits) {
   if (limits.memory_budget == 0) return;

@@ -48,6 +48,14 @@ struct SweepLimits {
   bool from_option = false;         ///< given with --max-memory (for messages)
 };
 
+/// The limits of `--max-memory max_memory` (bytes; 0: the default budget, half of the machine's
+/// memory), as the program and the Python package set them.
+SweepLimits sweep_limits(std::uint64_t max_memory);
+
+/// The run function of the registered plants (run_on_plant, registry.hpp): what the program's
+/// `wallpush sweep` and the Python package's wallpush.sweep run every point with.
+RunFunction registered_plants_run();
+
 /// Refuses (InputError naming the sweep file, the run count and the budget) a sweep whose runs
 /// and points would need more memory than the budget, before anything is created.
 void check_sweep_size(const SweepSpec& s, const SweepLimits& limits);

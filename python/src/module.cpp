@@ -5,12 +5,15 @@
 // It reuses the core for everything it returns: the scenario parser (a dict becomes a yaml-cpp
 // node parsed by the same strict parser), summary_json (the summary dict is summary.json's
 // object), the registry (register_modules, as the program does) and the loop (a Python
-// controller runs through run_on_plant like a built-in one). The loop runs with the GIL
-// released; a Python controller takes it back for each update.
+// controller runs through run_on_plant like a built-in one), the lab-log writer (fit::LabLogSink,
+// as `run --lab-log`), the fit (fit::run_fit, as `wallpush fit`) and the sweep engine
+// (study::run_sweep on the registered plants, as `wallpush sweep`). The loop, the fit and the
+// sweep run with the GIL released; a Python controller takes it back for each update.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cmath>
@@ -25,11 +28,14 @@
 #include "wallpush/contact_controller.hpp"
 #include "wallpush/design.hpp"
 #include "wallpush/error.hpp"
+#include "wallpush/fit/fit_request.hpp"
+#include "wallpush/fit/lab_log_writer.hpp"
 #include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/scenario.hpp"
+#include "wallpush/study/sweep.hpp"
 #include "wallpush/version.hpp"
 
 namespace py = pybind11;
@@ -353,18 +359,23 @@ nlohmann::json run_summary_json(const Scenario& s, const RunSummary& r, const Co
 }
 
 /// run: the scenario (path or dict, with `sets`) on the plant it names, with the scenario's
-/// controller or `controller`; returns (summary dict, column names, columns as NumPy arrays).
-py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Controller* controller) {
+/// controller or `controller`, writing the lab log `lab_log` ({} none, {FILE} or {FILE,
+/// SENSORS.yaml}, as `--lab-log`); returns (summary dict, column names, columns as NumPy arrays).
+py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Controller* controller,
+                 const std::vector<std::string>& lab_log) {
   Scenario s = parse_source(read_source(scenario, sets));
   const ContactYawDesign design = resolve_gains(s);  // as `wallpush run`: the design summary.json reports
   ColumnSink sink;
   sink.expected_rows = checked_rows(s);
   RunSummary r;
   auto* py_controller = dynamic_cast<PyController*>(controller);
+  // Inactive without lab_log; its files stay under temporary names until commit() (removed when
+  // the run ends by an exception or an interrupt).
+  fit::LabLogSink lab(lab_log, s.seed, s.output.rate > 0 ? &sink : nullptr);
   {
     SigintGuard guard;
     py::gil_scoped_release release;
-    r = run_on_plant(s, s.output.rate > 0 ? &sink : nullptr, controller);
+    r = run_on_plant(s, lab.wrap(), controller);
   }
   if (py_controller && py_controller->pending) {
     auto e = std::move(py_controller->pending);
@@ -384,6 +395,7 @@ py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Cont
     PyErr_SetNone(PyExc_KeyboardInterrupt);  // another thread (or no Python handler): the same
     throw py::error_already_set();
   }
+  lab.commit();
   py::object summary = from_json(run_summary_json(s, r, design, controller));
   py::list names;
   py::list columns;
@@ -438,6 +450,108 @@ py::object design_py(py::object vehicle, std::pair<double, double> force_range, 
   const ContactYawDesign d = design_contact_yaw(v, in);
   if (!d.ok()) throw InputError(file, 0, "", "the contact-yaw LQR design failed: " + d.message);
   return from_json(design_json(d, v.name));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fits and sweeps: the program's library calls, with the GIL released.
+
+/// A path argument (str or os.PathLike) as text.
+std::string path_text(py::handle p) { return py::str(py::module_::import("os").attr("fspath")(p)).cast<std::string>(); }
+
+/// fit: `wallpush fit` (fit::run_fit, the program's code) of a canonical log or a mapping YAML
+/// (`map`), with the starting vehicle file `vehicle` and the program's fit options by their long
+/// names with `-` as `_` (an unknown one is an InputError naming it); returns fit.json's object.
+py::object fit_py(py::object log, py::object map, py::object vehicle, py::dict options) {
+  fit::FitRequest r;
+  if (!log.is_none()) r.log = path_text(log);
+  if (!map.is_none()) r.map = path_text(map);
+  if (!vehicle.is_none()) r.vehicle = path_text(vehicle);
+  bool no_plots = false;
+  for (auto [k, v] : options) {
+    const std::string name = py::str(k).cast<std::string>();
+    std::string option = "--" + name;
+    std::replace(option.begin(), option.end(), '_', '-');
+    const auto bad = [&](const std::string& what) { return InputError("", 0, option, what); };
+    const auto text = [&] {
+      if (!py::isinstance<py::str>(v) && !py::hasattr(v, "__fspath__")) throw bad("must be a string or a path");
+      return path_text(v);
+    };
+    const auto texts = [&] {  // a string, a list of strings, or (for --fix) a dict {name: value}
+      std::vector<std::string> l;
+      if (py::isinstance<py::str>(v)) return std::vector<std::string>{v.cast<std::string>()};
+      if (py::isinstance<py::dict>(v)) {
+        for (auto [n, x] : py::reinterpret_borrow<py::dict>(v))
+          l.push_back(py::str(n).cast<std::string>() + "=" +
+                      (py::isinstance<py::float_>(x) ? py::repr(x) : py::str(x)).cast<std::string>());
+        return l;
+      }
+      if (!py::isinstance<py::sequence>(v)) throw bad("must be a string or a list of strings");
+      for (py::handle x : py::reinterpret_borrow<py::sequence>(v)) {
+        if (!py::isinstance<py::str>(x)) throw bad("must be a string or a list of strings");
+        l.push_back(x.cast<std::string>());
+      }
+      return l;
+    };
+    const auto number = [&] {
+      if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
+        throw bad("must be a number, not " + py::repr(v).cast<std::string>());
+      return v.cast<double>();
+    };
+    if (name == "model") r.model = text();
+    else if (name == "params") r.params = text();
+    else if (name == "fix") r.fix = texts();
+    else if (name == "free") r.free = texts();
+    else if (name == "smoothing") r.smoothing = number();
+    else if (name == "slip_threshold") r.slip_threshold = number();
+    else if (name == "write_vehicle") r.write_vehicle = text();
+    else if (name == "out") r.out = text();
+    else if (name == "no_plots") no_plots = PyObject_IsTrue(v.ptr()) == 1;
+    else if (name == "max_memory") {
+      if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v) || v.cast<long long>() < 0)
+        throw bad("must be a whole number of bytes >= 0, not " + py::repr(v).cast<std::string>());
+      r.max_memory = v.cast<std::uint64_t>();
+    } else
+      throw bad("is not an option of wallpush.fit (its options: model, params, fix, free, smoothing, slip_threshold, "
+                "max_memory, write_vehicle, out, no_plots)");
+  }
+  r.plots = !no_plots;
+  fit::FitOutcome o;
+  {
+    py::gil_scoped_release release;
+    o = fit::run_fit(r);
+  }
+  return from_json(o.json);
+}
+
+/// sweep: a sweep (a YAML path, or a dict with the same keys: file "", relative paths from the
+/// current folder) run by the program's engine (study::run_sweep on the registered plants) with
+/// `jobs` threads (0: all cores) into the new folder `out`, without plots; returns the warnings.
+/// SIGINT stops it (KeyboardInterrupt), leaving only finished blocks in `out`.
+std::vector<std::string> sweep_py(py::handle spec, int jobs, const std::string& out) {
+  study::SweepSpec s;
+  if (py::isinstance<py::dict>(spec)) {
+    s = study::parse_sweep(to_yaml(spec, ""), "", "");
+    study::validate_axes(s);
+  } else {
+    s = study::load_sweep(path_text(spec));
+  }
+  if (jobs < 0) throw InputError("", 0, "--jobs", "must be >= 0 (0: all cores), not " + std::to_string(jobs));
+  study::SweepOptions opt;
+  opt.out = out;
+  opt.jobs = jobs;
+  opt.plots = false;
+  opt.limits = study::sweep_limits(0);
+  study::SweepReport rep;
+  try {
+    SigintGuard guard;
+    py::gil_scoped_release release;
+    rep = study::run_sweep(s, study::registered_plants_run(), opt);
+  } catch (const Interrupted&) {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // the main thread: Python's handler
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+  return rep.warnings;
 }
 
 /// A 2-D NumPy array of an Eigen matrix.
@@ -580,8 +694,12 @@ PYBIND11_MODULE(_wallpush, m) {
   m.def("load_scenario", &load_scenario_py, py::arg("scenario"), py::arg("sets") = std::vector<std::string>{},
         "The validated scenario (path or dict) with the `--set` overrides applied, as plain data.");
   m.def("run", &run_py, py::arg("scenario"), py::arg("sets") = std::vector<std::string>{},
-        py::arg("controller") = nullptr,
+        py::arg("controller") = nullptr, py::arg("lab_log") = std::vector<std::string>{},
         "Runs a scenario; returns (summary, column names, columns). Use wallpush.run.");
+  m.def("fit", &fit_py, py::arg("log"), py::arg("map"), py::arg("vehicle"), py::arg("options"),
+        "`wallpush fit`: returns fit.json's object (plain data). Use wallpush.fit.");
+  m.def("sweep", &sweep_py, py::arg("spec"), py::arg("jobs"), py::arg("out"),
+        "`wallpush sweep` into a new folder `out` (no plots); returns the warnings. Use wallpush.sweep.");
   m.def("design", &design_py, py::arg("vehicle"), py::arg("force_range"), py::arg("Q"), py::arg("R"), py::arg("model"),
         "The contact-yaw LQR design as `wallpush design --json` gives it (plain data). Use wallpush.design.");
   m.def("common_columns", &common_columns, "The time-series columns every plant writes, in order.");

@@ -1,4 +1,4 @@
-"""wallpush from Python: scenarios, runs and controllers of the C++ simulator (issue 14).
+"""wallpush from Python: scenarios, runs, controllers, fits and sweeps of the C++ simulator (issue 14).
 
 Units are SI throughout (s, m, kg, N, N m) and angles are in radians, as in the C++ core and
 the scenario files (README "Scenario reference"). The C++ loop runs with the GIL released, so
@@ -8,9 +8,13 @@ KeyboardInterrupt.
     import wallpush
     r = wallpush.run("scenarios/report-step-response.yaml", seed=3)
     r.summary["max_abs_contact_yaw"], r.timeseries["contact_yaw"]
+    f = wallpush.fit("log.csv")                                    # fit.json's dict
+    s = wallpush.sweep("scenarios/slip-limit-force-friction.yaml")  # sweep.json + frames
 """
 
+import json as _json
 import os as _os
+import tempfile as _tempfile
 
 from . import _wallpush
 from ._wallpush import (  # noqa: F401  (re-exported)
@@ -24,7 +28,7 @@ from ._wallpush import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "__version__", "InputError", "load_scenario", "run", "Result", "design", "Controller", "ContactController",
-    "Command", "Measurement", "Setpoints", "plant_names", "controller_names",
+    "Command", "Measurement", "Setpoints", "plant_names", "controller_names", "fit", "sweep", "read_sweep",
 ]
 
 #: The project version, the same as `wallpush --version`.
@@ -87,21 +91,30 @@ class Result:
                 f"{'stable' if s['stable'] else 'DIVERGED'}, {s['steps']} steps, {rows} rows>")
 
 
-def run(scenario, seed=None, controller=None, output_rate=None, sets=None):
+def run(scenario, seed=None, controller=None, output_rate=None, sets=None, lab_log=None):
     """Runs a scenario (YAML path or dict) on the plant it names, as `wallpush run` does.
 
     seed: the disturbance's seed (as --seed); output_rate: time-series rows per second, Hz (0:
     none); sets: more `--set` overrides; controller: a wallpush.Controller (a Python subclass or
     a ContactController) run instead of the scenario's, through the same loop, mixer and
     saturation. A Python exception inside its update ends the run (the summary would name it in
-    `failure`) and is re-raised here with its traceback. Returns a Result.
+    `failure`) and is re-raised here with its traceback; lab_log: also write a synthetic lab log
+    as `--lab-log` does: a path (FILE.csv: the canonical log; FILE.yaml: three streams and their
+    mapping) or (path, sensor-model YAML); it needs output rows at the sensor rate (output.rate
+    1000 Hz by default). Returns a Result.
     """
     extra = _sets(sets)
     if seed is not None:
         extra.append(f"seed={int(seed)}")
     if output_rate is not None:
         extra.append(f"output.rate={_yaml_value(float(output_rate))}")
-    summary, names, columns = _wallpush.run(_source(scenario), extra, controller)
+    if lab_log is None:
+        lab = []
+    elif isinstance(lab_log, (str, _os.PathLike)):
+        lab = [_os.fspath(lab_log)]
+    else:
+        lab = [_os.fspath(x) for x in lab_log]
+    summary, names, columns = _wallpush.run(_source(scenario), extra, controller, lab)
     return Result(summary, names, columns)
 
 
@@ -138,6 +151,87 @@ def design(vehicle=None, force_range=(2, 15), Q=None, R=None, model="report"):
         d[key] = np.array(d[key], dtype=np.float64)
     d["closed_loop_poles"] = np.array([complex(re, im) for re, im in d["closed_loop_poles"]], dtype=np.complex128)
     return d
+
+
+def fit(log, map=None, vehicle=None, **options):
+    """Identifies a vehicle from a lab log, as `wallpush fit` does (the same library call), and
+    returns fit.json's content as a dict (parameters with value, std, ci95, unit (kg m^2, 1, ...),
+    residual_rms, samples, segments, converged, rank, specification_test, warnings, ...).
+
+    log: the canonical lab-log CSV (`wallpush fit LOG`), or None with map: a mapping YAML naming
+    several instrument streams (`--map`); vehicle: the vehicle YAML whose mass (kg) and contact
+    distance (m) are used and whose inertias start the fit (`--vehicle`; default the report's);
+    options: the program's fit options by their long names with `-` as `_`: model ("report" or
+    "multibody"), params (a parameter YAML), fix ("name=value", a list of them or a dict
+    {name: value}, SI), free (a name or a list), smoothing (s), slip_threshold (m/s), max_memory
+    (bytes), write_vehicle (a path: the vehicle YAML with the identified values), out (a folder:
+    the program's fit.json, CSVs and plots) and no_plots. An unknown option, a bad value or a bad
+    log raises InputError naming it (the option as `--long-name`; the log's file, row and column).
+    The fit runs with the GIL released.
+    """
+    return _wallpush.fit(None if log is None else _os.fspath(log), None if map is None else _os.fspath(map),
+                         None if vehicle is None else _os.fspath(vehicle), options)
+
+
+def _table(path):
+    """A results CSV as a pandas DataFrame with every number read back to the same double
+    (float_precision="round_trip"; empty cells NaN), or without pandas as {column: NumPy array}
+    (float64 where every cell is a number or empty, else an object array of the texts)."""
+    try:
+        import pandas as pd
+    except ImportError:
+        pd = None
+    if pd is not None:
+        # Only an empty cell is missing: a text such as "none" or "NA" stays a text.
+        return pd.read_csv(path, float_precision="round_trip", keep_default_na=False, na_values=[""])
+    import csv
+
+    import numpy as np
+
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    table = {}
+    for i, name in enumerate(rows[0]):
+        cells = [r[i] for r in rows[1:]]
+        try:
+            table[name] = np.array([float(c) if c != "" else np.nan for c in cells], dtype=np.float64)
+        except ValueError:
+            table[name] = np.array(cells, dtype=object)
+    return table
+
+
+def read_sweep(folder):
+    """A sweep's results folder (what `wallpush sweep` writes) as wallpush.sweep returns it:
+    sweep.json's dict with `runs` and `points` (there the counts) replaced by runs.csv and
+    points.csv as tables (pandas DataFrames, or dicts of NumPy arrays without pandas) and, when
+    a boundary was searched, `boundary_lines`: boundary.csv as a table."""
+    folder = _os.fspath(folder)
+    with open(_os.path.join(folder, "sweep.json")) as f:
+        result = _json.load(f)
+    result["runs"] = _table(_os.path.join(folder, "runs.csv"))
+    result["points"] = _table(_os.path.join(folder, "points.csv"))
+    if _os.path.exists(_os.path.join(folder, "boundary.csv")):
+        result["boundary_lines"] = _table(_os.path.join(folder, "boundary.csv"))
+    return result
+
+
+def sweep(spec, jobs=None):
+    """Runs a parameter sweep / Monte Carlo study, as `wallpush sweep` does (the same engine, on
+    the same plants), and returns its results (see read_sweep): the dict of sweep.json (name,
+    inputs_hash, version, seeds, seed, timing, boundary, static_bounds, units, warnings) with
+    `runs` (runs.csv: one row a run) and `points` (points.csv: one row a design point, with the
+    probabilities and their Wilson 95 % intervals) as tables, SI units.
+
+    spec: a sweep YAML path, or a dict with the same keys (relative paths from the current
+    folder); jobs: worker threads (None or 0: all cores); the results are the same for any
+    number. A bad spec raises InputError naming the file, line and key. The sweep runs with the
+    GIL released, in a temporary folder that is removed afterwards (no plots are drawn); Ctrl-C
+    stops it with KeyboardInterrupt.
+    """
+    with _tempfile.TemporaryDirectory(prefix="wallpush-sweep-") as tmp:
+        out = _os.path.join(tmp, "sweep")
+        _wallpush.sweep(_source(spec), 0 if jobs is None else int(jobs), out)
+        return read_sweep(out)
 
 
 def plant_names():

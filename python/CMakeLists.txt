@@ -5,7 +5,7 @@
 set(WALLPUSH_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/wallpush)
 
 pybind11_add_module(_wallpush MODULE NO_EXTRAS src/module.cpp)
-target_link_libraries(_wallpush PRIVATE wallpush_modules wallpush::core)
+target_link_libraries(_wallpush PRIVATE wallpush_modules wallpush::core wallpush::fit wallpush::study)
 set_target_properties(_wallpush PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${WALLPUSH_PYTHON_PACKAGE_DIR})
@@ -34,4 +34,13 @@ if(WALLPUSH_BUILD_TESTS)
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_pytest PROPERTIES LABELS python
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WALLPUSH_EXE=$<TARGET_FILE:wallpush>;WALLPUSH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # examples/python/: each script asserts its own outcome; run as a user runs it, into a
+  # scratch folder of the build tree.
+  foreach(example traversal_controller slip_study identification_round_trip)
+    add_test(NAME python_example_${example}
+      COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
+              ${CMAKE_CURRENT_BINARY_DIR}/examples/${example})
+    set_tests_properties(python_example_${example} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};MPLBACKEND=Agg")
+  endforeach()
 endif()

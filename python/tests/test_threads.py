@@ -75,7 +75,7 @@ CHILD = textwrap.dedent("""
         try:
             if sys.argv[2] == "run":
                 wallpush.run(sys.argv[1], output_rate=0, sets=["duration=1e6"])
-            else:  # a sweep of two such runs
+            else:  # a sweep of two such runs (spring plant: the scalar loop, which polls the interrupt)
                 wallpush.sweep({"scenario": sys.argv[1], "seeds": 2, "axes": [{"key": "duration", "values": [1e6]}]})
             outcome.append("completed")
         except KeyboardInterrupt:
@@ -95,7 +95,10 @@ CHILD = textwrap.dedent("""
 def test_the_main_thread_runs_python_while_a_run_is_in_the_loop(tmp_path, call):
     script = tmp_path / "child.py"
     script.write_text(CHILD)
-    out = subprocess.run([sys.executable, str(script), str(SCENARIO), call], capture_output=True, text=True,
+    # The sweep on the spring plant: a rigid point's repeats would run in the lock-step kernel,
+    # which does not poll the interrupt request (the sweep stops after the batch).
+    scenario = SCENARIO if call == "run" else SCENARIOS / "spring-step-response.yaml"
+    out = subprocess.run([sys.executable, str(script), str(scenario), call], capture_output=True, text=True,
                          timeout=300, env=os.environ.copy())
     assert out.returncode == 0, out.stderr
     words = out.stdout.split()

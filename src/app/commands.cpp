@@ -8,6 +8,7 @@ void register_commands(CLI::App& app, Commands& cmds) {
   register_design(app, cmds);
   register_fit(app, cmds);
   register_sweep(app, cmds);
+  register_log(app, cmds);
 }
 
 }  // namespace wallpush::app

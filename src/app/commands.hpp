@@ -18,5 +18,6 @@ void register_run(CLI::App& app, Commands& cmds);
 void register_design(CLI::App& app, Commands& cmds);
 void register_fit(CLI::App& app, Commands& cmds);
 void register_sweep(CLI::App& app, Commands& cmds);
+void register_log(CLI::App& app, Commands& cmds);
 
 }  // namespace wallpush::app

@@ -1,4 +1,5 @@
-// app/main.cpp: the `wallpush` command-line program: run, design (and the modules' commands).
+// app/main.cpp: the `wallpush` command-line program: run, design, fit, sweep, merge, log (and the
+// modules' commands).
 // Exit codes: 0 success (a diverged run is a result, still 0), 2 bad input (one line on
 // stderr naming file, line and key), 1 an I/O or internal failure.
 #include <time.h>

@@ -17,6 +17,7 @@
 
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
+#include "real_files.hpp"
 #include "wallpush/fit/formats/motive.hpp"
 #include "wallpush/fit/formats/ulog.hpp"
 #include "wallpush/fit/formats/ulog2csv.hpp"
@@ -27,17 +28,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::expect_input_error;
+using test::real;
 using test::TempDir;
 
 constexpr double kDeg = std::numbers::pi / 180;
-
-/// A file of ../shared/realfiles (folder/name).
-std::string real(const std::string& name) { return std::string(WALLPUSH_REALFILES) + "/" + name; }
-
-#define SKIP_WITHOUT_REALFILES()                                                                            \
-  if (!fs::is_directory(WALLPUSH_REALFILES))                                                                \
-  GTEST_SKIP() << "the real instrument files are not here (" << WALLPUSH_REALFILES                           \
-               << " is absent): these tests need the shared folder beside the project"
 
 const char* kHmv = "motive/hmv_motive1.21_quat_m_crlf_rbmarkers.csv";
 const char* kRbm = "motive/rbm_motive1.22_euler_mm_2rb_markers.csv";

@@ -38,20 +38,23 @@ bool same_row(const RawTable& t, std::size_t a, std::size_t b) {
   return true;
 }
 
-/// More segments than this and the log's warnings suggest a max_gap (max_gap_hint).
-constexpr std::size_t kSegmentsBeforeHint = 5;
-
-/// A `max_gap` that would split the log only at its dropouts, as the end of a message ("; with
-/// `max_gap: 0.16` ..."), or "" when there is nothing to suggest. The streams' steps longer than
-/// their max_gap (what splits the log now), longest first, are cut after the k-th (k <= 20)
-/// where one step is most times the next (dropouts against timing jitter); the suggestion is
-/// 1.1 times the longest step left joined, rounded up to 2 significant digits, s.
+/// suggest_max_gap as the end of a message ("; with `max_gap: 0.16` ..."), or "".
 std::string max_gap_hint(const std::vector<StreamData>& data) {
+  const std::optional<MaxGapSuggestion> g = suggest_max_gap(data);
+  if (!g) return "";
+  return "; with `max_gap: " + num(g->max_gap) + "` (s) it would split only at the " + std::to_string(g->steps) +
+         " stream step(s) of " + num(g->shortest) + " to " + num(g->longest) + " s (the next longest is " +
+         num(g->next) + " s)";
+}
+
+}  // namespace
+
+std::optional<MaxGapSuggestion> suggest_max_gap(const std::vector<StreamData>& data) {
   std::vector<double> steps;
   for (const auto& d : data)
     for (std::size_t i = 1; i < d.t.size(); ++i)
       if (d.t[i] - d.t[i - 1] > d.max_gap) steps.push_back(d.t[i] - d.t[i - 1]);
-  if (steps.size() < 2) return "";
+  if (steps.size() < 2) return std::nullopt;
   std::sort(steps.begin(), steps.end(), std::greater<>());
   std::size_t k = 1;
   for (std::size_t j = 2; j < std::min<std::size_t>(steps.size(), 21); ++j)
@@ -59,22 +62,29 @@ std::string max_gap_hint(const std::vector<StreamData>& data) {
   const double digit = std::pow(10.0, std::floor(std::log10(1.1 * steps[k])) - 1);
   double gap = std::ceil(1.1 * steps[k] / digit) * digit;
   if (!(gap < steps[k - 1])) gap = 0.5 * (steps[k] + steps[k - 1]);
-  return "; with `max_gap: " + num(gap) + "` (s) it would split only at the " + std::to_string(k) +
-         " stream step(s) of " + num(steps[k - 1]) + " to " + num(steps[0]) + " s (the next longest is " +
-         num(steps[k]) + " s)";
+  return MaxGapSuggestion{gap, k, steps[k - 1], steps[0], steps[k]};
 }
 
-}  // namespace
+std::size_t min_segment_samples(double min_segment, double h) {
+  // Clamped before the cast: min_segment may be any finite number of seconds.
+  return static_cast<std::size_t>(std::clamp(min_segment / h, 10.0, kMaxSamples + 1));
+}
 
-StreamData read_stream(const Mapping& m, const StreamSpec& s) {
-  RawTable raw = s.format == "ati"      ? detail::read_ati(s.file)
-                 : s.format == "motive" ? detail::read_motive(s.file)
-                 : s.format == "ulog"   ? detail::read_ulog_topic(s.file, s.topic)
-                                        : detail::read_plain(s.file);
+RawTable read_stream_table(const StreamSpec& s) {
+  return s.format == "ati"      ? detail::read_ati(s.file)
+         : s.format == "motive" ? detail::read_motive(s.file)
+         : s.format == "ulog"   ? detail::read_ulog_topic(s.file, s.topic)
+                                : detail::read_plain(s.file);
+}
+
+StreamData read_stream(const Mapping& m, const StreamSpec& s) { return stream_from_table(m, s, read_stream_table(s)); }
+
+StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTable& raw) {
   StreamData d;
   d.name = s.name;
   d.file = s.file;
   d.warnings = raw.notes;
+  d.rows = raw.lines.size();
   std::vector<bool> used(raw.keys.size(), false);
   const auto missing = [&](const std::string& col, const std::string& key, int line) {
     throw InputError(m.file, line, "streams." + s.name + "." + key,
@@ -101,6 +111,7 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
   if (n == 0) throw InputError(s.file, 0, "", "the file has no data rows");
   // Time.
   const std::string time_column = s.time_column.empty() ? raw.time_key : s.time_column;
+  d.time_column = time_column;
   std::vector<double> t;
   if (s.format == "ati" && time_column == "sequence") {
     if (raw.derived_time.empty())
@@ -213,7 +224,7 @@ StreamData read_stream(const Mapping& m, const StreamSpec& s) {
   for (std::size_t k = 0; k < raw.keys.size(); ++k)
     if (!used[k]) d.ignored.push_back(s.name + ":" + raw.keys[k]);
   const double dt = median_step(d.t);
-  d.max_gap = m.max_gap > 0 ? m.max_gap : 3.0 * dt;
+  d.max_gap = m.max_gap > 0 ? m.max_gap : GapOptions{}.gap_factor * dt;
   return d;
 }
 
@@ -238,6 +249,10 @@ Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
   }
   std::vector<StreamData> data;
   for (const auto& s : m.streams) data.push_back(read_stream(m, s));
+  return assemble_mapped_log(m, data, limits);
+}
+
+Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const LogLimits& limits) {
   Log log;
   log.source = m.file;
   // Estimated offsets: force_normal of the stream against eq. 5's T sin(theta) cos(phi) from the others.
@@ -339,9 +354,7 @@ Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
     log.t.push_back(x);
     for (std::size_t c = 0; c < sources.size(); ++c) log.values[c].push_back(row[c]);
   }
-  // Clamped before the cast: min_segment may be any finite number of seconds.
-  const auto min_samples = static_cast<std::size_t>(std::clamp(m.min_segment / h, 10.0, kMaxSamples + 1));
-  log.segments = split_at_gaps(log.t, 1.5 * h, min_samples, &log.warnings);
+  log.segments = split_at_gaps(log.t, 1.5 * h, min_segment_samples(m.min_segment, h), &log.warnings);
   // Many segments: logging dropouts and timing jitter both split the log; say which max_gap
   // would split it at the dropouts only.
   const std::string hint =

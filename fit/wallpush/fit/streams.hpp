@@ -15,7 +15,9 @@
 // per stream, named and with columns as ulog2csv names them; timestamp in us).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,10 @@
 
 namespace wallpush::fit {
 
+namespace detail {
+struct RawTable;
+}
+
 /// One stream after reading: its samples on the common clock, canonical columns.
 struct StreamData {
   std::string name, file;
@@ -34,10 +40,42 @@ struct StreamData {
   std::vector<std::vector<double>> values;
   std::vector<std::string> ignored, warnings;
   double max_gap = 0;                       ///< s
+  std::string time_column;                  ///< the column its time came from ("sequence": ATI's RDT sequence / rate)
+  std::size_t rows = 0;                     ///< data rows (messages) in the file, before dropouts and duplicates
 };
 
-/// Reads one stream of a mapping (before offsets are estimated).
+/// Reads one stream of a mapping (before offsets are estimated): read_stream_table, then
+/// stream_from_table.
 StreamData read_stream(const Mapping& m, const StreamSpec& s);
+
+/// The stream's file by its format's reader: its columns as read (formats/).
+detail::RawTable read_stream_table(const StreamSpec& s);
+
+/// The stream from its file's columns: time, mapped columns, attitude; occlusions, untracked
+/// frames and repeated rows left out (and counted in its warnings).
+StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const detail::RawTable& raw);
+
+/// Samples a gap-free piece of the common time base (step h, s) needs to count as a segment:
+/// min_segment / h, at least 10.
+std::size_t min_segment_samples(double min_segment, double h);
+
+/// More segments than this and the mapped log's warnings suggest a max_gap (suggest_max_gap).
+inline constexpr std::size_t kSegmentsBeforeHint = 5;
+
+/// A `max_gap` that would split a log only at its dropouts. The streams' steps longer than
+/// their max_gap (what splits the log now), longest first, are cut after the k-th (k <= 20)
+/// where one step is most times the next (dropouts against timing jitter); the suggestion is
+/// 1.1 times the longest step left joined, rounded up to 2 significant digits (or halfway to the
+/// k-th step when that rounding would reach it), s.
+struct MaxGapSuggestion {
+  double max_gap = 0;            ///< s, the suggestion
+  std::size_t steps = 0;         ///< k: the stream steps it still splits at
+  double shortest = 0, longest = 0;  ///< s, the shortest and longest of those k steps
+  double next = 0;               ///< s, the longest step it joins
+};
+
+/// The suggestion for these streams, or nullopt when fewer than two steps exceed their max_gap.
+std::optional<MaxGapSuggestion> suggest_max_gap(const std::vector<StreamData>& data);
 
 /// Bytes a fit holds per sample of its log (the log's columns and the fit's working arrays):
 /// measured 460 B (a 240,000-row, 18-column log: 118 MB peak; 60,000 rows: 38 MB), with margin.
@@ -61,6 +99,10 @@ CsvSizeEstimate estimate_csv_size(const std::string& path);
 /// With a memory budget, refuses (InputError) streams or a common time base that would not fit
 /// in it, before reading and before allocating.
 Log read_mapped_log(const Mapping& m, const LogLimits& limits = {});
+
+/// The second half of read_mapped_log: the streams read (estimated clock offsets are added to
+/// their times) onto one time base, split at gaps.
+Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const LogLimits& limits = {});
 
 /// Reads a log: the canonical CSV, or a mapping (`map` non-empty) naming the streams. With a
 /// memory budget, a log whose fit would need more (rows estimated from the file size and its

@@ -63,16 +63,23 @@ RawTable read_ati(const std::string& file) {
     ft.push_back(i);
     for (double v : t.cols[i]) integers = integers && !(std::isfinite(v) && v != std::floor(v));
   }
+  for (std::size_t i : ft) t.units[i] = t.keys[i][0] == 'F' ? "N" : "N m";
   if (!ft.empty() && (cpf != 1.0 || cpt != 1.0)) {
     if (integers) {
       for (std::size_t i : ft)
         for (double& v : t.cols[i]) v /= t.keys[i][0] == 'F' ? cpf : cpt;
       t.notes.push_back("Fx..Tz are integer counts: divided by the counts per unit force " + num(cpf) + " and torque " +
                         num(cpt));
+      t.conversions.push_back("Fx..Tz: integer counts -> N and N m (divided by the counts per unit force " + num(cpf) +
+                              " and torque " + num(cpt) + ")");
     } else {
       t.notes.push_back("Fx..Tz have decimals, so they are not counts: read as N and N m as written (the counts per "
                         "unit force " + num(cpf) + " and torque " + num(cpt) + " not applied)");
+      t.conversions.push_back("Fx..Tz: N and N m as written (cells with decimals are not counts; the counts per unit "
+                              "force " + num(cpf) + " and torque " + num(cpt) + " not applied)");
     }
+  } else if (!ft.empty()) {
+    t.conversions.push_back("Fx..Tz: N and N m as written (no counts per unit in the metadata)");
   }
   // "RDT Sequence" or "RDTSequence" (the demo program writes both): either name finds it.
   int seq = -1;
@@ -120,6 +127,8 @@ RawTable read_ati(const std::string& file) {
       t.derived_time.resize(s.size());
       for (std::size_t r = 0; r < s.size(); ++r) t.derived_time[r] = s[r] / *rate;
       t.time_key = "sequence";
+      t.conversions.push_back("time: " + t.keys[static_cast<std::size_t>(seq)] + " / RDT Sample Rate (" + num(*rate) +
+                              " Hz) -> s");
       // The Time column is the receiving computer's clock (hh:mm:ss.mmm in 15.6 ms ticks on
       // Windows: repeated values), so the sensor's sequence is the time.
       if (t.index("Time") >= 0)

@@ -110,6 +110,7 @@ RawTable read_motive(const std::string& file) {
       // Key/value pairs; values may be empty ("Take Notes,,"), padding commas end the row.
       for (std::size_t i = 0; i + 1 < row.size(); i += 2)
         if (!row[i].empty()) meta[lower(row[i])] = row[i + 1];
+      t.version = meta["format version"];
       double version = 0;
       if (parse_cell(meta["format version"], &version) && version < 1.2)
         throw InputError(file, line, "Format Version",
@@ -150,6 +151,7 @@ RawTable read_motive(const std::string& file) {
   if (!in_data) throw InputError(file, 0, "Frame", "no Motive component row (starting with 'Frame') was found");
   t.size_columns();
   t.time_key = t.keys[0];
+  t.units[0] = "s";
   // Rigid bodies: consecutive "Rigid Body" columns of one ID (or name).
   for (std::size_t c = 1; c < t.keys.size(); ++c) {
     if (type[c] != "Rigid Body") continue;
@@ -172,6 +174,8 @@ RawTable read_motive(const std::string& file) {
     std::string sorted = b.axes;
     std::sort(sorted.begin(), sorted.end());
     if (sorted == "WXYZ") {
+      static const std::string dimensionless = "1";  // a unit quaternion's components
+      for (std::size_t c : b.rotation) t.units[c] = dimensionless;
       if (!rotation_type.empty() && lower(rotation_type) != "quaternion")
         throw InputError(file, axis_line, "Rotation Type",
                          "line 1 says Rotation Type " + rotation_type + " but " + what + " has quaternion columns X,Y,Z,W");
@@ -180,8 +184,10 @@ RawTable read_motive(const std::string& file) {
         throw InputError(file, axis_line, "Rotation Type",
                          "line 1 says Rotation Type " + rotation_type + " but the axis row lists the rotation of " +
                              what + " in the order " + b.axes);
-      for (std::size_t c : b.rotation)
+      for (std::size_t c : b.rotation) {
         for (double& v : t.cols[c]) v *= std::numbers::pi / 180;
+        t.units[c] = "rad";
+      }
     } else {
       throw InputError(file, axis_line, t.keys[b.rotation[0]],
                        what + " has rotation columns '" + b.axes + "': neither a quaternion (X,Y,Z,W) nor Euler angles");
@@ -191,8 +197,14 @@ RawTable read_motive(const std::string& file) {
     if (b.axes.size() == 3) {
       t.notes.push_back("rotations as Euler angles in the order " + b.axes + " (intrinsic, degrees, converted to rad)" +
                         (rotation_type.empty() ? " from the axis row: line 1 has no Rotation Type" : ""));
+      t.conversions.push_back("rotations: Euler angles in the order " + b.axes + " (intrinsic; " +
+                              (rotation_type.empty() ? "from the axis row, line 1 has no Rotation Type"
+                                                     : "Rotation Type " + rotation_type) +
+                              "), degrees -> rad");
       break;
     }
+  if (std::any_of(t.bodies.begin(), t.bodies.end(), [](const RigidBody& b) { return b.axes.size() == 4; }))
+    t.conversions.push_back("rotations: quaternions (X, Y, Z, W), as written");
   // Lengths: line 1's unit, or inferred from the positions' magnitude when it gives none.
   double unit = 0;
   if (meta.count("length units")) {
@@ -211,8 +223,15 @@ RawTable read_motive(const std::string& file) {
                       " inferred from the positions (largest |value| " + num(largest) + ")");
   }
   for (std::size_t c = 1; c < t.keys.size(); ++c)
-    if (is_length(quantity[c]) && unit != 1.0)
-      for (double& v : t.cols[c]) v *= unit;
+    if (is_length(quantity[c])) {
+      t.units[c] = "m";
+      if (unit != 1.0)
+        for (double& v : t.cols[c]) v *= unit;
+    }
+  t.conversions.push_back(std::string("lengths: ") + (unit == 1.0 ? "metres, as written" : unit == 1e-2 ? "centimetres -> m" : "millimetres -> m") + " (" +
+                          (meta.count("length units") ? "Length Units " + meta["length units"]
+                                                      : "inferred from the positions: line 1 has no Length Units") +
+                          ")");
   if (lower(meta["coordinate space"]) == "local")
     t.notes.push_back("Coordinate Space Local: rigid-body marker positions are in their body's frame");
   return t;

@@ -36,6 +36,10 @@ struct RawTable {
   std::vector<double> derived_time; ///< a time the format computes itself (ATI sequence / rate)
   std::vector<std::pair<int, std::string>> bad;  ///< per column: first cell that is not a number
   std::vector<bool> hex;            ///< per column: cells are hexadecimal words, "0x" or not (ATI status)
+  // What the reader made of the file, for `wallpush log inspect` (inspect.hpp):
+  std::string version;                  ///< the format version the file states (Motive "1.24", ULog "1"), "" = none
+  std::vector<std::string> units;       ///< per column: unit of the values as read ("m", "rad", "N", "N m"), "" = as written
+  std::vector<std::string> conversions; ///< the unit and frame conversions the reader applied, one line each
 
   /// Throws for a column used by the mapping that holds a cell that is not a number.
   void check_numeric(std::size_t col, const std::string& file) const {
@@ -50,6 +54,7 @@ struct RawTable {
     bad.resize(keys.size(), {0, ""});
     alt_keys.resize(keys.size());
     hex.resize(keys.size(), false);
+    units.resize(keys.size());
   }
 
   int index(const std::string& key) const {

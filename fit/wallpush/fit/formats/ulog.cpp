@@ -473,16 +473,22 @@ RawTable read_ulog_topic(const std::string& file, const std::string& topic) {
                                      "the log has: " + (have.empty() ? std::string("none") : have) + ")");
   }
   if (it->samples == 0) throw InputError(file, 0, topic, "the topic is subscribed but has no data messages in the log");
+  return ulog_topic_table(u, std::move(*it));
+}
+
+RawTable ulog_topic_table(const UlogFile& u, UlogTopic&& topic) {
   RawTable t;
-  t.keys = std::move(it->columns);
-  t.cols = std::move(it->cols);
-  t.lines.assign(it->samples, 0);  // a binary file has no lines
+  t.keys = std::move(topic.columns);
+  t.cols = std::move(topic.cols);
+  t.lines.assign(topic.samples, 0);  // a binary file has no lines
   t.time_key = "timestamp";
   t.time_unit = 1e-6;
+  t.version = std::to_string(u.version);
   t.notes = u.notes;
   if (u.dropouts)
     t.notes.push_back(std::to_string(u.dropouts) + " logging dropouts ('O' messages) totalling " + num(u.dropout_s) + " s");
   t.size_columns();
+  if (const int i = t.index("timestamp"); i >= 0) t.units[static_cast<std::size_t>(i)] = "us";
   return t;
 }
 

@@ -56,6 +56,10 @@ struct UlogFile {
 /// anything malformed, truncated, inconsistent or over the reader's limits.
 UlogFile read_ulog(const std::string& file, const std::vector<std::string>& decode = {"*"});
 
+/// A decoded topic of `u` as a RawTable (its columns moved out of `topic`; time key
+/// `timestamp`, in us; the file's ULog version and notes).
+RawTable ulog_topic_table(const UlogFile& u, UlogTopic&& topic);
+
 /// One topic of a ULog file as a RawTable for the stream mapping (time key `timestamp`, in us).
 RawTable read_ulog_topic(const std::string& file, const std::string& topic);
 

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "wallpush/error.hpp"
 #include "wallpush/fit/inspect.hpp"
+#include "wallpush/limits.hpp"
 
 namespace wallpush::app {
 
@@ -22,7 +23,11 @@ int do_inspect(const InspectOptions& o) {
     throw InputError("", 0, "FILE", "give either a log file or --map MAP.yaml (not both)");
   if (!o.map.empty() && !o.format.empty())
     throw InputError("", 0, "--format", "is for a single FILE; a mapping names each stream's format");
-  const fit::LogDescription d = o.map.empty() ? fit::describe_file(o.file, o.format) : fit::describe_mapping(o.map);
+  // The fit's default memory budget (half of the memory): a common time base beyond it is the
+  // fit's refusal, described, not an allocation.
+  fit::LogLimits limits;
+  limits.memory_budget = default_memory_budget();
+  const fit::LogDescription d = o.map.empty() ? fit::describe_file(o.file, o.format) : fit::describe_mapping(o.map, limits);
   if (o.json) std::cout << fit::inspect_json(d).dump(2) << "\n";
   else std::cout << fit::inspect_text(d);
   return 0;

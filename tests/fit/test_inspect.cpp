@@ -234,9 +234,15 @@ TEST(Inspect, AtiIntegerCountsAreDividedAndLostPacketsAreAGapInTheSequenceTime) 
   EXPECT_TRUE(has_line(s.conversions, "Fx..Tz: integer counts -> N and N m (divided by the counts per unit force 1e+06"));
   EXPECT_TRUE(has_line(s.warnings, "9 lost packet(s)"));
   for (const auto& c : s.columns) {
-    if (c.key == "Fz") EXPECT_EQ(c.unit, "N");
-    if (c.key == "Tz") EXPECT_EQ(c.unit, "N m");
-    if (c.key == "RDT Sequence") EXPECT_EQ(c.canonical, "t");
+    if (c.key == "Fz") {
+      EXPECT_EQ(c.unit, "N");
+    }
+    if (c.key == "Tz") {
+      EXPECT_EQ(c.unit, "N m");
+    }
+    if (c.key == "RDT Sequence") {
+      EXPECT_EQ(c.canonical, "t");
+    }
   }
 }
 
@@ -252,6 +258,29 @@ TEST(Inspect, UnknownFormatAndUnreadableFilesNameWhatWasTried) {
   const InputError h = expect_input_error([&] { describe_file(f, "xls"); });
   EXPECT_EQ(h.key(), "--format");
   EXPECT_NE(h.problem().find("ulog, motive, ati, ulog2csv, canonical, csv"), std::string::npos) << h.what();
+}
+
+TEST(Inspect, AMappingTheFitWouldRefuseIsDescribedWithTheRefusal) {
+  // One stream of 50 rows at 100 Hz mapping thrust only: the fit refuses it (no roll), the
+  // stream is still described.
+  TempDir d;
+  std::ostringstream o;
+  o << "t,x\n";
+  for (int k = 0; k < 50; ++k) o << k * 0.01 << "," << k << "\n";
+  d.write("fc.csv", o.str());
+  const LogDescription log =
+      describe_mapping(d.write("map.yaml", "streams:\n  fc:\n    file: fc.csv\n    columns: {thrust: {column: x, scale: 2}}\n"));
+  EXPECT_NE(log.refusal.find("no stream maps the required column 'roll'"), std::string::npos) << log.refusal;
+  const StreamDescription& fc = stream(log, "fc");
+  EXPECT_EQ(fc.rows, 50u);
+  EXPECT_NEAR(fc.median_step, 0.01, 1e-12);
+  EXPECT_NEAR(fc.span, 0.49, 1e-12);
+  EXPECT_EQ(fc.gaps.count, 0u);
+  EXPECT_EQ(fc.segments, 1u);
+  ASSERT_EQ(fc.columns.size(), 2u);
+  EXPECT_EQ(fc.columns[1].canonical, "thrust");
+  EXPECT_EQ(fc.columns[1].scale, 2);
+  EXPECT_NE(inspect_text(log).find("x -> thrust = 2 x value + 0 [N]"), std::string::npos) << inspect_text(log);
 }
 
 // ---- the real files (SOURCES.md) ----------------------------------------------------------------
@@ -274,7 +303,9 @@ TEST(InspectReal, Motive124EulerYxzDegreesMillimetresAndTheTwoRedBodies) {
   for (const auto& b : s.rigid_bodies) {
     EXPECT_EQ(b.rotation, "Euler YXZ") << b.name;
     if (b.name == "Red_body") red.push_back(&b);
-    if (b.name == "small_stone") EXPECT_EQ(b.untracked, 647u);  // exact zeros the whole take
+    if (b.name == "small_stone") {
+      EXPECT_EQ(b.untracked, 647u);  // exact zeros the whole take
+    }
   }
   ASSERT_EQ(red.size(), 2u);
   EXPECT_EQ(red[0]->id, "B65408EF411911F0E78EDBA142A85DBE");
@@ -283,8 +314,12 @@ TEST(InspectReal, Motive124EulerYxzDegreesMillimetresAndTheTwoRedBodies) {
   EXPECT_EQ(red[1]->shared_with, std::vector<std::string>{red[0]->id});
   EXPECT_EQ(red[1]->untracked, 0u);
   for (const auto& c : s.columns) {
-    if (c.key == "Rigid Body/Red_body/Position/X") EXPECT_EQ(c.unit, "m");
-    if (c.key == "Rigid Body/Red_body/Rotation/Y") EXPECT_EQ(c.unit, "rad");
+    if (c.key == "Rigid Body/Red_body/Position/X") {
+      EXPECT_EQ(c.unit, "m");
+    }
+    if (c.key == "Rigid Body/Red_body/Rotation/Y") {
+      EXPECT_EQ(c.unit, "rad");
+    }
   }
   EXPECT_NE(inspect_text(log).find("'Red_body' ID B65408EF411911F0E78EDBA142A85DBE: Euler YXZ, 647 of 647 frames tracked; "
                                    "name shared with ID 1D37FD0542B911F0E78EDBA142A85EBE"),

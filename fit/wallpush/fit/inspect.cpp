@@ -370,7 +370,7 @@ LogDescription describe_file(const std::string& path, const std::string& format)
   }
 }
 
-LogDescription describe_mapping(const std::string& map_path) {
+LogDescription describe_mapping(const std::string& map_path, const LogLimits& limits) {
   const Mapping m = load_mapping(map_path);
   LogDescription out;
   out.source = map_path;
@@ -384,7 +384,7 @@ LogDescription describe_mapping(const std::string& map_path) {
     data.push_back(stream_from_table(m, s, tables.back()));
   }
   try {
-    const Log log = assemble_mapped_log(m, data);
+    const Log log = assemble_mapped_log(m, data, limits);
     out.samples = log.size();
     out.segments = log.segments.size();
     out.rate = log.period() > 0 ? 1 / log.period() : 0;

@@ -105,8 +105,9 @@ std::string detect_format(const std::string& path, std::string* why = nullptr);
 LogDescription describe_file(const std::string& path, const std::string& format = "");
 
 /// Describes a mapping's streams and the log the fit would make of them (InputError: the
-/// mapping's or a stream reader's; a log the fit would refuse is described, with `refusal`).
-LogDescription describe_mapping(const std::string& map_path);
+/// mapping's or a stream reader's; a log the fit would refuse is described, with `refusal`,
+/// also one whose common time base would not fit in the memory budget of `limits`).
+LogDescription describe_mapping(const std::string& map_path, const LogLimits& limits = {});
 
 /// The description as data (NaN as null); the same numbers as inspect_text.
 nlohmann::json inspect_json(const LogDescription& d);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench/long_runs.sh: long-run memory and time measurements (issue 6, part 5): one simulated
-# hour at 1 kHz on the rigid and the spring plant, and sweeps of 10,000 runs, each also at a
+# hour at 1 kHz on the rigid, the spring and the spring3d plant, and sweeps of 10,000 runs, each also at a
 # tenth of its length, so that growth with the run length or the number of runs shows.
 #
 #   bench/long_runs.sh WALLPUSH [WORKDIR]      (builds nothing; WALLPUSH = path of the program)
@@ -10,8 +10,9 @@
 #      the process tree (wallpush, and gnuplot when it draws the plots);
 #   2. under heaptrack: the peak heap of the wallpush process alone (bytes; heaptrack_print
 #      prints it with 1000-based K/M/G and two decimals, converted here).
-# Cases: LONG_RUNS_CASES="rigid-50Hz rigid-1kHz spring-100Hz spring-1kHz sweep-lockstep
-# sweep-scalar sweep-spring sweep-hour" (default: all); JOBS=N sweep worker threads [2]. Outputs are
+# Cases: LONG_RUNS_CASES="rigid-50Hz rigid-1kHz spring-100Hz spring-1kHz spring3d-100Hz
+# spring3d-1kHz sweep-lockstep sweep-scalar sweep-spring sweep-hour" (default: all; spring3d: the
+# contact-yaw step under 20 dBW, the tip stuck); JOBS=N sweep worker threads [2]. Outputs are
 # deleted after each run (a 1 kHz hour is 1.2 to 1.6 GB of CSV); logs and heaptrack files stay
 # in WORKDIR [a new temporary folder]. Not part of CI: the whole set takes about 6 minutes on the
 # 2-core machine (figures and what they showed: bench/README.md).
@@ -24,7 +25,7 @@ WORK=${2:-$(mktemp -d -t wallpush-long-runs.XXXXXX)}
 mkdir -p "$WORK"
 WORK=$(realpath "$WORK")
 SCENARIOS=$(cd "$(dirname "$0")/../scenarios" && pwd)
-CASES=${LONG_RUNS_CASES:-rigid-50Hz rigid-1kHz spring-100Hz spring-1kHz sweep-lockstep sweep-scalar sweep-spring sweep-hour}
+CASES=${LONG_RUNS_CASES:-rigid-50Hz rigid-1kHz spring-100Hz spring-1kHz spring3d-100Hz spring3d-1kHz sweep-lockstep sweep-scalar sweep-spring sweep-hour}
 JOBS=${JOBS:-2}
 for tool in heaptrack heaptrack_print /usr/bin/time; do
   command -v "$tool" > /dev/null || { echo "long_runs.sh: $tool is not installed" >&2; exit 2; }
@@ -58,6 +59,10 @@ set_args() {  # case length out
     rigid-1kHz)   ARGS=(run "$SCENARIOS/report-force-ramp.yaml" --set duration=$dur --set output.rate=1000) ;;
     spring-100Hz) ARGS=(run "$SCENARIOS/spring-force-ramp.yaml" --set duration=$dur) ;;
     spring-1kHz)  ARGS=(run "$SCENARIOS/spring-force-ramp.yaml" --set duration=$dur --set output.rate=1000) ;;
+    spring3d-100Hz) ARGS=(run "$SCENARIOS/report-step-response.yaml" --set plant=spring3d --set duration=$dur
+                          --set disturbance.power_dbw=20) ;;
+    spring3d-1kHz)  ARGS=(run "$SCENARIOS/report-step-response.yaml" --set plant=spring3d --set duration=$dur
+                          --set disturbance.power_dbw=20 --set output.rate=1000) ;;
     sweep-lockstep) write_sweep "$WORK/rigid-$len.yaml" rigid 1.0 "$n" 100
                     ARGS=(sweep "$WORK/rigid-$len.yaml" -j "$JOBS") ;;
     sweep-scalar)   write_sweep "$WORK/rigid-$len.yaml" rigid 1.0 "$n" 100

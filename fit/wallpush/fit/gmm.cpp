@@ -29,28 +29,28 @@ Kernel::Kernel(int half, double step) : m(half), h(step) {
   }
 }
 
-double Kernel::smooth(const std::vector<double>& x, std::size_t k) const {
+double Kernel::smooth(std::span<const double> x, std::size_t k) const {
   const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
   double acc = 0;
   for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * 0.5 * (p[j] + p[j + 1]);
   return acc;
 }
 
-double Kernel::second(const std::vector<double>& x, std::size_t k) const {
+double Kernel::second(std::span<const double> x, std::size_t k) const {
   const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
   double acc = 0;
   for (std::size_t j = 0; j < w.size(); ++j) acc += w[j] * p[j];
   return acc;
 }
 
-double Kernel::centred(const std::vector<double>& x, std::size_t k) const {
+double Kernel::centred(std::span<const double> x, std::size_t k) const {
   const double* p = x.data() + k - static_cast<std::size_t>(m);
   double acc = 0;
   for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * p[j];
   return acc;
 }
 
-double Kernel::first(const std::vector<double>& x, std::size_t k) const {
+double Kernel::first(std::span<const double> x, std::size_t k) const {
   const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
   double acc = 0;
   for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * (p[j + 2] - p[j]);

@@ -29,6 +29,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,13 +52,13 @@ struct Kernel {
   /// Samples needed on each side of k.
   std::size_t reach() const { return static_cast<std::size_t>(m) + 1; }
   /// F[x](k) (reads k-m-1..k+m).
-  double smooth(const std::vector<double>& x, std::size_t k) const;
+  double smooth(std::span<const double> x, std::size_t k) const;
   /// D2[x](k) (reads k-m-1..k+m+1), 1/s^2 times x's unit.
-  double second(const std::vector<double>& x, std::size_t k) const;
+  double second(std::span<const double> x, std::size_t k) const;
   /// sum_j c_j x_{k+j} (reads k-m..k+m): the smoothed value at k.
-  double centred(const std::vector<double>& x, std::size_t k) const;
+  double centred(std::span<const double> x, std::size_t k) const;
   /// sum_j c_j (x_{k+j+1} - x_{k+j-1}) / 2h (reads k-m-1..k+m+1): the smoothed rate, 1/s times x's unit.
-  double first(const std::vector<double>& x, std::size_t k) const;
+  double first(std::span<const double> x, std::size_t k) const;
 };
 
 /// The kernel's half-width m in samples for the log's period: max(2, smoothing / h).

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <span>
 
 #include "wallpush/fit/gmm.hpp"
 #include "wallpush/rigid_model.hpp"
@@ -26,17 +27,8 @@ constexpr std::array<int, kAxes> kAxisInertia{kInertiaContactYaw, kInertiaContac
 constexpr std::array<int, 8> kBlocks{kInertiaRoll,  kInertiaPitch,    kInertiaContactYaw, kInertiaContactPitch,
                                      kThrustScale, kTorqueRollScale, kTorquePitchScale,  kTorqueYawScale};
 
-/// The log's columns as flat arrays (rates derived when not logged).
-struct Series {
-  std::vector<double> t, cyaw, cyaw_rate, cpitch, cpitch_rate, roll, pitch, thrust, tr, tp, ty, fn;
-  double mass = 0, r = 0, g = kGravity;
-  const std::vector<double>& angle(int a) const {
-    return a == 0 ? cyaw : a == 1 ? cpitch : a == 2 ? roll : pitch;
-  }
-};
-
 /// Central-difference rate of x inside each segment, rad/s.
-std::vector<double> derivative(const std::vector<double>& t, const std::vector<double>& x, const std::vector<Segment>& segs) {
+std::vector<double> derivative(std::span<const double> t, std::span<const double> x, const std::vector<Segment>& segs) {
   std::vector<double> d(x.size(), 0.0);
   for (const auto& s : segs)
     for (std::size_t k = s.begin; k < s.end; ++k) {
@@ -46,24 +38,26 @@ std::vector<double> derivative(const std::vector<double>& t, const std::vector<d
   return d;
 }
 
-Series make_series(const Log& log, const VehicleParams& v) {
-  Series s;
-  s.t = log.t;
-  s.cyaw = log.at("contact_yaw");
-  s.cpitch = log.at("contact_pitch");
-  s.roll = log.at("roll");
-  s.pitch = log.at("pitch");
-  s.thrust = log.at("thrust");
-  s.tr = log.at("torque_roll");
-  s.tp = log.at("torque_pitch");
-  s.ty = log.at("torque_yaw");
-  s.fn = log.at("force_normal");
-  s.cyaw_rate = log.has("contact_yaw_rate") ? log.at("contact_yaw_rate") : derivative(s.t, s.cyaw, log.segments);
-  s.cpitch_rate = log.has("contact_pitch_rate") ? log.at("contact_pitch_rate") : derivative(s.t, s.cpitch, log.segments);
-  s.mass = v.mass;
-  s.r = v.contact_distance;
-  return s;
-}
+/// The log's columns the fit reads, as views of the log (no copy: a 600,000-row log's twelve
+/// columns are 58 MB); the contact rates derived when not logged, held here.
+struct Series {
+  std::vector<double> derived_cyaw_rate, derived_cpitch_rate;  // rad/s, empty when logged
+  std::span<const double> t, cyaw, cyaw_rate, cpitch, cpitch_rate, roll, pitch, thrust, tr, tp, ty, fn;
+  double mass = 0, r = 0, g = kGravity;
+
+  Series(const Log& log, const VehicleParams& v)
+      : t(log.t), cyaw(log.at("contact_yaw")), cpitch(log.at("contact_pitch")), roll(log.at("roll")),
+        pitch(log.at("pitch")), thrust(log.at("thrust")), tr(log.at("torque_roll")), tp(log.at("torque_pitch")),
+        ty(log.at("torque_yaw")), fn(log.at("force_normal")), mass(v.mass), r(v.contact_distance) {
+    if (log.has("contact_yaw_rate")) cyaw_rate = log.at("contact_yaw_rate");
+    else cyaw_rate = derived_cyaw_rate = derivative(t, cyaw, log.segments);
+    if (log.has("contact_pitch_rate")) cpitch_rate = log.at("contact_pitch_rate");
+    else cpitch_rate = derived_cpitch_rate = derivative(t, cpitch, log.segments);
+  }
+  Series(const Series&) = delete;  // the spans may point into the derived rates
+  Series& operator=(const Series&) = delete;
+  std::span<const double> angle(int a) const { return a == 0 ? cyaw : a == 1 ? cpitch : a == 2 ? roll : pitch; }
+};
 
 /// The model's accelerations at sample k for the current parameters (eqs. 8, 15, 18, pitch).
 template <class T>
@@ -103,39 +97,41 @@ double robust_sigma(std::vector<double> r) {
   return std::max(1.4826 * *mid, 1e-9);
 }
 
-/// The right-hand sides g_a = G_a0 + sum_j s_j G_aj of every axis at every sample, from the Jet
-/// derivatives of rigid_accelerations with unit inertias (exact: g is linear in the scales).
+/// The right-hand sides g_a = G_a0 + sum_j s_j G_aj of every axis at the samples [begin, end),
+/// from the Jet derivatives of rigid_accelerations with unit inertias (exact: g is linear in
+/// the scales). Computed a chunk of samples at a time (filter_log): the whole log's would be
+/// 20 columns (96 MB for 600,000 rows).
 struct Basis {
-  std::array<std::array<std::vector<double>, 5>, kAxes> G;  // [axis][0 = constant, 1..4 = scale j]
-  std::array<std::array<bool, 5>, kAxes> nonzero{};
+  std::size_t begin = 0;                                    // the first sample
+  std::array<std::array<std::vector<double>, 5>, kAxes> G;  // [axis][0 = constant, 1..4 = scale j][k - begin]
+  std::array<std::array<bool, 5>, kAxes> nonzero{};         // some G[a][i] of the range is not 0
 };
 
-Basis make_basis(const Series& s, const std::array<double, 4>& s0) {
+void make_basis(const Series& s, const std::array<double, 4>& s0, std::size_t begin, std::size_t end, Basis* b) {
   using J4 = ceres::Jet<double, 4>;
-  Basis b;
-  const std::size_t n = s.t.size();
-  for (auto& ax : b.G)
-    for (auto& v : ax) v.resize(n);
+  b->begin = begin;
+  b->nonzero = {};
+  for (auto& ax : b->G)
+    for (auto& v : ax) v.resize(end - begin);
   const J4 one(1.0);
   J4 sc[4];
   for (int j = 0; j < 4; ++j) sc[j] = J4(s0[static_cast<std::size_t>(j)], j);
   const J4* p[8] = {&one, &one, &one, &one, &sc[0], &sc[1], &sc[2], &sc[3]};
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const RigidAccelerations<J4> acc = model_at<J4>(s, k, p);
     const J4* av[kAxes] = {&acc.contact_yaw, &acc.contact_pitch, &acc.roll, &acc.pitch};
     for (std::size_t a = 0; a < kAxes; ++a) {
       double c = av[a]->a;
       for (int j = 0; j < 4; ++j) {
         const double d = av[a]->v[j];
-        b.G[a][static_cast<std::size_t>(j) + 1][k] = d;
+        b->G[a][static_cast<std::size_t>(j) + 1][k - begin] = d;
         c -= s0[static_cast<std::size_t>(j)] * d;
-        if (d != 0) b.nonzero[a][static_cast<std::size_t>(j) + 1] = true;
+        if (d != 0) b->nonzero[a][static_cast<std::size_t>(j) + 1] = true;
       }
-      b.G[a][0][k] = c;
-      if (c != 0) b.nonzero[a][0] = true;
+      b->G[a][0][k - begin] = c;
+      if (c != 0) b->nonzero[a][0] = true;
     }
   }
-  return b;
 }
 
 /// Filtered signals at the evaluation points: D2[y_a], F[G_ai] at k, and the instruments'
@@ -146,31 +142,61 @@ struct Filtered {
   std::array<std::vector<double>, kAxes> acc;                   // D2[y_a](k), rad/s^2
   std::array<std::array<std::vector<double>, 5>, kAxes> G, Z;   // F[G_ai](k), F[G_ai](k - L)
   std::array<std::vector<double>, kAxes> lagged_angles;         // F[y_a](k - L), rad (the J test's)
+  std::array<std::array<bool, 5>, kAxes> nonzero{};             // G_ai is not 0 at some sample of the log
   std::size_t blocks = 0;
 };
 
-Filtered filter_log(const Log& log, const Series& s, const Basis& b, const InertiaFitOptions& opt, bool instruments) {
+/// Samples of the basis computed at a time (5 MB of it), plus the filters' reach on each side.
+constexpr std::size_t kBasisChunk = 1 << 15;
+
+/// The filtered signals of the basis at scales s0. The basis is computed chunk by chunk, each
+/// with the samples before and after it that the filters read (F[.](k - L) reaches back to
+/// k - L - m - 1, F[.](k) forward to k + m); a chunk whose basis column is zero throughout gives
+/// the filters' exact 0 without evaluating them.
+Filtered filter_log(const Log& log, const Series& s, const std::array<double, 4>& s0, const InertiaFitOptions& opt,
+                    bool instruments) {
   const Kernel sg(kernel_half_width(log, opt), log.period());
-  const std::size_t L = instruments ? 2 * sg.reach() + 1 : 0;
-  const EvaluationPoints points = evaluation_points(log, sg.reach() + L, sg.reach(), opt);
+  const std::size_t R = sg.reach();
+  const std::size_t L = instruments ? 2 * R + 1 : 0;
+  const EvaluationPoints points = evaluation_points(log, R + L, R, opt);
   Filtered f;
   f.k = points.k;
   f.block = points.block;
   f.blocks = points.blocks;
-  for (const std::size_t k : f.k)
-    for (std::size_t a = 0; a < kAxes; ++a) {
-      f.acc[a].push_back(sg.second(s.angle(static_cast<int>(a)), k));
-      if (instruments) f.lagged_angles[a].push_back(sg.smooth(s.angle(static_cast<int>(a)), k - L));
-      for (std::size_t i = 0; i < 5; ++i) {
-        if (!b.nonzero[a][i]) {
-          f.G[a][i].push_back(0);
-          f.Z[a][i].push_back(0);
-          continue;
+  const std::size_t np = f.k.size(), n = s.t.size();
+  for (std::size_t a = 0; a < kAxes; ++a) {
+    f.acc[a].reserve(np);
+    if (instruments) f.lagged_angles[a].reserve(np);
+    for (std::size_t i = 0; i < 5; ++i) {
+      f.G[a][i].reserve(np);
+      f.Z[a][i].reserve(np);
+    }
+  }
+  Basis b;
+  std::size_t p = 0;
+  for (std::size_t c0 = 0; c0 < n; c0 += kBasisChunk) {
+    const std::size_t c1 = std::min(n, c0 + kBasisChunk);
+    const std::size_t from = c0 >= L + R ? c0 - (L + R) : 0, to = std::min(n, c1 + R);
+    make_basis(s, s0, from, to, &b);
+    for (std::size_t a = 0; a < kAxes; ++a)
+      for (std::size_t i = 0; i < 5; ++i) f.nonzero[a][i] = f.nonzero[a][i] || b.nonzero[a][i];
+    for (; p < np && f.k[p] < c1; ++p) {
+      const std::size_t k = f.k[p];
+      for (std::size_t a = 0; a < kAxes; ++a) {
+        f.acc[a].push_back(sg.second(s.angle(static_cast<int>(a)), k));
+        if (instruments) f.lagged_angles[a].push_back(sg.smooth(s.angle(static_cast<int>(a)), k - L));
+        for (std::size_t i = 0; i < 5; ++i) {
+          if (!b.nonzero[a][i]) {
+            f.G[a][i].push_back(0);
+            f.Z[a][i].push_back(0);
+            continue;
+          }
+          f.G[a][i].push_back(sg.smooth(b.G[a][i], k - from));
+          f.Z[a][i].push_back(instruments ? sg.smooth(b.G[a][i], k - L - from) : 0.0);
         }
-        f.G[a][i].push_back(sg.smooth(b.G[a][i], k));
-        f.Z[a][i].push_back(instruments ? sg.smooth(b.G[a][i], k - L) : 0.0);
       }
     }
+  }
   return f;
 }
 
@@ -283,12 +309,11 @@ SpecificationTest report_specification(std::vector<Moment> moments, std::vector<
 InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                               const InertiaFitOptions& opt) {
   InertiaFitResult out;
-  const Series s = make_series(log, vehicle);
+  const Series s(log, vehicle);
   std::array<double, 8> x{};
   for (std::size_t j = 0; j < kBlocks.size(); ++j) x[j] = params[kBlocks[j]].initial;
   const std::array<double, 4> s0{x[4], x[5], x[6], x[7]};
-  const Basis basis = make_basis(s, s0);
-  const Filtered f = filter_log(log, s, basis, opt, true);
+  const Filtered f = filter_log(log, s, s0, opt, true);
   out.blocks = f.blocks;
   out.samples = f.k.size() * static_cast<std::size_t>(std::max(1, opt.decimation));
   if (f.k.size() < 20 || f.blocks < 3) {
@@ -310,7 +335,7 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
     const bool inertia_free = !params[kAxisInertia[a]].fixed;
     std::vector<int> free_scales;
     for (int j = 0; j < 4; ++j)
-      if (!params[kThrustScale + j].fixed && basis.nonzero[a][static_cast<std::size_t>(j) + 1]) free_scales.push_back(j);
+      if (!params[kThrustScale + j].fixed && f.nonzero[a][static_cast<std::size_t>(j) + 1]) free_scales.push_back(j);
     if (!inertia_free && free_scales.empty()) continue;
     zs.push_back(rhs_instrument(f, a, s0));
     moments.push_back({a});
@@ -444,9 +469,8 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
 }
 
 std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& vehicle, const InertiaFitOptions& opt) {
-  const Series s = make_series(log, vehicle);
-  const Basis basis = make_basis(s, {1, 1, 1, 1});
-  const Filtered f = filter_log(log, s, basis, opt, false);
+  const Series s(log, vehicle);
+  const Filtered f = filter_log(log, s, {1, 1, 1, 1}, opt, false);
   std::array<double, kAxes> num{}, den{};
   for (std::size_t a = 0; a < kAxes; ++a)
     for (std::size_t p = 0; p < f.k.size(); ++p) {
@@ -461,11 +485,10 @@ std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& ve
 AccelerationTrace acceleration_trace(const Log& log, const VehicleParams& vehicle,
                                      const std::array<double, kParamCount>& values, const InertiaFitOptions& opt,
                                      std::size_t max_rows) {
-  const Series s = make_series(log, vehicle);
+  const Series s(log, vehicle);
   const std::array<double, 4> sc{values[kThrustScale], values[kTorqueRollScale], values[kTorquePitchScale],
                                  values[kTorqueYawScale]};
-  const Basis basis = make_basis(s, sc);
-  const Filtered f = filter_log(log, s, basis, opt, false);
+  const Filtered f = filter_log(log, s, sc, opt, false);
   AccelerationTrace tr;
   tr.names = {"t"};
   tr.axes.assign(kAxisNames.begin(), kAxisNames.end());

@@ -4,10 +4,16 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <cstdint>
 #include <stdexcept>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "wallpush/error.hpp"
 #include "wallpush/fit/csv_reader.hpp"
+#include "wallpush/fit/streams.hpp"
 
 namespace wallpush::fit {
 
@@ -94,6 +100,25 @@ std::vector<Segment> split_at_gaps(const std::vector<double>& t, double max_step
   return out;
 }
 
+namespace {
+
+/// Asks Linux for transparent huge pages (2 MiB) under a column's reserved room: a page fault
+/// per 2 MiB instead of per 4 KiB when the rows are written (in a virtual machine a fault costs
+/// microseconds). Only whole huge pages inside the room; a no-op elsewhere or when refused.
+void advise_huge_pages(std::vector<double>& v) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (begin + v.capacity() * sizeof(double)) & ~(kHuge - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)v;
+#endif
+}
+
+}  // namespace
+
 Log read_canonical_log(const std::string& path, const GapOptions& gaps) {
   Log log;
   log.source = path;
@@ -120,6 +145,18 @@ Log read_canonical_log(const std::string& path, const GapOptions& gaps) {
         throw InputError(path, line, "t", "required column 't' (time, s) is missing from the header");
       for (const auto& r : required_columns())
         if (!log.find(r)) throw InputError(path, line, r, "required column '" + r + "' is missing from the header");
+      // The columns' room up front (rows estimated from the file's size and its first MiB, at
+      // most one row per 2 bytes a cell): growing them by doubling copied each column about
+      // twice, with a page fault per fresh page (a third of the read of a 600,000-row log).
+      const CsvSizeEstimate e = estimate_csv_size(path);
+      const double most = static_cast<double>(e.bytes) / (2.0 * static_cast<double>(header.size()));
+      const auto rows_room = static_cast<std::size_t>(std::min(1.02 * e.rows + 64, most));
+      log.t.reserve(rows_room);
+      advise_huge_pages(log.t);
+      for (auto& v : log.values) {
+        v.reserve(rows_room);
+        advise_huge_pages(v);
+      }
       return true;
     }
     if (cells.size() != header.size())

@@ -60,10 +60,13 @@ struct RecordBuilder {
     record_begin = batch.ends.size();
     pending = 0;
   }
-  /// The batch so far (complete records only), the builder left with an empty one.
+  /// The batch so far (complete records only), the builder left with an empty one (with room
+  /// for a batch of short cells: growing it by doubling copied its text once more).
   Batch take() {
     Batch b = std::move(batch);
     batch = Batch{};
+    batch.text.reserve(kBatchBytes + kBatchBytes / 4);
+    batch.ends.reserve(kBatchBytes / 8);
     record_begin = 0;
     return b;
   }

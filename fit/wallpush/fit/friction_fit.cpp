@@ -23,17 +23,20 @@ struct SlidingCost {
   }
 };
 
-std::vector<double> median_filter(const std::vector<double>& x, const Segment& s, int half) {
-  std::vector<double> out(x.size(), 0.0), w;
+/// The running median of x over [k - half, k + half] inside segment s (fewer samples at its
+/// ends: the median of those) into out[s.begin, s.end). The window is kept sorted as it slides
+/// (one sample out, one in), so each step costs a few comparisons instead of a selection; x finite.
+void median_filter(const std::vector<double>& x, const Segment& s, int half, std::vector<double>* out) {
+  const auto h = static_cast<std::size_t>(half);
+  std::vector<double> w;  // x[a, b), sorted
+  w.reserve(2 * h + 1);
+  std::size_t a = s.begin, b = s.begin;
   for (std::size_t k = s.begin; k < s.end; ++k) {
-    const std::size_t a = k >= s.begin + static_cast<std::size_t>(half) ? k - static_cast<std::size_t>(half) : s.begin;
-    const std::size_t b = std::min(s.end, k + static_cast<std::size_t>(half) + 1);
-    w.assign(x.begin() + static_cast<std::ptrdiff_t>(a), x.begin() + static_cast<std::ptrdiff_t>(b));
-    auto mid = w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2);
-    std::nth_element(w.begin(), mid, w.end());
-    out[k] = *mid;
+    const std::size_t na = k >= s.begin + h ? k - h : s.begin, nb = std::min(s.end, k + h + 1);
+    for (; a < na; ++a) w.erase(std::lower_bound(w.begin(), w.end(), x[a]));
+    for (; b < nb; ++b) w.insert(std::upper_bound(w.begin(), w.end(), x[b]), x[b]);
+    (*out)[k] = w[w.size() / 2];
   }
-  return out;
 }
 
 /// The ratio at break-away (peak sample k): a least-squares line through the stick samples
@@ -79,11 +82,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   std::vector<double> ratio(log.size(), 0.0);
   for (std::size_t k = 0; k < log.size(); ++k) ratio[k] = fn[k] > opt.min_normal ? std::abs(fl[k]) / fn[k] : 0.0;
   std::vector<double> rmed(log.size(), 0.0);
-  for (const auto& s : log.segments) {
-    const auto m = median_filter(ratio, s, 5);
-    std::copy(m.begin() + static_cast<std::ptrdiff_t>(s.begin), m.begin() + static_cast<std::ptrdiff_t>(s.end),
-              rmed.begin() + static_cast<std::ptrdiff_t>(s.begin));
-  }
+  for (const auto& s : log.segments) median_filter(ratio, s, 5, &rmed);
   double max_ratio = 0;
   for (const auto& s : log.segments)
     for (std::size_t k = s.begin; k < s.end; ++k)

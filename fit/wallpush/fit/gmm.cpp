@@ -36,6 +36,29 @@ double Kernel::smooth(std::span<const double> x, std::size_t k) const {
   return acc;
 }
 
+void Kernel::smooth(std::span<const double* const> windows, double* out) const {
+  const std::size_t n = windows.size(), taps = c.size();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {  // four sums in registers, each in smooth()'s order
+    const double *p0 = windows[i], *p1 = windows[i + 1], *p2 = windows[i + 2], *p3 = windows[i + 3];
+    double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+    for (std::size_t j = 0; j < taps; ++j) {
+      const double cj = c[j] * 0.5;
+      a0 += cj * (p0[j] + p0[j + 1]);
+      a1 += cj * (p1[j] + p1[j + 1]);
+      a2 += cj * (p2[j] + p2[j + 1]);
+      a3 += cj * (p3[j] + p3[j + 1]);
+    }
+    out[i] = a0, out[i + 1] = a1, out[i + 2] = a2, out[i + 3] = a3;
+  }
+  for (; i < n; ++i) {
+    const double* p = windows[i];
+    double acc = 0;
+    for (std::size_t j = 0; j < taps; ++j) acc += c[j] * 0.5 * (p[j] + p[j + 1]);
+    out[i] = acc;
+  }
+}
+
 double Kernel::second(std::span<const double> x, std::size_t k) const {
   const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
   double acc = 0;

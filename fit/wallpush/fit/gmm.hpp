@@ -53,6 +53,10 @@ struct Kernel {
   std::size_t reach() const { return static_cast<std::size_t>(m) + 1; }
   /// F[x](k) (reads k-m-1..k+m).
   double smooth(std::span<const double> x, std::size_t k) const;
+  /// F of several arrays at once, out[i] = F[x_i](k_i), given the first sample each reads,
+  /// windows[i] = &x_i[k_i - m - 1]: each sum in smooth()'s order (the same bits), the sums
+  /// interleaved (one addition's latency no longer bounds each step).
+  void smooth(std::span<const double* const> windows, double* out) const;
   /// D2[x](k) (reads k-m-1..k+m+1), 1/s^2 times x's unit.
   double second(std::span<const double> x, std::size_t k) const;
   /// sum_j c_j x_{k+j} (reads k-m..k+m): the smoothed value at k.

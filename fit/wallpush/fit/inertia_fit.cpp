@@ -183,16 +183,29 @@ Filtered filter_log(const Log& log, const Series& s, const std::array<double, 4>
     for (; p < np && f.k[p] < c1; ++p) {
       const std::size_t k = f.k[p];
       for (std::size_t a = 0; a < kAxes; ++a) {
-        f.acc[a].push_back(sg.second(s.angle(static_cast<int>(a)), k));
-        if (instruments) f.lagged_angles[a].push_back(sg.smooth(s.angle(static_cast<int>(a)), k - L));
+        // The smoothed signals of the axis in one pass: windows of F[.](k) and F[.](k - L).
+        std::array<const double*, 11> win{};
+        std::array<double, 11> val{};
+        std::size_t nw = 0;
+        const std::span<const double> y = s.angle(static_cast<int>(a));
+        f.acc[a].push_back(sg.second(y, k));
+        if (instruments) win[nw++] = y.data() + (k - L - R);
+        for (std::size_t i = 0; i < 5; ++i) {
+          if (!b.nonzero[a][i]) continue;
+          win[nw++] = b.G[a][i].data() + (k - from - R);
+          if (instruments) win[nw++] = b.G[a][i].data() + (k - L - from - R);
+        }
+        sg.smooth(std::span<const double* const>(win.data(), nw), val.data());
+        std::size_t w = 0;
+        if (instruments) f.lagged_angles[a].push_back(val[w++]);
         for (std::size_t i = 0; i < 5; ++i) {
           if (!b.nonzero[a][i]) {
             f.G[a][i].push_back(0);
             f.Z[a][i].push_back(0);
             continue;
           }
-          f.G[a][i].push_back(sg.smooth(b.G[a][i], k - from));
-          f.Z[a][i].push_back(instruments ? sg.smooth(b.G[a][i], k - L - from) : 0.0);
+          f.G[a][i].push_back(val[w++]);
+          f.Z[a][i].push_back(instruments ? val[w++] : 0.0);
         }
       }
     }

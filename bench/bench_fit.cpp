@@ -1,6 +1,9 @@
-// bench/bench_fit.cpp: `wallpush fit` on a 10-minute lab log at 1 kHz (600,000 rows, the
-// canonical CSV): reading the CSV plus both fits, single run per iteration. Goal (issue 4):
-// under 5 s and under 1 GB. Reports the peak resident memory as max_rss_MB.
+// bench/bench_fit.cpp: `wallpush fit` on a 10-minute lab log at 1 kHz (600,000 rows, 197 MB of
+// canonical CSV): reading the CSV plus both fits, single run per iteration. Goal (issue 15,
+// point 6): at most 2 s and at most 300 MB (issue 4's was 5 s and 1 GB). Time is wall time, CPU
+// the process's (every thread: Ceres' too). Reports the peak resident memory
+// as max_rss_MB. Run with --benchmark_repetitions=5 and quote the minimum and the median: the
+// project's machine is shared.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -43,14 +46,14 @@ void BM_Fit600kRows(benchmark::State& st) {
   st.counters["rows"] = static_cast<double>(rows);
   st.counters["max_rss_MB"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
 }
-BENCHMARK(BM_Fit600kRows)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Fit600kRows)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 /// The CSV reading alone (libcsv and number parsing), for the split of the figure above.
 void BM_Read600kRows(benchmark::State& st) {
   const std::string& file = log_file();
   for (auto _ : st) benchmark::DoNotOptimize(fit::load_log(file, "").size());
 }
-BENCHMARK(BM_Read600kRows)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Read600kRows)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 

@@ -14,6 +14,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <csignal>
 #include <cmath>
@@ -205,11 +206,135 @@ py::dict load_scenario_py(py::handle scenario, const std::vector<std::string>& s
 // ---------------------------------------------------------------------------------------------
 // Controllers written in Python.
 
+/// Fields of the plain structs (Measurement, Setpoints, Command) as CPython getset descriptors: a
+/// read takes 0.02 us, where def_readwrite's property (a pybind11 call) took 0.11 us (a plain
+/// Python attribute: 0.006 us). A contact law in Python reads 14 fields an update.
+template <class T>
+struct Field {
+  const char* name;
+  const char* doc;  ///< what it is, with its unit
+  double T::*member;
+};
+
+/// The C++ object of `self`, a T's Python object (the descriptor has checked its type; a T's
+/// instance has pybind11's simple layout, one value pointer, so no type lookup is needed).
+/// TypeError for one whose __init__ has not run.
+template <class T>
+T* object_of(PyObject* self) {
+  auto* inst = reinterpret_cast<py::detail::instance*>(self);
+  void* v = inst->simple_layout ? inst->simple_value_holder[0] : inst->get_value_and_holder().value_ptr();
+  if (!v) PyErr_SetString(PyExc_TypeError, "this wallpush object is not initialised (its __init__ has not run)");
+  return static_cast<T*>(v);
+}
+
+/// A field's getter: the double as a Python float.
+template <class T>
+PyObject* get_field(PyObject* self, void* field) {
+  T* o = object_of<T>(self);
+  return o ? PyFloat_FromDouble(o->*(static_cast<const Field<T>*>(field)->member)) : nullptr;
+}
+
+/// A field's setter: any real number (TypeError otherwise); deleting one is an AttributeError.
+template <class T>
+int set_field(PyObject* self, PyObject* value, void* field) {
+  const auto* f = static_cast<const Field<T>*>(field);
+  if (!value) {
+    PyErr_Format(PyExc_AttributeError, "%s cannot be deleted", f->name);
+    return -1;
+  }
+  const double v = PyFloat_AsDouble(value);  // a float, an int or anything with __float__ / __index__
+  if (v == -1.0 && PyErr_Occurred()) return -1;
+  T* o = object_of<T>(self);
+  if (!o) return -1;
+  o->*(f->member) = v;
+  return 0;
+}
+
+/// Adds `fields` (static storage: the descriptors point into it) to the class `cls` as
+/// read-write attributes.
+template <class T, std::size_t N>
+void add_fields(py::class_<T>& cls, const std::array<Field<T>, N>& fields) {
+  auto* type = reinterpret_cast<PyTypeObject*>(cls.ptr());
+  for (const Field<T>& f : fields) {
+    // The descriptor keeps a pointer to its PyGetSetDef: one for the process's life, like the class.
+    auto* def = new PyGetSetDef{f.name, &get_field<T>, &set_field<T>, f.doc, const_cast<Field<T>*>(&f)};
+    py::object d = py::reinterpret_steal<py::object>(PyDescr_NewGetSet(type, def));
+    if (!d) throw py::error_already_set();
+    cls.attr(f.name) = d;
+  }
+}
+
+/// Command.__init__(thrust=0, torque_roll=0, torque_pitch=0, torque_yaw=0) as a CPython method:
+/// 0.47 us with four keywords where pybind11's py::init took 0.96 us (a tuple: 0.016 us); a
+/// Python controller makes one an update. It constructs the value and its holder as pybind11's
+/// constructor dispatcher does (the value, then the type's init_instance); a second __init__ on
+/// the same object sets its fields again.
+PyObject* command_init(PyObject* self, PyObject* args, PyObject* kwargs) {
+  static const char* keywords[] = {"thrust", "torque_roll", "torque_pitch", "torque_yaw", nullptr};
+  Command c;
+  if (!PyArg_ParseTupleAndKeywords(args, kwargs, "|dddd:Command", const_cast<char**>(keywords), &c.thrust,
+                                   &c.torque_roll, &c.torque_pitch, &c.torque_yaw))
+    return nullptr;
+  auto* inst = reinterpret_cast<py::detail::instance*>(self);
+  py::detail::value_and_holder v_h = inst->get_value_and_holder(py::detail::get_type_info(typeid(Command)));
+  if (v_h.holder_constructed()) {
+    *v_h.value_ptr<Command>() = c;
+  } else {
+    v_h.value_ptr() = new Command(c);
+    v_h.type->init_instance(inst, nullptr);
+  }
+  Py_RETURN_NONE;
+}
+
+/// An update's result as a Command: a wallpush.Command, or a tuple of four numbers (thrust N,
+/// torque_roll, torque_pitch, torque_yaw N m: the cheaper one to make in Python). Else TypeError.
+Command command_of(const py::object& c) {
+  const auto wrong = [&](const std::string& what) {
+    PyErr_SetString(PyExc_TypeError, ("update must return a wallpush.Command or a tuple (thrust N, torque_roll N m, "
+                                      "torque_pitch N m, torque_yaw N m), not " + what)
+                                         .c_str());
+    return py::error_already_set();
+  };
+  if (PyTuple_CheckExact(c.ptr())) {
+    if (PyTuple_GET_SIZE(c.ptr()) != 4) throw wrong("a tuple of " + std::to_string(PyTuple_GET_SIZE(c.ptr())));
+    Command r;
+    double* out[] = {&r.thrust, &r.torque_roll, &r.torque_pitch, &r.torque_yaw};
+    for (int i = 0; i < 4; ++i) {
+      *out[i] = PyFloat_AsDouble(PyTuple_GET_ITEM(c.ptr(), i));
+      if (*out[i] == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        throw wrong("a tuple holding " + py::repr(PyTuple_GET_ITEM(c.ptr(), i)).cast<std::string>());
+      }
+    }
+    return r;
+  }
+  if (!py::isinstance<Command>(c)) throw wrong(py::str(py::type::of(c).attr("__name__")).cast<std::string>());
+  return c.cast<const Command&>();
+}
+
+/// `cache` refilled with `value` when nothing but the cache holds it (no update kept it, no call
+/// is using it), else a new object put in the cache; returned with a reference for the call.
+/// So a run makes one Measurement and one Setpoints, not two objects an update, and an update
+/// that keeps `y` keeps its values (the next call gets a new object).
+template <class T>
+py::object refilled(py::object& cache, const T& value) {
+  if (cache && Py_REFCNT(cache.ptr()) == 1) {
+    *object_of<T>(cache.ptr()) = value;
+  } else {
+    cache = py::cast(value, py::return_value_policy::copy);
+  }
+  return cache;
+}
+
 /// The trampoline of wallpush.Controller: a Python subclass gives `period` (s; an attribute, a
 /// property or a method) and `update(t, y, sp) -> Command`, optionally `reset()`. Each call takes
 /// the GIL. A Python exception inside update is kept (to be re-raised with its traceback once
 /// the run returns) and reported to the loop as a C++ exception, which ends the run with the
 /// summary's `failure` entry.
+///
+/// The loop's calls are made cheap (bench/python_run.py): the bound `update` is looked up at the
+/// run's first update and kept until the run returns, `y` and `sp` are refilled objects
+/// (refilled), the call is a vectorcall without an argument tuple and the result may be a tuple.
 class PyController : public Controller {
  public:
   using Controller::Controller;
@@ -235,22 +360,46 @@ class PyController : public Controller {
     pending.reset();
     if (py::function f = py::get_override(static_cast<const Controller*>(this), "reset")) f();
   }
-  Command update(double t, const Measurement& y, const Setpoints& sp) override {
+  /// The loop's call: the cached path.
+  Command update(double t, const Measurement& y, const Setpoints& sp) override { return call_update(t, y, sp, true); }
+
+  /// update looked up and called as pybind11 does (a call from Python: Controller.update).
+  Command update_from_python(double t, const Measurement& y, const Setpoints& sp) { return call_update(t, y, sp, false); }
+
+  /// Drops the caches of a run (the GIL held): the bound method refers to the controller, so
+  /// keeping it would keep the controller alive for ever.
+  void release_call_cache() {
+    update_fn = py::object();
+    y_cache = py::object();
+    sp_cache = py::object();
+  }
+
+ private:
+  py::object update_fn;  ///< the bound update of the run in progress (none: look it up)
+  py::object y_cache;    ///< the Measurement handed to update, refilled
+  py::object sp_cache;   ///< the Setpoints handed to update, refilled
+
+  Command call_update(double t, const Measurement& y, const Setpoints& sp, bool cached) {
     py::gil_scoped_acquire gil;
     try {  // every Python call (a pending Ctrl-C is raised by any of them, not only by update's code)
-      py::function f = py::get_override(static_cast<const Controller*>(this), "update");
+      py::object f = cached ? update_fn : py::object();
       if (!f) {
-        PyErr_SetString(PyExc_TypeError, "a wallpush.Controller subclass must define update(self, t, y, sp)");
-        throw py::error_already_set();
+        f = py::get_override(static_cast<const Controller*>(this), "update");
+        if (!f) {
+          PyErr_SetString(PyExc_TypeError, "a wallpush.Controller subclass must define update(self, t, y, sp)");
+          throw py::error_already_set();
+        }
+        if (cached) update_fn = f;
       }
-      py::object c = f(t, y, sp);
-      if (!py::isinstance<Command>(c)) {
-        PyErr_SetString(PyExc_TypeError, ("update must return a wallpush.Command, not " +
-                                          py::str(py::type::of(c).attr("__name__")).cast<std::string>())
-                                             .c_str());
-        throw py::error_already_set();
-      }
-      return c.cast<Command>();
+      // Held for the call (a run of the same controller in another thread may replace the caches).
+      const py::float_ time(t);
+      const py::object y_obj = cached ? refilled(y_cache, y) : py::cast(y, py::return_value_policy::copy);
+      const py::object sp_obj = cached ? refilled(sp_cache, sp) : py::cast(sp, py::return_value_policy::copy);
+      PyObject* args[] = {nullptr, time.ptr(), y_obj.ptr(), sp_obj.ptr()};
+      const auto c = py::reinterpret_steal<py::object>(
+          PyObject_Vectorcall(f.ptr(), args + 1, 3 | PY_VECTORCALL_ARGUMENTS_OFFSET, nullptr));
+      if (!c) throw py::error_already_set();
+      return command_of(c);
     } catch (py::error_already_set& e) {
       const std::string what = py::str(e.type().attr("__name__")).cast<std::string>() + ": " +
                                py::str(e.value()).cast<std::string>();
@@ -259,7 +408,6 @@ class PyController : public Controller {
     }
   }
 
- private:
   /// The Python object of this controller (the GIL held).
   py::object self() const {
     return py::reinterpret_borrow<py::object>(
@@ -373,6 +521,9 @@ py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Cont
   // the run ends by an exception or an interrupt).
   fit::LabLogSink lab(lab_log, s.seed, s.output.rate > 0 ? &sink : nullptr);
   {
+    // Declared first, so that it runs last, with the GIL back: the controller's per-run caches go.
+    const std::unique_ptr<PyController, void (*)(PyController*)> release_caches(
+        py_controller, [](PyController* c) { c->release_call_cache(); });
     SigintGuard guard;
     py::gil_scoped_release release;
     r = run_on_plant(s, lab.wrap(), controller);
@@ -585,52 +736,63 @@ PYBIND11_MODULE(_wallpush, m) {
     }
   });
 
-  py::class_<Measurement>(m, "Measurement",
-                          "What a controller measures (C++ Measurement): angles in rad, rates in rad/s, "
-                          "the centre of mass x, y, z in m and vx, vy, vz in m/s (wall frame).")
-      .def(py::init<>())
-      .def_readwrite("contact_yaw", &Measurement::contact_yaw)
-      .def_readwrite("contact_yaw_rate", &Measurement::contact_yaw_rate)
-      .def_readwrite("contact_pitch", &Measurement::contact_pitch)
-      .def_readwrite("contact_pitch_rate", &Measurement::contact_pitch_rate)
-      .def_readwrite("roll", &Measurement::roll)
-      .def_readwrite("roll_rate", &Measurement::roll_rate)
-      .def_readwrite("pitch", &Measurement::pitch)
-      .def_readwrite("pitch_rate", &Measurement::pitch_rate)
-      .def_readwrite("yaw", &Measurement::yaw)
-      .def_readwrite("yaw_rate", &Measurement::yaw_rate)
-      .def_readwrite("x", &Measurement::x)
-      .def_readwrite("y", &Measurement::y)
-      .def_readwrite("z", &Measurement::z)
-      .def_readwrite("vx", &Measurement::vx)
-      .def_readwrite("vy", &Measurement::vy)
-      .def_readwrite("vz", &Measurement::vz);
+  static const std::array<Field<Measurement>, 16> measurement_fields{{
+      {"contact_yaw", "Psi, rad", &Measurement::contact_yaw},
+      {"contact_yaw_rate", "Psi', rad/s", &Measurement::contact_yaw_rate},
+      {"contact_pitch", "Theta, rad", &Measurement::contact_pitch},
+      {"contact_pitch_rate", "Theta', rad/s", &Measurement::contact_pitch_rate},
+      {"roll", "phi, rad", &Measurement::roll},
+      {"roll_rate", "phi', rad/s", &Measurement::roll_rate},
+      {"pitch", "theta, rad", &Measurement::pitch},
+      {"pitch_rate", "theta', rad/s", &Measurement::pitch_rate},
+      {"yaw", "psi, body yaw from the wall normal, rad", &Measurement::yaw},
+      {"yaw_rate", "psi', rad/s", &Measurement::yaw_rate},
+      {"x", "centre of mass x (wall frame), m", &Measurement::x},
+      {"y", "centre of mass y (wall frame), m", &Measurement::y},
+      {"z", "centre of mass z (wall frame), m", &Measurement::z},
+      {"vx", "centre-of-mass velocity x (wall frame), m/s", &Measurement::vx},
+      {"vy", "centre-of-mass velocity y (wall frame), m/s", &Measurement::vy},
+      {"vz", "centre-of-mass velocity z (wall frame), m/s", &Measurement::vz},
+  }};
+  py::class_<Measurement> measurement(m, "Measurement",
+                                      "What a controller measures (C++ Measurement): angles in rad, rates in rad/s, "
+                                      "the centre of mass x, y, z in m and vx, vy, vz in m/s (wall frame). The `y` "
+                                      "an update gets is refilled for the next update unless the update keeps it.");
+  measurement.def(py::init<>());
+  add_fields(measurement, measurement_fields);
 
-  py::class_<Setpoints>(m, "Setpoints",
-                        "Setpoints at one instant (C++ Setpoints): force (N), contact_yaw (rad), "
-                        "altitude (m above the contact point), lateral (m along the wall).")
-      .def(py::init<>())
-      .def_readwrite("force", &Setpoints::force)
-      .def_readwrite("contact_yaw", &Setpoints::contact_yaw)
-      .def_readwrite("altitude", &Setpoints::altitude)
-      .def_readwrite("lateral", &Setpoints::lateral);
+  static const std::array<Field<Setpoints>, 4> setpoint_fields{{
+      {"force", "F_sp, wall normal force, N", &Setpoints::force},
+      {"contact_yaw", "Psi_sp, rad", &Setpoints::contact_yaw},
+      {"altitude", "z_sp, centre-of-mass height above the contact point, m", &Setpoints::altitude},
+      {"lateral", "y_sp, centre-of-mass position along the wall, m", &Setpoints::lateral},
+  }};
+  py::class_<Setpoints> setpoints(m, "Setpoints",
+                                  "Setpoints at one instant (C++ Setpoints): force (N), contact_yaw (rad), "
+                                  "altitude (m above the contact point), lateral (m along the wall).");
+  setpoints.def(py::init<>());
+  add_fields(setpoints, setpoint_fields);
 
-  py::class_<Command>(m, "Command", "A controller's command: collective thrust (N) and body torques (N m).")
-      .def(py::init([](double thrust, double torque_roll, double torque_pitch, double torque_yaw) {
-             return Command{thrust, torque_roll, torque_pitch, torque_yaw};
-           }),
-           py::arg("thrust") = 0.0, py::arg("torque_roll") = 0.0, py::arg("torque_pitch") = 0.0,
-           py::arg("torque_yaw") = 0.0)
-      .def_readwrite("thrust", &Command::thrust)
-      .def_readwrite("torque_roll", &Command::torque_roll)
-      .def_readwrite("torque_pitch", &Command::torque_pitch)
-      .def_readwrite("torque_yaw", &Command::torque_yaw)
-      .def("__repr__", [](const Command& c) {
+  static const std::array<Field<Command>, 4> command_fields{{
+      {"thrust", "collective thrust, N", &Command::thrust},
+      {"torque_roll", "tau_phi about body x, N m", &Command::torque_roll},
+      {"torque_pitch", "tau_theta about body y, N m", &Command::torque_pitch},
+      {"torque_yaw", "tau_psi about body z, N m", &Command::torque_yaw},
+  }};
+  py::class_<Command> command(m, "Command", "A controller's command: collective thrust (N) and body torques (N m).");
+  static PyMethodDef command_init_def{
+      "__init__", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&command_init)), METH_VARARGS | METH_KEYWORDS,
+      "__init__($self, /, thrust=0.0, torque_roll=0.0, torque_pitch=0.0, torque_yaw=0.0)\n--\n\n"
+      "thrust in N, the torques in N m."};
+  command.attr("__init__") = py::reinterpret_steal<py::object>(
+      PyDescr_NewMethod(reinterpret_cast<PyTypeObject*>(command.ptr()), &command_init_def));
+  command.def("__repr__", [](const Command& c) {
         return "Command(thrust=" + py::repr(py::float_(c.thrust)).cast<std::string>() +
                ", torque_roll=" + py::repr(py::float_(c.torque_roll)).cast<std::string>() +
                ", torque_pitch=" + py::repr(py::float_(c.torque_pitch)).cast<std::string>() +
                ", torque_yaw=" + py::repr(py::float_(c.torque_yaw)).cast<std::string>() + ")";
       });
+  add_fields(command, command_fields);
 
   py::class_<Controller, PyController>(
       m, "Controller",
@@ -655,7 +817,13 @@ PYBIND11_MODULE(_wallpush, m) {
           "Update period, s.")
       .def_property_readonly("name", &Controller::name, "Short name (the class name for a Python controller).")
       .def("reset", &Controller::reset, "Restores the initial internal state (the loop calls it before a run).")
-      .def("update", &Controller::update, py::arg("t"), py::arg("y"), py::arg("sp"),
+      .def(
+          "update",
+          [](Controller& c, double t, const Measurement& y, const Setpoints& sp) {
+            if (auto* p = dynamic_cast<PyController*>(&c)) return p->update_from_python(t, y, sp);
+            return c.update(t, y, sp);
+          },
+          py::arg("t"), py::arg("y"), py::arg("sp"),
            "The command for the next period: t (s), y (Measurement), sp (Setpoints).");
 
   py::class_<ContactController, Controller>(

@@ -137,10 +137,28 @@ def test_bad_controllers_are_refused():
         period = 0.02
 
         def update(self, t, y, sp):
-            return (1.0, 0.0, 0.0, 0.0)
+            return [1.0, 0.0, 0.0, 0.0]  # a list: only a Command or a tuple of four
 
-    with pytest.raises(TypeError, match="wallpush.Command"):
+    with pytest.raises(TypeError, match="wallpush.Command or a tuple .* not list"):
         wallpush.run(SCENARIOS / "report-step-response.yaml", controller=WrongReturn(), sets=["duration=0.1"])
+
+    class ShortTuple(wallpush.Controller):
+        period = 0.02
+
+        def update(self, t, y, sp):
+            return (1.0, 0.0, 0.0)
+
+    with pytest.raises(TypeError, match="not a tuple of 3"):
+        wallpush.run(SCENARIOS / "report-step-response.yaml", controller=ShortTuple(), sets=["duration=0.1"])
+
+    class TextInTuple(wallpush.Controller):
+        period = 0.02
+
+        def update(self, t, y, sp):
+            return (1.0, "0", 0.0, 0.0)
+
+    with pytest.raises(TypeError, match="not a tuple holding '0'"):
+        wallpush.run(SCENARIOS / "report-step-response.yaml", controller=TextInTuple(), sets=["duration=0.1"])
 
     class OddPeriod(wallpush.Controller):
         period = 0.0105  # not a whole multiple of the 1 ms step
@@ -189,3 +207,72 @@ def test_the_contact_controller_is_the_scenarios():
     assert e.value.key == "controller.type"
     with pytest.raises(AttributeError):
         c.period = 0.01  # a built-in controller's period is its scenario's
+
+
+class PythonContactTuple(PythonContact):
+    """PythonContact returning its command as a tuple (thrust, torque_roll, torque_pitch, torque_yaw)."""
+
+    def update(self, t, y, sp):
+        c = super().update(t, y, sp)
+        return (c.thrust, c.torque_roll, c.torque_pitch, c.torque_yaw)
+
+
+def test_a_tuple_is_the_same_command():
+    path = SCENARIOS / "report-contact-pitch.yaml"
+    sets = ["duration=4"]
+    mine = wallpush.run(path, sets=sets, controller=PythonContact(wallpush.ContactController(path, sets)))
+    tupled = wallpush.run(path, sets=sets, controller=PythonContactTuple(wallpush.ContactController(path, sets)))
+    for name, column in mine.timeseries.items():
+        np.testing.assert_array_equal(tupled.timeseries[name], column, err_msg=name)
+    assert np.ptp(mine.timeseries["torque_roll"]) > 1e-3
+
+
+def test_a_kept_measurement_keeps_its_values():
+    # y and sp are refilled for the next update only when the update did not keep them.
+    class Keeper(wallpush.Controller):
+        period = 0.02
+
+        def __init__(self, inner):
+            super().__init__()
+            self.inner = inner
+            self.kept, self.seen = [], []
+
+        def update(self, t, y, sp):
+            if len(self.kept) < 100 and int(round(t / 0.02)) % 2 == 0:  # every other one: the rest are refilled
+                self.kept.append((y, sp))
+                self.seen.append((y.contact_yaw, y.roll_rate, y.z, sp.contact_yaw))
+            return self.inner.update(t, y, sp)
+
+    path = SCENARIOS / "report-step-response.yaml"
+    k = Keeper(wallpush.ContactController(path))
+    wallpush.run(path, controller=k, sets=["duration=4"])
+    assert len(k.kept) == 100
+    assert [(y.contact_yaw, y.roll_rate, y.z, sp.contact_yaw) for y, sp in k.kept] == k.seen
+    assert len({s[0] for s in k.seen}) > 40 and len({s[3] for s in k.seen}) == 2  # they moved: 0, then 0.2 rad
+
+
+def test_a_run_does_not_keep_its_controller():
+    import gc
+    import weakref
+
+    c = Wrapping(wallpush.ContactController(SCENARIOS / "report-step-response.yaml"))
+    wallpush.run(SCENARIOS / "report-step-response.yaml", controller=c, sets=["duration=0.1"])
+    assert c.updates == 6
+    ref = weakref.ref(c)
+    del c
+    gc.collect()
+    assert ref() is None
+
+
+def test_fields_read_and_write():
+    y = wallpush.Measurement()
+    y.vz, y.pitch = 2, 0.25  # an int is a number
+    assert (y.vz, y.pitch, y.roll) == (2.0, 0.25, 0.0) and type(y.vz) is float
+    with pytest.raises(TypeError):
+        y.roll = "0.1"
+    with pytest.raises(AttributeError):
+        del y.roll
+    c = wallpush.Command(thrust=13.7, torque_yaw=-0.5)
+    c.torque_roll = 0.125
+    assert (c.thrust, c.torque_roll, c.torque_pitch, c.torque_yaw) == (13.7, 0.125, 0.0, -0.5)
+    assert "Psi, rad" in wallpush.Measurement.contact_yaw.__doc__

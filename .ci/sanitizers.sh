@@ -2,7 +2,10 @@
 # .ci/sanitizers.sh: run by .ci/run after .ci/test.sh: the sanitizer presets of CMakePresets.json,
 # each configured, built and tested (cmake --preset P, cmake --build --preset P, ctest --preset P):
 #   asan-ubsan  g++ AddressSanitizer + UndefinedBehaviorSanitizer build of everything but the
-#               benchmarks; the whole test suite (build-asan/)
+#               benchmarks; the whole test suite but the label `calibration` (build-asan/): the
+#               calibration tests (tests/fit/test_fit_calibration.cpp) are hundreds of repeats of
+#               the fits test_fit already runs under the sanitizers, about 12 CPU minutes in
+#               Release and several times that instrumented; .ci/test.sh runs them
 #   tsan        g++ ThreadSanitizer build of the sweep engine and the program; the sweep tests,
 #               tests/study (build-tsan/)
 #   fuzz        clang libFuzzer + ASan + UBSan fuzz targets; each executes its corpus and

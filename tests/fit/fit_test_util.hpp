@@ -14,13 +14,14 @@
 
 namespace wallpush::fit::test {
 
-/// A fresh folder under the system temp dir, removed at the end of the test.
+/// A fresh folder under the system temp dir, removed at the end of the test (`tag` tells apart
+/// the folders of one test's worker threads).
 class TempDir {
  public:
-  TempDir() {
+  explicit TempDir(const std::string& tag = "") {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::temp_directory_path() /
-            ("wallpush-fit-" + std::string(info ? info->name() : "x") + "-" + std::to_string(::getpid()));
+            ("wallpush-fit-" + std::string(info ? info->name() : "x") + tag + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -79,10 +80,39 @@ inline double truth(const Scenario& s, int p) {
 /// Parameter p's estimate in a fit result.
 inline const ParamEstimate& at(const InertiaFitResult& r, int p) { return r.params[static_cast<std::size_t>(p)]; }
 
+/// The factor by which start_away moves the k-th parameter of `seed`'s fit off the truth: 1.4
+/// (40 % above) when k + seed is even, 0.65 (35 % below) when odd.
+inline double start_factor(std::size_t k, int seed) { return (k + static_cast<std::size_t>(seed)) % 2 == 0 ? 1.4 : 0.65; }
+
+/// A fit's starting values away from the truth: the model's defaults for the scenario's vehicle,
+/// which are the truth of its simulated logs, with parameter which[k] scaled by
+/// start_factor(k, seed), so every recovery and calibration fit has to move to the truth.
+template <std::size_t N>
+FitParameters start_away(const VehicleParams& v, FitModel model, const std::array<int, N>& which, int seed = 0) {
+  FitParameters p = default_parameters(v, model);
+  for (std::size_t k = 0; k < N; ++k) p[which[k]].initial *= start_factor(k, seed);
+  return p;
+}
+
+/// Checks that a fit really starts from `start`: with no solver iterations (`fit(options)` with
+/// max_iterations 0) it returns the starting value of each parameter of `which`.
+template <std::size_t N, class Fit>
+void expect_fit_starts_at(const FitParameters& start, const std::array<int, N>& which, Fit&& fit) {
+  InertiaFitOptions none;
+  none.max_iterations = 0;
+  const InertiaFitResult r = fit(none);
+  for (int i : which) EXPECT_DOUBLE_EQ(at(r, i).value, start[i].initial) << param_name(i);
+}
+
 /// The shipped identification scenarios on the spring plant (inertias without slip; friction
 /// from brake releases).
 inline std::string spring_identification_scenario() { return std::string(WALLPUSH_SCENARIOS) + "/identification-spring.yaml"; }
 inline std::string friction_identification_scenario() { return std::string(WALLPUSH_SCENARIOS) + "/identification-friction.yaml"; }
+/// The released brake of identification-friction.yaml, and the accuracy the top README states
+/// for its friction fit: the worst error over the calibration experiment's 346 seeds
+/// (test_fit_calibration.cpp) was 0.0293 (mu_s) and 0.0017 (mu_k).
+inline constexpr double kMuStaticTruth = 0.3, kMuKineticTruth = 0.2;
+inline constexpr double kSpringMuStaticTolerance = 0.03, kSpringMuKineticTolerance = 0.002;
 
 /// Runs a scenario on its plant (rigid or spring2d) with a lab-log sink and reads the log back
 /// (a .csv name: canonical; .yaml: the three mapped streams).

@@ -1,6 +1,7 @@
 // tests/fit/test_inertia_fit.cpp: the Ceres inertia fit on synthetic lab logs of the rigid
-// plant (known truth): recovery, calibration of the 95 % intervals over 20 seeds, the
-// closed-loop bias of plain equation error, identifiability, outliers, multi-stream logs.
+// plant (known truth), every fit started away from the truth (test::start_away): recovery, the
+// closed-loop bias of plain equation error, identifiability, outliers, multi-stream logs. The
+// calibration of the 95 % intervals: test_fit_calibration.cpp (ctest label `calibration`).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,20 +19,16 @@ using test::kInertiaParams;
 using test::TempDir;
 using test::truth;
 
-
-/// Starting values 30 % off the truth, so the fit has to move.
-FitParameters perturbed_start(const Scenario& s) {
-  FitParameters p = default_parameters(s.vehicle);
-  for (int i : kInertiaParams) p[i].initial *= 1.3;
-  return p;
-}
-
+/// The report model's defaults with the inertias 35 to 40 % off the truth (test::start_away).
+FitParameters away(const Scenario& s) { return test::start_away(s.vehicle, FitModel::report, kInertiaParams); }
 
 TEST(InertiaFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   TempDir d;
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), {}, SensorModel{}, "log.csv", &s);
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, perturbed_start(s));
+  const FitParameters start = away(s);
+  test::expect_fit_starts_at(start, kInertiaParams, [&](const InertiaFitOptions& o) { return fit_inertias(log, s.vehicle, start, o); });
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, start);
   EXPECT_TRUE(r.converged) << r.solver_message;
   for (int i : kInertiaParams) {
     const double rel = at(r, i).value / truth(s, i) - 1;
@@ -51,7 +48,7 @@ TEST(InertiaFit, PlainEquationErrorIsBiasedInClosedLoopTheInstrumentedFitIsNot) 
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"disturbance.power_dbw=20", "seed=3"},
                                          SensorModel{}, "log.csv", &s);
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s));
   const std::array<double, 4> ee = fit_equation_error(log, s.vehicle);
   for (std::size_t k = 0; k < 4; ++k) {
     const int p = kInertiaParams[k];
@@ -68,33 +65,13 @@ TEST(InertiaFit, PlainEquationErrorIsBiasedInClosedLoopTheInstrumentedFitIsNot) 
   EXPECT_GT(ee[0] - truth(s, kInertiaRoll), 2 * at(r, kInertiaRoll).std);
 }
 
-TEST(InertiaFit, CalibratedIntervalsOver20Seeds) {
-  const SensorModel m;  // 1 kHz, the realistic noise of SensorModel's defaults
-  std::array<int, 4> hits{};
-  for (int seed = 1; seed <= 20; ++seed) {
-    TempDir d;
-    Scenario s;
-    const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"seed=" + std::to_string(seed)}, m,
-                                           "log.csv", &s);
-    const InertiaFitResult r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
-    for (std::size_t k = 0; k < 4; ++k) {
-      const auto& e = at(r, kInertiaParams[k]);
-      hits[k] += e.lo <= truth(s, kInertiaParams[k]) && truth(s, kInertiaParams[k]) <= e.hi;
-    }
-  }
-  for (std::size_t k = 0; k < 4; ++k) {
-    std::printf("calibration %-22s %d / 20 intervals contain the truth\n", std::string(param_name(kInertiaParams[k])).c_str(), hits[k]);
-    EXPECT_GE(hits[k], 17) << param_name(kInertiaParams[k]);
-  }
-}
-
 TEST(InertiaFit, NoYawExcitationFlagsTheContactYawInertia) {
   TempDir d;
   Scenario s;
   const Log log = test::simulate_lab_log(
       d, test::identification_scenario(),
       {"setpoints.contact_yaw=0", "disturbance.axes=[contact_pitch, pitch]", "duration=30"}, SensorModel{}, "log.csv", &s);
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s));
   EXPECT_FALSE(at(r, kInertiaContactYaw).identifiable);
   EXPECT_FALSE(at(r, kInertiaContactYaw).note.empty());
   EXPECT_TRUE(at(r, kInertiaContactPitch).identifiable) << at(r, kInertiaContactPitch).note;
@@ -109,7 +86,7 @@ TEST(InertiaFit, AScaleFactorThatTradesOffAgainstAnInertiaIsFlagged) {
   TempDir d;
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"duration=30"}, SensorModel{}, "log.csv", &s);
-  FitParameters p = default_parameters(s.vehicle);
+  FitParameters p = away(s);
   p[kTorqueRollScale].fixed = false;
   const InertiaFitResult r = fit_inertias(log, s.vehicle, p);
   for (int i : {kInertiaRoll, kTorqueRollScale}) {
@@ -123,7 +100,7 @@ TEST(InertiaFit, AScaleFactorThatTradesOffAgainstAnInertiaIsFlagged) {
   EXPECT_TRUE(at(r, kInertiaPitch).identifiable) << at(r, kInertiaPitch).note;
   EXPECT_TRUE(at(r, kInertiaContactPitch).identifiable) << at(r, kInertiaContactPitch).note;
   // Fixing the scale again makes the roll inertia identifiable.
-  const InertiaFitResult fixed = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
+  const InertiaFitResult fixed = fit_inertias(log, s.vehicle, away(s));
   EXPECT_TRUE(at(fixed, kInertiaRoll).identifiable) << at(fixed, kInertiaRoll).note;
 }
 
@@ -135,7 +112,7 @@ TEST(InertiaFit, ForceOutliersMoveTheEstimatesLessThanTheirStd) {
   Scenario s;
   const Log a = test::simulate_lab_log(d, test::identification_scenario(), {"duration=60"}, clean, "a.csv", &s);
   const Log b = test::simulate_lab_log(d, test::identification_scenario(), {"duration=60"}, spiky, "b.csv", &s);
-  FitParameters p = default_parameters(s.vehicle);
+  FitParameters p = away(s);
   p[kThrustScale].fixed = false;
   const InertiaFitResult ra = fit_inertias(a, s.vehicle, p), rb = fit_inertias(b, s.vehicle, p);
   for (int i : {kInertiaRoll, kInertiaPitch, kInertiaContactYaw, kInertiaContactPitch, kThrustScale}) {
@@ -158,8 +135,8 @@ TEST(InertiaFit, ThreeStreamsWithKnownClockOffsetsFitTheSameValues) {
   m.fc.rate = 100;
   const Log three = test::simulate_lab_log(d, test::identification_scenario(), {}, m, "three.yaml", &s);
   EXPECT_EQ(three.segments.size(), 1u);
-  const InertiaFitResult a = fit_inertias(one, s.vehicle, default_parameters(s.vehicle));
-  const InertiaFitResult b = fit_inertias(three, s.vehicle, default_parameters(s.vehicle));
+  const InertiaFitResult a = fit_inertias(one, s.vehicle, away(s));
+  const InertiaFitResult b = fit_inertias(three, s.vehicle, away(s));
   for (int i : kInertiaParams) {
     std::printf("streams %-22s one file %.5f three streams %.5f (std %.5f)\n", std::string(param_name(i)).c_str(),
                 at(a, i).value, at(b, i).value, at(b, i).std);

@@ -1,7 +1,9 @@
 // tests/fit/test_multibody_fit.cpp: identification with the exact (multibody) model (issue 12,
-// point 5): the angle-to-coordinate inverse and Kane's terms against the model, recovery and
-// calibrated intervals on logs of the multibody plant, the report's model's bias on those logs
-// and the J test that flags it (and flags the exact model on the rigid plant's logs), the CLI.
+// point 5): the angle-to-coordinate inverse and Kane's terms against the model, recovery on logs
+// of the multibody plant from a start away from the truth, the J test that flags the report's
+// model on those logs (and the exact model on the rigid plant's logs), the CLI. The calibration
+// of the intervals on the multibody plant's logs and the report's model's bias over many seeds:
+// test_fit_calibration.cpp (ctest label `calibration`).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,11 +97,13 @@ TEST(MultibodyFit, KaneTermsAreTheModelsEquationsLinearInTheInertias) {
   }
 }
 
-/// Starting values 30 % off the truth, so the fit has to move.
-FitParameters perturbed_start(const Scenario& s) {
-  FitParameters p = default_parameters(s.vehicle, FitModel::multibody);
-  for (int i : kBodyInertias) p[i].initial *= 1.3;
-  return p;
+/// The exact model's defaults with the inertias 35 to 40 % off the truth (test::start_away).
+FitParameters away(const Scenario& s, int seed = 0) {
+  return test::start_away(s.vehicle, FitModel::multibody, kBodyInertias, seed);
+}
+/// The report model's, likewise.
+FitParameters report_away(const Scenario& s, int seed = 0) {
+  return test::start_away(s.vehicle, FitModel::report, test::kInertiaParams, seed);
 }
 
 TEST(MultibodyFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
@@ -110,7 +114,10 @@ TEST(MultibodyFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), test::multibody_identification(0),
                                          SensorModel{}, "log.csv", &s);
-  const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, perturbed_start(s));
+  const FitParameters start = away(s);
+  test::expect_fit_starts_at(start, kBodyInertias,
+                             [&](const InertiaFitOptions& o) { return fit_multibody_inertias(log, s.vehicle, start, o); });
+  const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, start);
   EXPECT_TRUE(r.converged) << r.solver_message;
   EXPECT_EQ(r.model, FitModel::multibody);
   for (int i : kBodyInertias) {
@@ -150,60 +157,6 @@ TEST(MultibodyFit, TheEstimateDoesNotDependOnTheStartingInertias) {
   }
 }
 
-TEST(MultibodyFit, CalibratedIntervalsOver20SeedsAndTheReportsModelBiasedOnEveryOne) {
-  // 20 logs of the exact model's quiet-lab experiment. Criterion: each 95 % interval contains the
-  // truth at least 17 times in 20: a calibrated interval passes with probability 0.984, one
-  // whose coverage is 80 % fails with probability 0.59. The same logs give the J test's size
-  // (at most one rejection at 1 % in 20: P = 0.983 when calibrated) and, fitted with the
-  // report's model, its power (every one rejected) and the report's bias per parameter.
-  std::array<int, 3> hits{};
-  int mb_rejected = 0, report_rejected = 0;
-  std::array<double, 4> bias{};  // report's model, mean relative error
-  std::array<double, 3> mb_error{}, mb_std{};  // multibody model: mean relative error and std
-  double worst_report_p = 0, smallest_mb_p = 1;
-  for (int seed = 1; seed <= 20; ++seed) {
-    TempDir d;
-    Scenario s;
-    auto sets = test::multibody_identification(0);
-    sets.push_back("seed=" + std::to_string(seed));
-    const Log log = test::simulate_lab_log(d, test::identification_scenario(), sets, SensorModel{}, "log.csv", &s);
-    const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, default_parameters(s.vehicle, FitModel::multibody));
-    for (std::size_t k = 0; k < 3; ++k) {
-      const auto& e = at(r, kBodyInertias[k]);
-      hits[k] += e.lo <= body_truth(s, kBodyInertias[k]) && body_truth(s, kBodyInertias[k]) <= e.hi;
-      mb_error[k] += (e.value / body_truth(s, kBodyInertias[k]) - 1) / 20;
-      mb_std[k] += e.std / body_truth(s, kBodyInertias[k]) / 20;
-    }
-    mb_rejected += r.specification.rejected;
-    smallest_mb_p = std::min(smallest_mb_p, r.specification.p_value);
-    const InertiaFitResult rr = fit_inertias(log, s.vehicle, default_parameters(s.vehicle));
-    report_rejected += rr.specification.rejected;
-    worst_report_p = std::max(worst_report_p, rr.specification.p_value);
-    for (std::size_t k = 0; k < 4; ++k)
-      bias[k] += (at(rr, test::kInertiaParams[k]).value / test::truth(s, test::kInertiaParams[k]) - 1) / 20;
-  }
-  for (std::size_t k = 0; k < 3; ++k) {
-    std::printf("multibody calibration %-14s %d / 20 intervals contain the truth (mean error %+.2f %%, mean std %.2f %%)\n",
-                std::string(param_name(kBodyInertias[k])).c_str(), hits[k], 100 * mb_error[k], 100 * mb_std[k]);
-    EXPECT_GE(hits[k], 17) << param_name(kBodyInertias[k]);
-  }
-  std::printf("J test at 1 %%: multibody model rejected on %d / 20 of its own logs (smallest p %.2g), report's model "
-              "on %d / 20 (largest p %.2g)\n", mb_rejected, smallest_mb_p, report_rejected, worst_report_p);
-  EXPECT_LE(mb_rejected, 1);
-  EXPECT_EQ(report_rejected, 20);
-  for (std::size_t k = 0; k < 4; ++k)
-    std::printf("report's model on the exact plant, mean over 20 seeds: %-22s %+.1f %%\n",
-                std::string(param_name(test::kInertiaParams[k])).c_str(), 100 * bias[k]);
-  // The report's model absorbs what it misses into its inertias (measured means: roll +13.5 %,
-  // contact yaw +93.5 %, contact pitch +92.5 %; pitch +0.4 %, within its noise). Measured for the
-  // exact model: coverage 19, 19 and 17 in 20 (roll, pitch, yaw), mean errors -0.6, +0.2 and
-  // -0.7 % against mean std 1.2, 1.5 and 2.1 %; J smallest p 0.024 (own logs), largest 0.0018
-  // (the report's model).
-  EXPECT_GT(bias[0], 0.10);  // inertia_roll
-  EXPECT_GT(bias[2], 0.50);  // inertia_contact_yaw
-  EXPECT_GT(bias[3], 0.30);  // inertia_contact_pitch
-}
-
 TEST(MultibodyFit, ReportsModelOnTheExactPlantIsFlaggedInFitJson) {
   // One log of the exact plant at 12-18 N with the identification scenario's 10 dBW: the report's
   // model's inertias are off by many of their std, the J test rejects it and fit.json says so;
@@ -212,7 +165,7 @@ TEST(MultibodyFit, ReportsModelOnTheExactPlantIsFlaggedInFitJson) {
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), test::multibody_identification(10),
                                          SensorModel{}, "log.csv", &s);
-  const Identification id = identify(log, s.vehicle, default_parameters(s.vehicle));
+  const Identification id = identify(log, s.vehicle, report_away(s));
   for (int p : test::kInertiaParams) {
     const auto& e = id.params[static_cast<std::size_t>(p)];
     std::printf("report's model on the exact plant (10 dBW) %-22s %+.1f %% (%.1f std)\n", std::string(param_name(p)).c_str(),
@@ -229,7 +182,7 @@ TEST(MultibodyFit, ReportsModelOnTheExactPlantIsFlaggedInFitJson) {
   bool warned = false;
   for (const auto& w : id.warnings) warned |= w.find("overidentification test rejects it") != std::string::npos;
   EXPECT_TRUE(warned);
-  const Identification exact = identify(log, s.vehicle, default_parameters(s.vehicle, FitModel::multibody));
+  const Identification exact = identify(log, s.vehicle, away(s));
   const nlohmann::json je = fit_json(exact, log);
   EXPECT_EQ(je["model"], "multibody");
   EXPECT_FALSE(je["model_rejected"].get<bool>()) << je["specification_test"].dump();
@@ -249,9 +202,8 @@ TEST(MultibodyFit, RigidPlantLogsAcceptTheReportsModelAndRejectTheExactOne) {
     Scenario s;
     const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"seed=" + std::to_string(seed)},
                                            SensorModel{}, "log.csv", &s);
-    const SpecificationTest r = fit_inertias(log, s.vehicle, default_parameters(s.vehicle)).specification;
-    const SpecificationTest m =
-        fit_multibody_inertias(log, s.vehicle, default_parameters(s.vehicle, FitModel::multibody)).specification;
+    const SpecificationTest r = fit_inertias(log, s.vehicle, report_away(s, seed)).specification;
+    const SpecificationTest m = fit_multibody_inertias(log, s.vehicle, away(s, seed)).specification;
     report_rejected += r.rejected;
     mb_rejected += m.rejected;
     smallest_report_p = std::min(smallest_report_p, r.p_value);

@@ -33,7 +33,7 @@
 //     tau_phi = roll_kp (phi_sp - phi) - roll_kd phi'                        (W5)
 //     tau_psi = -(yaw_kp Psi + yaw_kd Psi') / (C_theta C_phi)  (W6, eq. 3's projection undone)
 //     Theta_sp = -atan(m_e g / F_sp)
-//                - clamp(vertical_kp (z_sp - z_tip) - vertical_kd z_tip', -max_contact_pitch, max_contact_pitch)   (W7)
+//                + clamp(vertical_kp (z_sp - z_tip) - vertical_kd z_tip', -max_contact_pitch, max_contact_pitch)   (W7)
 //     T = ((m + m_e) g + clamp(cp_kp (Theta_sp - Theta) - cp_kd Theta', +-0.4 (m + m_e) g)) / (C_theta C_phi)   (W8)
 //   brake on (spring3d): the contact controller with its altitude setpoint at
 //     z_tip + r S(-atan(m_e g / F_sp))                                       (W9)
@@ -72,7 +72,7 @@ struct WallSlideConfig {
   double vertical_kp = 0.135;  ///< contact-pitch tilt per m of vertical tip error, rad/m (W7)
   double vertical_kd = 0.045;  ///< rad s/m
   double max_contact_pitch = 0.05;  ///< largest |W7 tilt| while sliding, rad
-  double contact_pitch_kp = 400;   ///< W8 contact-pitch stiffness while sliding, N/rad (> M C / m_e r ... see header)
+  double contact_pitch_kp = 400;   ///< W8 contact-pitch stiffness while sliding, N/rad (> M C / m_e: see the header)
   double contact_pitch_kd = 20;    ///< W8 damping, N s/rad
 };
 

@@ -1,4 +1,4 @@
-// wallpush/study/bounds.cpp: static_bounds from the rigid model's wall force.
+// wallpush/study/bounds.cpp: static_bounds (B1-B5) from the rigid model's wall force.
 #include "wallpush/study/bounds.hpp"
 
 #include <cmath>
@@ -26,7 +26,12 @@ StaticBounds static_bounds(const Scenario& s) {
   b.mu_static = plant.min_static_friction ? plant.min_static_friction(s)
                 : s.vehicle.friction             ? s.vehicle.friction->static_coefficient
                                                  : kDefaultStaticFriction;
-  b.friction_margin = b.mu_static * f[0] - std::hypot(f[1], f[2]);
+  b.friction_margin = b.mu_static * f[0] - std::hypot(f[1], f[2]);  // (B3)
+  const double f_tip_z = f[2] - v.end_effector_mass * kGravity;      // (B5)
+  b.mu_lateral = std::abs(f[1]) / f[0];                               // (B4)
+  b.mu_vertical = std::abs(f_tip_z) / f[0];
+  b.lateral_margin = b.mu_static * f[0] - std::abs(f[1]);
+  b.vertical_margin = b.mu_static * f[0] - std::abs(f_tip_z);
   return b;
 }
 

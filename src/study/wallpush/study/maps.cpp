@@ -18,8 +18,16 @@ std::string num(double v) { return number_text(v); }
 /// Pooled counts over the axes beyond the first two.
 struct Pool {
   std::int64_t n = 0, held = 0, stable = 0, slipped = 0, saturated = 0, unstable = 0;
-  double act = INFINITY, fric = INFINITY;
+  double act = INFINITY, fric = INFINITY, lat = INFINITY, vert = INFINITY;
+  double dir_sin = 0, dir_cos = 0;  ///< sums over the first slips' directions
+  std::int64_t dir_n = 0;
 };
+
+/// The spacing of an axis's values (0 for a single value).
+double spacing(const Axis& a) {
+  const auto [lo, hi] = std::minmax_element(a.values.begin(), a.values.end());
+  return a.values.size() > 1 ? (*hi - *lo) / static_cast<double>(a.values.size() - 1) : 0.0;
+}
 
 /// True when the values are evenly spaced (gnuplot's `with image` assumes a regular grid).
 bool even(const Axis& a) {
@@ -47,12 +55,16 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
     p.n += c.stats.n, p.held += c.stats.held, p.stable += c.stats.stable, p.slipped += c.stats.slipped;
     p.saturated += c.stats.saturated, p.unstable += c.stats.unstable;
     p.act = std::min(p.act, c.actuator_margin), p.fric = std::min(p.fric, c.friction_margin);
+    p.lat = std::min(p.lat, c.lateral_margin), p.vert = std::min(p.vert, c.vertical_margin);
+    p.dir_sin += c.stats.first_slip_sin_sum, p.dir_cos += c.stats.first_slip_cos_sum;
+    p.dir_n += c.stats.first_slips_down + c.stats.first_slips_sideways + c.stats.first_slips_up;
   }
   {
     std::ofstream m(dir / "map.dat");
     m << "# " << xk << " " << (two ? yk : "-")
       << " p_held p_stable p_slip p_saturated p_unstable actuator_margin_rad friction_margin_N"
-         " held_lo held_hi stable_lo stable_hi slip_lo slip_hi saturated_lo saturated_hi\n";
+         " held_lo held_hi stable_lo stable_hi slip_lo slip_hi saturated_lo saturated_hi lateral_margin_N"
+         " vertical_margin_N\n";
     double last_x = NAN;
     for (const auto& [xy, p] : pool) {
       if (!std::isnan(last_x) && xy.first != last_x && two && !s.latin_hypercube) m << "\n";
@@ -65,7 +77,21 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
         const Interval w = wilson95(k, p.n);
         m << " " << num(w.lo) << " " << num(w.hi);
       }
-      m << "\n";
+      m << " " << num(p.lat) << " " << num(p.vert) << "\n";
+    }
+  }
+  bool arrows = false;
+  if (two) {
+    // One arrow per point that slipped: 0.4 of the grid spacing along the mean direction.
+    std::ofstream d(dir / "slip_direction.dat");
+    d << "# " << xk << " " << yk << " dx dy mean_first_slip_direction_rad (0 = +y, pi/2 = up) first_slips\n";
+    const double sx = spacing(s.axes[0]), sy = spacing(s.axes[1]);
+    for (const auto& [xy, p] : pool) {
+      if (p.dir_n == 0 || s.axes[0].log_scale || s.axes[1].log_scale) continue;
+      const double a = std::atan2(p.dir_sin, p.dir_cos);
+      d << num(xy.first) << " " << num(xy.second) << " " << num(0.4 * sx * std::cos(a)) << " "
+        << num(0.4 * sy * std::sin(a)) << " " << num(a) << " " << p.dir_n << "\n";
+      arrows = true;
     }
   }
   {
@@ -94,6 +120,8 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
     g << "set contour base\nset cntrparam levels discrete 0\nunset surface\nset view map\n"
       << "set table 'actuator_bound.dat'\nsplot 'map.dat' using 1:2:8 with lines\nunset table\n"
       << "set table 'friction_bound.dat'\nsplot 'map.dat' using 1:2:9 with lines\nunset table\n"
+      << "set table 'lateral_bound.dat'\nsplot 'map.dat' using 1:2:18 with lines\nunset table\n"
+      << "set table 'vertical_bound.dat'\nsplot 'map.dat' using 1:2:19 with lines\nunset table\n"
       << "unset contour\nset surface\n";
     g << "set cbrange [0:1]\n"
       << "set xrange [*:*] noextend\nset yrange [*:*] noextend\n";
@@ -110,6 +138,11 @@ std::string draw_maps(const fs::path& dir, const SweepSpec& s, const std::vector
       g << "plot 'map.dat' using 1:2:" << col << (image ? " with image pixels notitle" : " with points pt 5 ps 4 palette notitle");
       g << ", 'actuator_bound.dat' using 1:2 with lines lw 3 dt 2 lc rgb '#000000' title 'actuator bound (eq. 10)'";
       g << ", 'friction_bound.dat' using 1:2 with lines lw 3 dt 3 lc rgb '#7b3294' title 'static friction bound'";
+      g << ", 'lateral_bound.dat' using 1:2 with lines lw 3 dt 4 lc rgb '#e66101' title 'lateral bound (B4)'";
+      g << ", 'vertical_bound.dat' using 1:2 with lines lw 3 lc rgb '#018571' title 'vertical bound (B5)'";
+      if (col == 5 && arrows)
+        g << ", 'slip_direction.dat' using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 2 lc rgb '#000000'"
+             " title 'first slip: mean direction (right = +y, up = up)'";
       g << ", 'boundary.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1b7837' title "
         << gnuplot_string("simulated boundary (" + std::string(metric_name(s.boundary.metric)) + " = " +
                           num(s.boundary.threshold) + ")")

@@ -200,7 +200,14 @@ PointStats aggregate(const std::vector<RunRecord>& runs) {
     p.mean_max_slip_distance += r.max_slip_distance;
     p.steps += r.steps;
     if (r.first_event_time) t_sum += *r.first_event_time, ++t_n;
-    if (r.first_slip_direction) dir_sin += std::sin(*r.first_slip_direction), dir_cos += std::cos(*r.first_slip_direction), ++dir_n;
+    if (r.first_slip_direction) {
+      const double s = std::sin(*r.first_slip_direction), c = std::cos(*r.first_slip_direction);
+      dir_sin += s, dir_cos += c, ++dir_n;
+      constexpr double kSector = 0.70710678118654752;  // 1/sqrt2: the sectors' edges at +-pi/4
+      if (std::abs(c) >= kSector) ++p.first_slips_sideways;
+      else if (s < 0) ++p.first_slips_down;
+      else ++p.first_slips_up;
+    }
   }
   const double n = static_cast<double>(p.n);
   p.mean_max_abs_contact_yaw /= n;
@@ -210,6 +217,7 @@ PointStats aggregate(const std::vector<RunRecord>& runs) {
   p.mean_max_slip_distance /= n;
   p.mean_first_event_time = t_n ? t_sum / static_cast<double>(t_n) : kNaN;
   p.mean_first_slip_direction = dir_n ? std::atan2(dir_sin, dir_cos) : kNaN;
+  p.first_slip_sin_sum = dir_sin, p.first_slip_cos_sum = dir_cos;
   return p;
 }
 

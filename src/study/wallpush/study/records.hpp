@@ -74,6 +74,10 @@ struct PointStats {
   double mean_first_event_time = 0;  ///< over runs with an event (NaN if none)
   /// Circular mean atan2(sum sin, sum cos) of the runs' first-slip directions, rad (NaN if none).
   double mean_first_slip_direction = 0;
+  double first_slip_sin_sum = 0, first_slip_cos_sum = 0;  ///< the sums behind it (pooling)
+  /// Runs whose first slip went down (sin d < -1/sqrt2), sideways (|cos d| >= 1/sqrt2) or up
+  /// (sin d > 1/sqrt2): the 90-degree sectors around -pi/2, 0 and pi, and pi/2.
+  std::int64_t first_slips_down = 0, first_slips_sideways = 0, first_slips_up = 0;
   std::int64_t steps = 0;
   /// The most frequent first event among the runs that did not hold ("none" if all held).
   std::string limit() const;

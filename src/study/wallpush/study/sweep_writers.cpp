@@ -94,7 +94,8 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
     pc += std::string(",") + m + "," + m + "_lo," + m + "_hi";
   pc += ",first_saturated,first_slipped,first_unstable,limit,mean_first_event_time,mean_max_abs_contact_yaw,"
         "max_max_abs_contact_yaw,mean_max_abs_roll,mean_force,min_force,mean_saturation_fraction,"
-        "mean_max_slip_distance,actuator_margin,friction_margin,mean_first_slip_direction\n";
+        "mean_max_slip_distance,actuator_margin,friction_margin,mean_first_slip_direction,lateral_margin,vertical_margin,"
+        "mu_bound_lateral,mu_bound_vertical,first_slips_down,first_slips_sideways,first_slips_up\n";
   AtomicFile points_csv(out / "points.csv");  // streamed row by row, as runs.csv
   points_csv.write(pc);
   std::vector<MapCell> cells;
@@ -119,9 +120,11 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
       pc += ',', append_number(pc, v);
     pc += ',';
     if (!std::isnan(st.mean_first_slip_direction)) append_number(pc, st.mean_first_slip_direction);
+    for (double v : {sb.lateral_margin, sb.vertical_margin, sb.mu_lateral, sb.mu_vertical}) pc += ',', append_number(pc, v);
+    for (std::int64_t k : {st.first_slips_down, st.first_slips_sideways, st.first_slips_up}) pc += ',', pc += std::to_string(k);
     pc += '\n';
     points_csv.write(pc);
-    if (!p.boundary) cells.push_back({p.values, st, sb.actuator_margin, sb.friction_margin});
+    if (!p.boundary) cells.push_back({p.values, st, sb.actuator_margin, sb.friction_margin, sb.lateral_margin, sb.vertical_margin});
   }
   points_csv.commit();
 

@@ -23,6 +23,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "modules.hpp"
@@ -36,6 +37,7 @@
 #include "wallpush/registry.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/scenario.hpp"
+#include "wallpush/study/merge.hpp"
 #include "wallpush/study/sweep.hpp"
 #include "wallpush/version.hpp"
 
@@ -480,6 +482,14 @@ class SigintGuard {
   }
 };
 
+/// Raises KeyboardInterrupt for a call the interrupt request stopped: Python's own (its SIGINT
+/// handler, run now, in the main thread), else (another thread, no Python handler) a new one.
+[[noreturn]] void raise_keyboard_interrupt() {
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  PyErr_SetNone(PyExc_KeyboardInterrupt);
+  throw py::error_already_set();
+}
+
 /// The time series' rows of a run (0 without one); refuses, before the run, one whose columns
 /// would take more than the memory budget (half the usable memory, limits.hpp) at 8 B a number.
 std::size_t checked_rows(const Scenario& s) {
@@ -541,11 +551,7 @@ py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Cont
       throw *e;
     }
   }
-  if (r.interrupted) {
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // the main thread: Python's handler
-    PyErr_SetNone(PyExc_KeyboardInterrupt);  // another thread (or no Python handler): the same
-    throw py::error_already_set();
-  }
+  if (r.interrupted) raise_keyboard_interrupt();
   lab.commit();
   py::object summary = from_json(run_summary_json(s, r, design, controller));
   py::list names;
@@ -667,18 +673,105 @@ py::object fit_py(py::object log, py::object map, py::object vehicle, py::dict o
   }
   r.plots = !no_plots;
   fit::FitOutcome o;
-  {
+  try {
+    SigintGuard guard;  // SIGINT ends the Ceres solves and the bootstrap (fit/solver_interrupt.hpp)
     py::gil_scoped_release release;
     o = fit::run_fit(r);
+  } catch (const Interrupted&) {  // nothing written: `out` and `write_vehicle` appear whole or not at all
+    raise_keyboard_interrupt();
   }
   return from_json(o.json);
 }
 
+/// The memory limits of a `max_memory` argument (None: the default budget; else bytes >= 0).
+study::SweepLimits memory_limits(py::handle max_memory) {
+  if (max_memory.is_none()) return study::sweep_limits(0);
+  if (!py::isinstance<py::int_>(max_memory) || py::isinstance<py::bool_>(max_memory) || max_memory.cast<long long>() < 0)
+    throw InputError("", 0, "--max-memory", "must be a whole number of bytes >= 0, not " + py::repr(max_memory).cast<std::string>());
+  return study::sweep_limits(max_memory.cast<std::uint64_t>());
+}
+
+/// The (index, count) of a `shard` argument: None (the whole sweep), "I/N" as `--shard I/N`, or a
+/// pair (I, N); the range is checked by run_sweep, with the program's message.
+std::pair<int, int> shard_of(py::handle shard) {
+  if (shard.is_none()) return {0, 1};
+  const auto bad = [&] {
+    return InputError("", 0, "--shard", "must be I/N or (I, N) (shard I of N, 0 <= I < N), not " + py::repr(shard).cast<std::string>());
+  };
+  if (py::isinstance<py::str>(shard)) {
+    const std::string text = shard.cast<std::string>();
+    const auto slash = text.find('/');
+    std::size_t a = 0, b = 0;
+    try {
+      if (slash == std::string::npos) throw bad();
+      const int i = std::stoi(text.substr(0, slash), &a), n = std::stoi(text.substr(slash + 1), &b);
+      if (a != slash || b != text.size() - slash - 1) throw bad();
+      return {i, n};
+    } catch (const std::logic_error&) {
+      throw bad();
+    }
+  }
+  if (py::isinstance<py::tuple>(shard) || py::isinstance<py::list>(shard)) {
+    const auto s = py::reinterpret_borrow<py::sequence>(shard);
+    if (s.size() == 2 && py::isinstance<py::int_>(s[0]) && py::isinstance<py::int_>(s[1]) &&
+        !py::isinstance<py::bool_>(s[0]) && !py::isinstance<py::bool_>(s[1]))
+      return {s[0].cast<int>(), s[1].cast<int>()};
+  }
+  throw bad();
+}
+
+/// Runs `work` (a study call) with the GIL released and SIGINT setting the interrupt request;
+/// its Interrupted becomes KeyboardInterrupt, with the engine's word on what was kept as a note.
+template <class Work>
+study::SweepReport interruptible(Work&& work) {
+  std::string kept;
+  try {
+    SigintGuard guard;
+    py::gil_scoped_release release;
+    return work();
+  } catch (const Interrupted& e) {
+    kept = e.what();
+  }
+  try {
+    raise_keyboard_interrupt();
+  } catch (py::error_already_set& e) {
+    try {
+      e.value().attr("add_note")("wallpush: interrupted: " + kept);
+    } catch (py::error_already_set&) {  // a KeyboardInterrupt subclass without notes: as it is
+    }
+    throw;
+  }
+}
+
+/// What a sweep or merge did, for Python: the report's counts, its warnings and whether the
+/// results were written (an unsharded sweep or a merge) or only a shard's part.
+py::dict report_dict(const study::SweepReport& r) {
+  py::dict d;
+  d["runs"] = r.runs;
+  d["runs_run"] = r.runs_run;
+  d["steps"] = r.steps;
+  d["jobs"] = r.jobs;
+  d["finalised"] = r.finalised;
+  d["warnings"] = r.warnings;
+  return d;
+}
+
 /// sweep: a sweep (a YAML path, or a dict with the same keys: file "", relative paths from the
-/// current folder) run by the program's engine (study::run_sweep on the registered plants) with
-/// `jobs` threads (0: all cores) into the new folder `out`, without plots; returns the warnings.
-/// SIGINT stops it (KeyboardInterrupt), leaving only finished blocks in `out`.
-std::vector<std::string> sweep_py(py::handle spec, int jobs, const std::string& out) {
+/// current folder) run by the program's engine (study::run_sweep on the registered plants) into
+/// the folder `out`, with `wallpush sweep`'s options: `jobs` threads (0: all cores), `shard` (None,
+/// "I/N" or (I, N)), `resume`, `lockstep` (false: --no-lockstep), `plots` (false: --no-plots) and
+/// `max_memory` (None or bytes). `temporary`: `out` is the package's own temporary folder (a shard
+/// or a resume there would be lost: refused). SIGINT stops it (KeyboardInterrupt), leaving only
+/// finished blocks in `out` (for `resume`).
+py::dict sweep_py(py::handle spec, int jobs, const std::string& out, bool temporary, py::handle shard, bool resume,
+                  bool lockstep, bool plots, py::handle max_memory) {
+  study::SweepOptions opt;
+  std::tie(opt.shard, opt.shards) = shard_of(shard);
+  if (jobs < 0) throw InputError("", 0, "--jobs", "must be >= 0 (0: all cores), not " + std::to_string(jobs));
+  if (temporary && opt.shards > 1)
+    throw InputError("", 0, "--shard", "needs out= (the folder where the shard's blocks and part.json stay for merge)");
+  if (temporary && resume) throw InputError("", 0, "--resume", "needs out= (the folder of the sweep to resume)");
+  opt.limits = memory_limits(max_memory);
   study::SweepSpec s;
   if (py::isinstance<py::dict>(spec)) {
     s = study::parse_sweep(to_yaml(spec, ""), "", "");
@@ -686,23 +779,19 @@ std::vector<std::string> sweep_py(py::handle spec, int jobs, const std::string& 
   } else {
     s = study::load_sweep(path_text(spec));
   }
-  if (jobs < 0) throw InputError("", 0, "--jobs", "must be >= 0 (0: all cores), not " + std::to_string(jobs));
-  study::SweepOptions opt;
   opt.out = out;
   opt.jobs = jobs;
-  opt.plots = false;
-  opt.limits = study::sweep_limits(0);
-  study::SweepReport rep;
-  try {
-    SigintGuard guard;
-    py::gil_scoped_release release;
-    rep = study::run_sweep(s, study::registered_plants_run(), opt);
-  } catch (const Interrupted&) {
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // the main thread: Python's handler
-    PyErr_SetNone(PyExc_KeyboardInterrupt);
-    throw py::error_already_set();
-  }
-  return rep.warnings;
+  opt.resume = resume;
+  opt.lockstep = lockstep;
+  opt.plots = plots;
+  return report_dict(interruptible([&] { return study::run_sweep(s, study::registered_plants_run(), opt); }));
+}
+
+/// merge: `wallpush merge` (study::merge_parts) of the shard folders `parts` into `out`.
+py::dict merge_py(const std::vector<std::string>& parts, const std::string& out, bool plots, py::handle max_memory) {
+  const std::vector<std::filesystem::path> folders(parts.begin(), parts.end());
+  const study::SweepLimits limits = memory_limits(max_memory);
+  return report_dict(interruptible([&] { return study::merge_parts(folders, out, plots, limits); }));
 }
 
 /// A 2-D NumPy array of an Eigen matrix.
@@ -866,8 +955,11 @@ PYBIND11_MODULE(_wallpush, m) {
         "Runs a scenario; returns (summary, column names, columns). Use wallpush.run.");
   m.def("fit", &fit_py, py::arg("log"), py::arg("map"), py::arg("vehicle"), py::arg("options"),
         "`wallpush fit`: returns fit.json's object (plain data). Use wallpush.fit.");
-  m.def("sweep", &sweep_py, py::arg("spec"), py::arg("jobs"), py::arg("out"),
-        "`wallpush sweep` into a new folder `out` (no plots); returns the warnings. Use wallpush.sweep.");
+  m.def("sweep", &sweep_py, py::arg("spec"), py::arg("jobs"), py::arg("out"), py::arg("temporary"), py::arg("shard"),
+        py::arg("resume"), py::arg("lockstep"), py::arg("plots"), py::arg("max_memory"),
+        "`wallpush sweep` into the folder `out`; returns the report (runs, warnings, ...). Use wallpush.sweep.");
+  m.def("merge", &merge_py, py::arg("parts"), py::arg("out"), py::arg("plots"), py::arg("max_memory"),
+        "`wallpush merge` of shard folders into `out`; returns the report. Use wallpush.merge.");
   m.def("design", &design_py, py::arg("vehicle"), py::arg("force_range"), py::arg("Q"), py::arg("R"), py::arg("model"),
         "The contact-yaw LQR design as `wallpush design --json` gives it (plain data). Use wallpush.design.");
   m.def("common_columns", &common_columns, "The time-series columns every plant writes, in order.");

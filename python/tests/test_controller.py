@@ -13,28 +13,35 @@ from conftest import SCENARIOS
 
 class PythonContact(wallpush.Controller):
     """The report's contact controller (torque form, fig. 9) re-implemented in Python from the
-    built-in one's gains: eqs. 11, 19, 27 and the altitude PD with its feed-forward."""
+    built-in one's gains: eqs. 11, 19, 27 and the altitude PD with its feed-forward.
+
+    Written as fast Python: the gains are plain floats unpacked from one tuple (a NumPy scalar
+    costs about 0.1 us an operation, a float's 0.02 us), every field of y and sp is read once,
+    the functions are bound as default arguments (no global look-up) and the command is returned
+    as a tuple (thrust, torque_roll, torque_pitch, torque_yaw). The whole law runs every update."""
 
     def __init__(self, builtin):
         super().__init__()
         self.period = builtin.period
         g = builtin.gains
-        self.K, self.N = g["K"], g["N"]
-        self.kp, self.kd = g["pitch_kp"], g["pitch_kd"]
-        self.kpz, self.kdz = g["altitude_kp"], g["altitude_kd"]
-        self.weight = builtin.model_weight  # m g, N
+        K, N = g["K"].tolist(), g["N"].tolist()
+        # (K row 0, K row 1, N row sums, pitch PD, altitude PD, m g): N s (rad), N m s (rad), N.
+        self.gains = (*K[0], *K[1], N[0][0] + N[0][1], N[1][0] + N[1][1], g["pitch_kp"], g["pitch_kd"],
+                      g["altitude_kp"], g["altitude_kd"], builtin.model_weight)
         self.builtin = builtin
 
-    def update(self, t, y, sp):
-        K, N = self.K, self.N
-        tilt = max(math.cos(y.pitch) * math.cos(y.roll), 0.1)
-        thrust = (self.weight + self.kpz * (sp.altitude - y.z) - self.kdz * y.vz) / tilt
-        x = (y.contact_yaw, y.contact_yaw_rate, y.roll, y.roll_rate)
-        roll = (N[0, 0] + N[0, 1]) * sp.contact_yaw - sum(K[0, j] * x[j] for j in range(4))
-        yaw = (N[1, 0] + N[1, 1]) * sp.contact_yaw - sum(K[1, j] * x[j] for j in range(4))
-        theta_sp = math.atan(sp.force / self.weight)  # eq. 11
-        pitch = self.kp * (theta_sp - y.pitch) - self.kd * y.pitch_rate
-        return wallpush.Command(thrust=thrust, torque_roll=roll, torque_pitch=pitch, torque_yaw=yaw)
+    def update(self, t, y, sp, cos=math.cos, atan=math.atan):
+        k00, k01, k02, k03, k10, k11, k12, k13, n0, n1, kp, kd, kpz, kdz, weight = self.gains
+        psi, psi_rate, roll, roll_rate, pitch = y.contact_yaw, y.contact_yaw_rate, y.roll, y.roll_rate, y.pitch
+        yaw_sp = sp.contact_yaw
+        tilt = cos(pitch) * cos(roll)
+        if tilt < 0.1:
+            tilt = 0.1
+        thrust = (weight + kpz * (sp.altitude - y.z) - kdz * y.vz) / tilt
+        torque_roll = n0 * yaw_sp - (k00 * psi + k01 * psi_rate + k02 * roll + k03 * roll_rate)  # eq. 27
+        torque_yaw = n1 * yaw_sp - (k10 * psi + k11 * psi_rate + k12 * roll + k13 * roll_rate)
+        torque_pitch = kp * (atan(sp.force / weight) - pitch) - kd * y.pitch_rate  # eq. 11: the pitch setpoint
+        return (thrust, torque_roll, torque_pitch, torque_yaw)
 
 
 class Wrapping(wallpush.Controller):
@@ -209,19 +216,19 @@ def test_the_contact_controller_is_the_scenarios():
         c.period = 0.01  # a built-in controller's period is its scenario's
 
 
-class PythonContactTuple(PythonContact):
-    """PythonContact returning its command as a tuple (thrust, torque_roll, torque_pitch, torque_yaw)."""
+class PythonContactCommand(PythonContact):
+    """PythonContact returning its command as a wallpush.Command (by keywords)."""
 
     def update(self, t, y, sp):
-        c = super().update(t, y, sp)
-        return (c.thrust, c.torque_roll, c.torque_pitch, c.torque_yaw)
+        thrust, roll, pitch, yaw = super().update(t, y, sp)
+        return wallpush.Command(thrust=thrust, torque_roll=roll, torque_pitch=pitch, torque_yaw=yaw)
 
 
 def test_a_tuple_is_the_same_command():
     path = SCENARIOS / "report-contact-pitch.yaml"
     sets = ["duration=4"]
-    mine = wallpush.run(path, sets=sets, controller=PythonContact(wallpush.ContactController(path, sets)))
-    tupled = wallpush.run(path, sets=sets, controller=PythonContactTuple(wallpush.ContactController(path, sets)))
+    mine = wallpush.run(path, sets=sets, controller=PythonContactCommand(wallpush.ContactController(path, sets)))
+    tupled = wallpush.run(path, sets=sets, controller=PythonContact(wallpush.ContactController(path, sets)))
     for name, column in mine.timeseries.items():
         np.testing.assert_array_equal(tupled.timeseries[name], column, err_msg=name)
     assert np.ptp(mine.timeseries["torque_roll"]) > 1e-3

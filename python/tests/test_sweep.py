@@ -155,3 +155,123 @@ def test_a_bad_key_in_a_dict_names_the_key(tmp_path):
     with pytest.raises(wallpush.InputError) as e:
         wallpush.sweep({"scenario": {"duration": 1}, "axes": [{"key": "setpoints.force", "values": [1]}]}, jobs=-1)
     assert e.value.key == "--jobs"
+
+
+# The program's options as keyword arguments (`wallpush sweep --help`): out (-o), shard
+# (--shard), resume (--resume), lockstep (--no-lockstep), plots (--no-plots), max_memory
+# (--max-memory); each against the program's files, byte for byte.
+RESULTS = ("runs.csv", "points.csv", "boundary.csv")
+
+
+def assert_same_results(a, b):
+    """Two results folders hold the same runs.csv, points.csv and boundary.csv and, where both
+    have them, the same map data and gnuplot script, byte for byte, and the same sweep.json but
+    for the timings, the thread count, the lock-step flag and (a merge) the shard counts."""
+    for name in RESULTS:
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+    for f in a.iterdir():
+        if f.suffix in (".dat", ".gp") and (b / f.name).exists():
+            assert f.read_bytes() == (b / f.name).read_bytes(), f.name
+    ja, jb = (json.loads((f / "sweep.json").read_text()) for f in (a, b))
+    for j in (ja, jb):
+        for key in (*TIMING, "lockstep", "shards", "merged_from"):
+            j.pop(key, None)
+    assert ja == jb
+
+
+def test_out_writes_the_programs_files(wallpush_exe, tmp_path, sweep_file):
+    out = run_cli(wallpush_exe, "sweep", sweep_file, "-o", tmp_path / "cli", "--jobs", "1", "-q")
+    assert out.returncode == 0, out.stderr
+    got = wallpush.sweep(sweep_file, jobs=2, out=tmp_path / "py")
+    # The same files (the maps when gnuplot is there: plots default on with out=, as the program's).
+    assert sorted(p.name for p in (tmp_path / "py").iterdir()) == sorted(p.name for p in (tmp_path / "cli").iterdir())
+    assert_same_results(tmp_path / "py", tmp_path / "cli")
+    # What it returns is read_sweep of that folder.
+    for name in TABLES:
+        pd.testing.assert_frame_equal(got[name], wallpush.read_sweep(tmp_path / "py")[name], check_exact=True)
+    # plots=False is --no-plots: no map; the program's --no-plots folder has the same files.
+    wallpush.sweep(sweep_file, out=tmp_path / "bare", plots=False)
+    out = run_cli(wallpush_exe, "sweep", sweep_file, "-o", tmp_path / "cli_bare", "--no-plots", "-q")
+    assert out.returncode == 0, out.stderr
+    names = sorted(p.name for p in (tmp_path / "bare").iterdir())
+    assert names == sorted(p.name for p in (tmp_path / "cli_bare").iterdir())
+    assert not any(n.endswith(".png") for n in names)
+    assert_same_results(tmp_path / "bare", tmp_path / "py")
+
+
+def test_no_lockstep_gives_the_same_files_byte_for_byte(wallpush_exe, tmp_path, sweep_file):
+    wallpush.sweep(sweep_file, out=tmp_path / "lockstep", plots=False)
+    wallpush.sweep(sweep_file, out=tmp_path / "scalar", plots=False, lockstep=False)
+    assert_same_results(tmp_path / "scalar", tmp_path / "lockstep")
+    timing = [json.loads((tmp_path / f / "sweep.json").read_text())["lockstep"] for f in ("lockstep", "scalar")]
+    assert timing == [True, False]  # the option reached the engine
+    out = run_cli(wallpush_exe, "sweep", sweep_file, "-o", tmp_path / "cli", "--no-lockstep", "--no-plots", "-q")
+    assert out.returncode == 0, out.stderr
+    assert_same_results(tmp_path / "scalar", tmp_path / "cli")
+    assert json.loads((tmp_path / "cli" / "sweep.json").read_text())["lockstep"] is False
+
+
+def test_shards_merged_equal_the_whole_and_the_programs_shards(wallpush_exe, tmp_path, sweep_file):
+    whole = wallpush.sweep(sweep_file, out=tmp_path / "whole", plots=False)
+    parts = [wallpush.sweep(sweep_file, out=tmp_path / f"part{i}", shard=s, jobs=1)
+             for i, s in enumerate(["0/2", (1, 2)])]
+    assert [(p["shard"], p["shards"], p["complete"]) for p in parts] == [(0, 2, True), (1, 2, True)]
+    assert 0 < parts[0]["runs"] < len(whole["runs"]) and parts[0]["runs"] + parts[1]["runs"] == len(whole["runs"])
+    assert not (tmp_path / "part0" / "runs.csv").exists()  # a shard leaves blocks, no results
+    merged = wallpush.merge([tmp_path / "part0", tmp_path / "part1"], out=tmp_path / "merged", plots=False)
+    assert_same_results(tmp_path / "merged", tmp_path / "whole")
+    for name in TABLES:
+        pd.testing.assert_frame_equal(merged[name], whole[name], check_exact=True)
+    # The program's shard 1/2 writes the same blocks, and its merge of the Python parts the same files.
+    out = run_cli(wallpush_exe, "sweep", sweep_file, "-o", tmp_path / "cli1", "--shard", "1/2", "-q")
+    assert out.returncode == 0, out.stderr
+    blocks = sorted(p.name for p in (tmp_path / "part1" / "blocks").iterdir())
+    assert blocks and blocks == sorted(p.name for p in (tmp_path / "cli1" / "blocks").iterdir())
+    for b in blocks:
+        assert (tmp_path / "part1" / "blocks" / b).read_bytes() == (tmp_path / "cli1" / "blocks" / b).read_bytes(), b
+    out = run_cli(wallpush_exe, "merge", tmp_path / "part0", tmp_path / "part1", "-o", tmp_path / "cli_merged",
+                  "--no-plots", "-q")
+    assert out.returncode == 0, out.stderr
+    assert_same_results(tmp_path / "merged", tmp_path / "cli_merged")
+
+
+def test_resume_runs_only_the_missing_blocks(tmp_path, sweep_file):
+    first = wallpush.sweep(sweep_file, out=tmp_path / "p", shard="0/2")
+    assert first["runs_run"] == first["runs"] > 0
+    before = {p.name: p.read_bytes() for p in (tmp_path / "p" / "blocks").iterdir()}
+    again = wallpush.sweep(sweep_file, out=tmp_path / "p", shard="0/2", resume=True)
+    assert (again["runs"], again["runs_run"]) == (first["runs"], 0)  # every block read back
+    assert {p.name: p.read_bytes() for p in (tmp_path / "p" / "blocks").iterdir()} == before
+    # One block gone: resume runs that point only, and writes the same block.
+    gone = sorted(before)[0]
+    (tmp_path / "p" / "blocks" / gone).unlink()
+    third = wallpush.sweep(sweep_file, out=tmp_path / "p", shard="0/2", resume=True)
+    assert 0 < third["runs_run"] < first["runs"] and third["runs"] == first["runs"]
+    assert (tmp_path / "p" / "blocks" / gone).read_bytes() == before[gone]
+    # Without resume everything runs again.
+    assert wallpush.sweep(sweep_file, out=tmp_path / "p", shard="0/2")["runs_run"] == first["runs"]
+
+
+def test_bad_options_raise_the_programs_line(wallpush_exe, tmp_path, sweep_file):
+    out = run_cli(wallpush_exe, "sweep", sweep_file, "-o", tmp_path / "o", "--max-memory", "1000", "-q")
+    assert out.returncode == 2, out.stderr
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.sweep(sweep_file, out=tmp_path / "py", max_memory=1000)
+    assert out.stderr == f"wallpush: error: {e.value}\n"
+    assert not (tmp_path / "py").exists() and not (tmp_path / "o").exists()  # refused before anything is made
+    for shard in ["1/2x", "2", (0, 2, 1), (True, 2)]:
+        with pytest.raises(wallpush.InputError) as e:
+            wallpush.sweep(sweep_file, out=tmp_path / "py", shard=shard)
+        assert e.value.key == "--shard" and "I/N" in str(e.value), shard
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.sweep(sweep_file, out=tmp_path / "py", shard="2/2")
+    assert e.value.key == "--shard" and "out of range 0..1" in str(e.value)
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.sweep(sweep_file, shard="0/2")  # a temporary folder would lose the shard
+    assert e.value.key == "--shard"
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.sweep(sweep_file, resume=True)
+    assert e.value.key == "--resume"
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.sweep(sweep_file, max_memory=-1)
+    assert e.value.key == "--max-memory"

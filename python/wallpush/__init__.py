@@ -28,7 +28,7 @@ from ._wallpush import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "__version__", "InputError", "load_scenario", "run", "Result", "design", "Controller", "ContactController",
-    "Command", "Measurement", "Setpoints", "plant_names", "controller_names", "fit", "sweep", "read_sweep",
+    "Command", "Measurement", "Setpoints", "plant_names", "controller_names", "fit", "sweep", "merge", "read_sweep",
 ]
 
 #: The project version, the same as `wallpush --version`.
@@ -215,23 +215,68 @@ def read_sweep(folder):
     return result
 
 
-def sweep(spec, jobs=None):
-    """Runs a parameter sweep / Monte Carlo study, as `wallpush sweep` does (the same engine, on
-    the same plants), and returns its results (see read_sweep): the dict of sweep.json (name,
+def _folder_result(folder, report):
+    """What sweep and merge return for a results folder: read_sweep's dict; for a shard (no
+    results yet) part.json's dict (name, inputs_hash, shard, shards, runs, complete, ...)."""
+    if report["finalised"]:
+        return read_sweep(folder)
+    with open(_os.path.join(folder, "part.json")) as f:
+        return _json.load(f)
+
+
+def sweep(spec, jobs=None, out=None, shard=None, resume=False, lockstep=True, plots=None, max_memory=None):
+    """Runs a parameter sweep / Monte Carlo study, as `wallpush sweep` does (the same library call,
+    on the same plants), and returns its results (see read_sweep): the dict of sweep.json (name,
     inputs_hash, version, seeds, seed, timing, boundary, static_bounds, units, warnings) with
     `runs` (runs.csv: one row a run) and `points` (points.csv: one row a design point, with the
     probabilities and their Wilson 95 % intervals) as tables, SI units.
 
     spec: a sweep YAML path, or a dict with the same keys (relative paths from the current
-    folder); jobs: worker threads (None or 0: all cores); the results are the same for any
-    number. A bad spec raises InputError naming the file, line and key. The sweep runs with the
-    GIL released, in a temporary folder that is removed afterwards (no plots are drawn); Ctrl-C
-    stops it with KeyboardInterrupt.
+    folder). The program's options, with its meaning:
+    - jobs (`--jobs`): worker threads (None or 0: all cores); the results are the same for any number.
+    - out (`-o`): the results folder, which then holds the program's files (runs.csv, points.csv,
+      boundary.csv, sweep.json, the PNG maps); None: a temporary folder, removed afterwards.
+    - shard (`--shard I/N`): "I/N" or (I, N): run part I of N into `out` (needed), which keeps
+      its blocks and part.json for merge(); returns part.json's dict.
+    - resume (`--resume`): keep the finished blocks already in `out` and run only the rest.
+    - lockstep (`--no-lockstep` when False): False runs every repeat through the scalar loop
+      (the same files, byte for byte).
+    - plots (`--no-plots` when False): draw the PNG maps (gnuplot); None: when `out` is given.
+    - max_memory (`--max-memory`): the memory budget in bytes (None: half of the machine's).
+    (`-q` has no counterpart: the package never prints.) A bad spec or option raises InputError
+    naming the file, line and key (an option as `--name`). The sweep runs with the GIL released;
+    Ctrl-C stops it with KeyboardInterrupt, within 1024 steps of each run in progress (scalar loop
+    or lock-step kernel), leaving in `out` only the finished blocks, so `resume=True` continues.
     """
+    if plots is None:
+        plots = out is not None
+    if out is not None:
+        folder = _os.fspath(out)
+        report = _wallpush.sweep(_source(spec), 0 if jobs is None else int(jobs), folder, False, shard, bool(resume),
+                                 bool(lockstep), bool(plots), max_memory)
+        return _folder_result(folder, report)
     with _tempfile.TemporaryDirectory(prefix="wallpush-sweep-") as tmp:
-        out = _os.path.join(tmp, "sweep")
-        _wallpush.sweep(_source(spec), 0 if jobs is None else int(jobs), out)
-        return read_sweep(out)
+        folder = _os.path.join(tmp, "sweep")
+        report = _wallpush.sweep(_source(spec), 0 if jobs is None else int(jobs), folder, True, shard, bool(resume),
+                                 bool(lockstep), bool(plots), max_memory)
+        return _folder_result(folder, report)
+
+
+def merge(parts, out=None, plots=None, max_memory=None):
+    """Merges the shard folders `parts` (each the `out` of sweep(..., shard=...)) of one sweep, as
+    `wallpush merge PARTS... -o OUT` does (the same library call), and returns the results as
+    sweep does. out: the results folder (None: a temporary one, removed afterwards); plots: draw
+    the PNG maps (None: when `out` is given); max_memory: the budget in bytes (`--max-memory`).
+    Parts of different sweeps, a missing or doubled shard or an unfinished part raise InputError."""
+    if plots is None:
+        plots = out is not None
+    folders = [_os.fspath(p) for p in parts]
+    if out is not None:
+        folder = _os.fspath(out)
+        return _folder_result(folder, _wallpush.merge(folders, folder, bool(plots), max_memory))
+    with _tempfile.TemporaryDirectory(prefix="wallpush-merge-") as tmp:
+        folder = _os.path.join(tmp, "merged")
+        return _folder_result(folder, _wallpush.merge(folders, folder, bool(plots), max_memory))
 
 
 def plant_names():

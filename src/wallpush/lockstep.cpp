@@ -8,6 +8,7 @@
 #include "wallpush/lockstep.hpp"
 
 #include "wallpush/contact_controller.hpp"
+#include "wallpush/interrupt.hpp"
 #include "wallpush/mixer.hpp"
 #include "wallpush/rigid_plant.hpp"
 #include "wallpush/scenario.hpp"
@@ -20,6 +21,7 @@ using kernel::kWidth;
 
 BatchParams batch_params(const Scenario& s, std::vector<double>& tables) {
   BatchParams P{};
+  P.stop = &interrupt_requested();  // SIGINT/SIGTERM stop a batch as they stop the scalar loop
   P.h = s.time_step;
   P.n_ctrl = std::max<std::int64_t>(1, std::llround(1.0 / s.controller.rate / s.time_step));
   P.n_steps = static_cast<std::int64_t>(std::llround(s.duration / s.time_step));
@@ -74,6 +76,7 @@ std::vector<RunSummary> run_batches(const Scenario& s, const BatchParams& P, con
       const LaneResult& o = res[j];
       RunSummary& m = out[base + j];
       m.stable = o.stable;
+      m.interrupted = P.stop != nullptr && P.stop->load() && o.stable && o.steps < P.n_steps;  // stopped early
       m.steps = o.steps;
       m.simulated_time = static_cast<double>(o.steps) * s.time_step;
       if (!o.stable) {

@@ -172,6 +172,7 @@ template <class Model>
   };
   std::int64_t k = 0;
   for (; k < n_steps && n_active > 0; ++k) {
+    if ((k & 1023) == 0 && P.stop != nullptr && P.stop->load(std::memory_order_relaxed)) break;  // interrupted
     const double t = static_cast<double>(k) * h;
     if (k % n_ctrl == 0) {
       // The contact law and the mixer, all lanes, on doubles (their selects if-convert).

@@ -5,6 +5,7 @@
 // mixer's constants are the core's own plain structs.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 
 #include "wallpush/contact_law.hpp"
@@ -36,6 +37,9 @@ struct BatchParams {
   bool track_settling;
   double t_change, yaw_after, band;
   double initial[kMaxStateSize];  ///< the plant's initial state (its own index order)
+  /// Polled every 1024 steps: set, the batch stops where it is (its lanes' results are then
+  /// partial, for the caller to discard). Null: never (interrupt.hpp's request, by batch_params).
+  const std::atomic<bool>* stop;
 };
 
 /// One lane's results.

@@ -6,6 +6,7 @@
 
 #include "wallpush/error.hpp"
 #include "wallpush/fit/streams.hpp"
+#include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
 #include "wallpush/output.hpp"
 #include "wallpush/scenario.hpp"
@@ -37,6 +38,9 @@ FitOutcome run_fit(const FitRequest& r) {
   std::unique_ptr<OutputDirectory> dir;
   if (!r.out.empty()) dir = std::make_unique<OutputDirectory>(r.out, "fit.json");
   o.id = identify(o.log, o.vehicle, params, io, fo);
+  // SIGINT/SIGTERM end the solves and the bootstrap early (solver_interrupt.hpp): the result is
+  // not a fit, and the output folder (a temporary one until commit) goes with the exception.
+  if (interrupt_requested()) throw Interrupted();
   if (dir) write_fit_outputs(dir->path(), o.id, o.log, o.vehicle, io, r.plots);
   // The vehicle file is written (under a temporary name) before anything is published.
   std::unique_ptr<OutputFile> vehicle_file;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "wallpush/fit/solver_interrupt.hpp"
+
 namespace wallpush::fit {
 
 namespace {
@@ -199,6 +201,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   so.linear_solver_type = ceres::DENSE_QR;
   so.logging_type = ceres::SILENT;
   so.num_threads = opt.threads;
+  stop_on_interrupt(&so);
   ceres::Solver::Summary sum;
   const auto residual_scale = [&] {
     std::vector<double> r;

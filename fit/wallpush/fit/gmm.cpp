@@ -12,6 +12,8 @@
 #include <sstream>
 #include <unsupported/Eigen/SpecialFunctions>
 
+#include "wallpush/fit/solver_interrupt.hpp"
+
 namespace wallpush::fit {
 
 Kernel::Kernel(int half, double step) : m(half), h(step) {
@@ -113,6 +115,7 @@ ceres::Solver::Options gmm_solver_options(const InertiaFitOptions& opt) {
   so.function_tolerance = 1e-12;
   so.parameter_tolerance = 1e-12;
   so.logging_type = ceres::SILENT;
+  stop_on_interrupt(&so);
   return so;
 }
 
@@ -299,6 +302,7 @@ std::vector<double> block_bootstrap_std(const std::vector<BlockMoments>& blocks,
   };
   std::vector<Eigen::VectorXd> estimates;
   for (int r = 0; r < replicates; ++r) {
+    if (interrupt_requested()) return out;  // run_fit throws Interrupted: nothing of this is kept
     Eigen::MatrixXd As = Eigen::MatrixXd::Zero(A.rows(), A.cols()), vs(nb, A.rows());
     Eigen::VectorXd cs = mbar;  // recentred: the drawn moments at theta_hat sum to zero on average
     for (Eigen::Index k = 0; k < nb; ++k) {

@@ -18,6 +18,7 @@ add_library(wallpush_fit
   wallpush/fit/clock_offset.cpp
   wallpush/fit/streams.cpp
   wallpush/fit/inspect.cpp
+  wallpush/fit/lab_log_layouts.cpp
   wallpush/fit/lab_log_writer.cpp
   wallpush/fit/parameters.cpp
   wallpush/fit/gmm.cpp

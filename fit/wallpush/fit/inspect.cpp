@@ -105,7 +105,7 @@ StreamDescription describe_stream(const Mapping& m, const StreamSpec& spec, cons
   s.conversions = raw.conversions;
   s.rigid_bodies = describe_bodies(raw);
   // Columns: the reader's keys and units, the mapping's canonical names.
-  std::vector<std::size_t> attitude;
+  std::vector<std::size_t> attitude, position;
   if (spec.quaternion)
     for (const auto* k : {&spec.quaternion->w, &spec.quaternion->x, &spec.quaternion->y, &spec.quaternion->z})
       if (const int i = detail::find_key(raw, *k); i >= 0) attitude.push_back(static_cast<std::size_t>(i));
@@ -116,6 +116,11 @@ StreamDescription describe_stream(const Mapping& m, const StreamSpec& spec, cons
                             (b.axes.size() == 3 ? "Euler " + b.axes : std::string("quaternion")) +
                             " in Motive's Y-up frame -> roll, pitch, contact_yaw (rad; wall_yaw " +
                             num(spec.rigid_body->wall_yaw) + " rad)");
+    if (const auto& c = spec.rigid_body->contact_point) {
+      position = b.position;
+      s.conversions.push_back("contact pitch: rigid body '" + b.name + "' position about the contact point [" + num((*c)[0]) +
+                              ", " + num((*c)[1]) + ", " + num((*c)[2]) + "] m -> contact_pitch (rad; frames.hpp F4)");
+    }
   } else if (spec.quaternion) {
     const auto& q = *spec.quaternion;
     s.conversions.push_back("attitude: quaternion (w " + q.w + ", x " + q.x + ", y " + q.y + ", z " + q.z + ") in frame " +
@@ -129,6 +134,7 @@ StreamDescription describe_stream(const Mapping& m, const StreamSpec& spec, cons
     c.unit = raw.units[k];
     if (static_cast<int>(k) == time_index) c.canonical = "t";
     if (std::find(attitude.begin(), attitude.end(), k) != attitude.end()) c.canonical = "attitude";
+    if (std::find(position.begin(), position.end(), k) != position.end()) c.canonical = "contact_pitch";
     for (const auto& cm : spec.columns)
       if (detail::find_key(raw, cm.column) == static_cast<int>(k)) {
         c.canonical = cm.canonical;

@@ -13,9 +13,30 @@
 // deviation of white Gaussian noise per sample. Outliers: a fraction of sensor samples get a
 // spike of +-outlier_size N on force_normal and force_lateral.
 //
+// Real instrument layouts (lab_log_layouts.hpp; FILE.yaml only), chosen per stream by `format`
+// (default `canonical`, the CSV below), with the layout's own keys:
+//   sensor: {format: ati_demo, ...}         # ATI demo CSV; the sequence counts from clock 0, so
+//                                           # clock_offset <= 0 (the sensor started earlier)
+//   mocap:  {format: motive, rigid_body: vehicle, contact_point: [1.0, 1.2, 0.0], contact_distance: 0.5, ...}
+//                                           # Motive 1.24, YXZ degrees, mm; contact_point m in
+//                                           # Motive's frame (Y up), contact_distance m (the
+//                                           # vehicle's r: where the body's origin is written)
+//   fc:     {format: ulog2csv, thrust_scale: 40, torque_scale: [1, 1, 0.5], jitter: 0.1,
+//            late_fraction: 0.02, dropouts: {every: 20, min: 0.3, max: 1.0}, ...}
+//                                           # actuator_controls_0 in N and N m per unit; clock =
+//                                           # time since boot, so clock_offset <= 0
+//   jitter: each step is period * (1 + U(-jitter, jitter)); late_fraction: the share of steps
+//   that are period * U(3, 6) instead (a logger stall); dropouts: the logger writes nothing for
+//   U(min, max) s, every * U(0.5, 1.5) s after the previous one ends (s; every 0 = none).
+//   A real-layout stream samples at its clock's ticks (clock_offset + j / rate, or the jittered
+//   schedule), measurements interpolated linearly between the run's rows, commands held. The
+//   mapping then sets max_gap = 8 periods of the slowest stream (dropouts must be longer than
+//   twice that), so jitter and late steps stay inside a segment and dropouts split the log.
+//
 // FILE ending in .csv: one canonical CSV at the sensor rate (every column from that one clock).
-// FILE ending in .yaml: three CSVs (<stem>_sensor.csv, _mocap.csv, _fc.csv) at their own rates
-// and clocks (file time = true time - clock_offset) and the mapping that reads them back.
+// FILE ending in .yaml: three streams (<stem>_sensor.csv, _mocap.csv, _fc.csv, or the layouts'
+// files) at their own rates and clocks (file time = true time - clock_offset) and the mapping
+// that reads them back.
 // Files are written under temporary names and renamed by commit(): never a half-written log.
 #pragma once
 
@@ -27,15 +48,30 @@
 #include <string>
 #include <vector>
 
+#include "wallpush/fit/lab_log_layouts.hpp"
 #include "wallpush/output.hpp"
 #include "wallpush/simulation.hpp"
 
 namespace wallpush::fit {
 
+/// Logging dropouts of a stream (s): none when every is 0.
+struct DropoutModel {
+  double every = 0.0;            ///< s, mean spacing (each gap every * U(0.5, 1.5) after the last)
+  double min = 0.3, max = 1.0;   ///< s, length U(min, max)
+};
+
 /// One instrument stream of the sensor model.
 struct StreamModel {
   double rate = 1000;         ///< Hz
   double clock_offset = 0.0;  ///< s: the stream's clock reads true time - clock_offset
+};
+
+/// How a stream is written: its layout and (ulog2csv) its logger's timing.
+struct StreamLayout {
+  std::string format = "canonical";  ///< canonical | ati_demo (sensor) | motive (mocap) | ulog2csv (fc)
+  double jitter = 0.0;        ///< share of the period, each step period * (1 + U(-jitter, jitter)) (ulog2csv)
+  double late_fraction = 0.0; ///< share of steps of period * U(3, 6) (ulog2csv)
+  DropoutModel dropouts;      ///< ulog2csv
 };
 
 /// The instruments' noise, rates and clocks.
@@ -50,6 +86,9 @@ struct SensorModel {
   double slip_velocity_noise = 2e-3;  ///< m/s
   double command_noise = 0.0;         ///< N, N m (logged commands are exact by default)
   bool estimate_offset = false;       ///< mapping says `clock_offset: estimate` for the sensor
+  StreamLayout sensor_layout, mocap_layout, fc_layout;  ///< `format` and timing of each stream
+  MotiveLayoutModel motive;           ///< mocap `format: motive`
+  Ulog2csvLayoutModel ulog2csv;       ///< fc `format: ulog2csv`
   std::optional<std::uint64_t> seed;  ///< noise seed (default: the run's)
 };
 
@@ -90,6 +129,10 @@ class LabLogSink : public SampleSink {
   std::int64_t rows_ = 0;
   bool multi_ = false, finished_ = false;
   std::unique_ptr<OutputFile> mapping_;  ///< the mapping YAML of a multi-file log
+  std::vector<std::unique_ptr<OutputFile>> layout_files_;  ///< the real layouts' files
+  std::vector<double> prev_;             ///< the run's previous row (interpolation)
+  double max_gap() const;                ///< s, the mapping's max_gap for real layouts (0: none)
+  void sample_layout(Stream& s, std::span<const double> v);
   void init(const std::filesystem::path& file, const SensorModel& model, std::uint64_t seed);
   void open(const std::vector<std::string>& names);
 };

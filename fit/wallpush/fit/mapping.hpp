@@ -21,9 +21,14 @@
 //                                             # by name or ID, or {name: Box} | {id: 1D37FD05...},
 //                                             # with wall_yaw; quaternion or Euler, any order
 //                                             # -> roll, pitch, contact_yaw (Motive's Y-up frame)
+//       rigid_body: {name: Box, contact_point: [1.2, 0.9, 0.0]}
+//                                             # m, Motive's frame: the body's position also gives
+//                                             # contact_pitch (the body's origin being the centre
+//                                             # of mass; frames.hpp F4)
 //
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +54,7 @@ struct QuaternionMap {
 struct RigidBodyMap {
   std::string name, id;     ///< one of them is given; both equal for the short form (name or ID)
   double wall_yaw = 0.0;    ///< heading of the wall normal in Motive's frame, rad
+  std::optional<std::array<double, 3>> contact_point;  ///< m, Motive's frame: contact_pitch from the position
   int line = 0;
 };
 

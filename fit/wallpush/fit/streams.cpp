@@ -130,6 +130,7 @@ StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTab
   // Attitude: a quaternion's w, x, y, z columns, or a rigid body's (quaternion or Euler angles).
   std::vector<const std::vector<double>*> quat;  // w, x, y, z; or Euler angles in `euler` order
   std::vector<const std::vector<double>*> body;  // every cell of the rigid body (exact zeros: untracked)
+  std::vector<const std::vector<double>*> pos;   // X, Y, Z (m) when contact_pitch comes from the position
   std::string euler, attitude_key;
   QuaternionMap frame;
   if (s.quaternion) {
@@ -152,9 +153,24 @@ StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTab
     for (std::size_t c : b.rotation) used[c] = true;
     for (std::size_t c : b.position) body.push_back(&raw.cols[c]);
     for (const auto* c : quat) body.push_back(c);
+    if (s.rigid_body->contact_point) {
+      if (b.position.size() != 3)
+        throw InputError(m.file, s.rigid_body->line, "streams." + s.name + ".rigid_body.contact_point",
+                         "rigid body '" + b.name + "' has no Position X, Y, Z columns in " + s.file + " to give contact_pitch");
+      pos.assign(3, nullptr);
+      for (std::size_t c : b.position) {
+        const char axis = raw.keys[c].back();  // ".../Position/X": the axis row's component
+        if (axis < 'X' || axis > 'Z' || pos[static_cast<std::size_t>(axis - 'X')])
+          throw InputError(s.file, 0, raw.keys[c], "rigid body '" + b.name + "' needs one Position column each for X, Y and Z");
+        raw.check_numeric(c, s.file);
+        used[c] = true;
+        pos[static_cast<std::size_t>(axis - 'X')] = &raw.cols[c];
+      }
+    }
   }
   if (!quat.empty())
     for (const char* k : {"roll", "pitch", "contact_yaw"}) d.names.emplace_back(k);
+  if (!pos.empty()) d.names.emplace_back("contact_pitch");
   d.values.resize(d.names.size());
   const bool motive = s.format == "motive";
   if (motive && s.quaternion) body = quat;
@@ -165,6 +181,7 @@ StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTab
     bool ok = true;
     for (std::size_t c = 0; c < src.size() && ok; ++c) ok = std::isfinite((*src[c])[r]);
     for (std::size_t c = 0; c < quat.size() && ok; ++c) ok = std::isfinite((*quat[c])[r]);
+    for (std::size_t c = 0; c < pos.size() && ok; ++c) ok = std::isfinite((*pos[c])[r]);
     if (!ok) {
       if (motive) {  // blank cells: occluded
         ++dropouts;
@@ -211,6 +228,8 @@ StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTab
       d.values[b].push_back(roll);
       d.values[b + 1].push_back(pitch);
       d.values[b + 2].push_back(yaw);
+      if (!pos.empty())
+        d.values[b + 3].push_back(contact_pitch_from_position({(*pos[0])[r], (*pos[1])[r], (*pos[2])[r]}, *s.rigid_body->contact_point));
     }
   }
   if (dropouts) d.warnings.push_back(std::to_string(dropouts) + " occluded sample(s) (blank cells)");

@@ -29,8 +29,9 @@
 //   that are period * U(3, 6) instead (a logger stall); dropouts: the logger writes nothing for
 //   U(min, max) s, every * U(0.5, 1.5) s after the previous one ends (s; every 0 = none).
 //   A real-layout stream samples at its clock's ticks (clock_offset + j / rate, or the jittered
-//   schedule), measurements interpolated linearly between the run's rows, commands held. The
-//   mapping then sets max_gap = 8 periods of the slowest stream (dropouts must be longer than
+//   schedule), measurements interpolated linearly between the run's rows; the flight
+//   controller's commands are logged at each change (as PX4 publishes them), the jittered
+//   schedule restarting after it, and held between changes. The mapping then sets max_gap = 8 periods of the slowest stream (dropouts must be longer than
 //   twice that), so jitter and late steps stay inside a segment and dropouts split the log.
 //
 // FILE ending in .csv: one canonical CSV at the sensor rate (every column from that one clock).

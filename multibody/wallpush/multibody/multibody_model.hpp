@@ -53,6 +53,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "wallpush/fast_math.hpp"
 
@@ -390,9 +391,19 @@ struct MultibodyAngleSines {
 template <class T, class X>
 MultibodyAngleSines<T> multibody_angle_sines(const X& x) {
   MultibodyAngleSines<T> a;
-  model_sincos(T(x[kTheta]), a.sT, a.cT);
-  model_sincos(T(x[kRho]), a.sR, a.cR);
-  model_sincos(T(x[kServo]), a.sS, a.cS);
+  if constexpr (std::is_same_v<T, double>) {
+    // On doubles, a loop of four (the fourth a dummy) that the compiler vectorises two-wide:
+    // the same operations on each angle, so the same bits as three calls (the lock-step
+    // kernel's lanes and the jets take the three calls below, their loop is over the lanes).
+    const double q[4] = {double(x[kTheta]), double(x[kRho]), double(x[kServo]), 0.0};
+    double s[4], c[4];
+    for (int i = 0; i < 4; ++i) fast_sincos(q[i], s[i], c[i]);
+    a = {s[0], c[0], s[1], c[1], s[2], c[2]};
+  } else {
+    model_sincos(T(x[kTheta]), a.sT, a.cT);
+    model_sincos(T(x[kRho]), a.sR, a.cR);
+    model_sincos(T(x[kServo]), a.sS, a.cS);
+  }
   return a;
 }
 

@@ -79,7 +79,9 @@ class MultibodyPlant {
   /// next step (the loop's StepCache, simulation.hpp).
   using StepCache = MultibodyAngleSines<double>;
   /// step() with the sines of x given (the first stage's; later stages compute their own).
-  State step(const State& x, const Command& u, const AngularDisturbance& w, double h, const StepCache& at_x) const {
+  /// flatten: the model's templates are inlined into it (no calls, no structs through memory).
+  [[gnu::flatten]] State step(const State& x, const Command& u, const AngularDisturbance& w, double h,
+                              const StepCache& at_x) const {
     bool first = true;
     const auto f = [&](const Array& xs) __attribute__((always_inline)) {
       const double wa[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
@@ -102,8 +104,9 @@ class MultibodyPlant {
   WallForce wall_force(const State& x, const Command& u) const;
   /// Contact yaw, contact pitch and the Euler roll and pitch.
   MonitoredAngles angles(const State& x) const;
-  /// angles(), keeping the sines it computed in `cache` for the next step ((M10) without the rates).
-  MonitoredAngles angles(const State& x, StepCache& cache) const {
+  /// angles(), keeping the sines it computed in `cache` for the next step ((M10) without the
+  /// rates); flatten, as step().
+  [[gnu::flatten]] MonitoredAngles angles(const State& x, StepCache& cache) const {
     cache = multibody_angle_sines<double>(x);
     double roll, pitch;
     euler_roll_pitch<double>(cache, roll, pitch);

@@ -17,7 +17,8 @@
 //   figures cannot go stale). Each parameter is checked on its own; the four of one experiment
 //   all pass with probability >= 1 - 4 x 0.0091 = 0.963 when calibrated. The seeds are fixed, so
 //   a run's outcome is reproducible (no flaky retries): the probabilities are over the seed set.
-//   Six parameters fail this (kKnownTooNarrow: coverage 87.6-91.3 %); they are held to 90 %.
+//   Six parameters fail this (kKnownTooNarrow: coverage 87.6-91.3 %); they are held to 90 %, and
+//   the fit flags them in fit.json (interval_too_narrow); why they are not fixed: kKnownTooNarrow.
 // Run time (Release, this 2-core host, measured as user CPU per seed): rigid 0.36 s, spring
 // inertias 0.75 s, spring friction 0.19 s, multibody (two fits) 0.76 s, synthetic 0.01 s: about
 // 12 CPU minutes for the label, the experiments are separate ctest tests (ctest -j2 runs them side
@@ -32,6 +33,7 @@
 
 #include "fit_test_util.hpp"
 #include "stick_slip_log.hpp"
+#include "wallpush/fit/fit_report.hpp"
 #include "wallpush/fit/friction_fit.hpp"
 #include "wallpush/fit/inertia_fit.hpp"
 #include "wallpush/fit/multibody_fit.hpp"
@@ -90,15 +92,28 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
 /// 316 / 346, 91.3 %; the exact model on the multibody plant: roll 312 (90.2 %), pitch 313
 /// (90.5 %), yaw 303 (87.6 %); each below 319, which a calibrated parameter misses with
 /// probability 0.009). They are held to 90 %: at least kHits90 = 298 hits (P(pass) = 0.991 at 90 %, 0.31 at
-/// 85 %), so they cannot get worse unnoticed; fit/README.md says so. Fixing the intervals (e.g.
-/// the block bootstrap the exact model's fit takes the larger of) would move them back to kHits.
+/// 85 %), so they cannot get worse unnoticed; the fit flags them in fit.json
+/// (`interval_too_narrow`, fit_report.hpp, checked below) and fit/README.md says so.
+/// Why the weaker check is kept (measured on seeds 1-80 rigid, 1-41 multibody, with the figures
+/// each experiment now prints: mean error / its sd over the seeds, and that sd / the mean
+/// reported std). The report's model (scales fixed: one moment per axis, just identified, so
+/// Windmeijer's correction of the two-step covariance is zero and the estimate is exactly
+/// I - I0 = -m(I0) / A): 1, 2 and 4 s blocks give the same std within 1-3 % (S misses no serial
+/// correlation); the errors are biased low (-0.11 to -0.15 sd; roll -0.6 sd) and their sd is 1.04
+/// to 1.08 times the reported std: a bias of the estimate plus a small excess, not a covariance
+/// term that a documented estimator corrects. The exact model: the error sd is 1.17 (yaw) to 1.24
+/// (pitch) times the reported std (the larger of Ceres' and the block bootstrap's); Windmeijer's
+/// corrected std (tried) is 0.87 times the bootstrap's, so the estimated weight matrix does not
+/// explain it either; 16 moments instead of 32 (tried, 13 seeds) move roll's bias to -1.4 sd.
+/// Without angle and rate noise in the logs (rigid, 25 seeds) the picture stays (roll -0.67 sd,
+/// sd ratios 1.0-1.17): the bias is not the sensor noise's. Until the cause is found, the flag
+/// tells the user.
 const std::array<std::string, 6> kKnownTooNarrow{"rigid inertia_contact_pitch", "spring inertia_pitch",
                                                  "spring inertia_contact_pitch", "multibody inertia_roll",
                                                  "multibody inertia_pitch",      "multibody inertia_yaw"};
 
-/// Prints and checks one parameter's coverage (95 %, or 90 % for kKnownTooNarrow).
-void expect_calibrated(const std::string& what, int hits) {
-  const bool narrow = std::find(kKnownTooNarrow.begin(), kKnownTooNarrow.end(), what) != kKnownTooNarrow.end();
+/// Prints and checks one parameter's coverage (95 %, or 90 % when `narrow`: one of kKnownTooNarrow).
+void expect_calibrated(const std::string& what, int hits, bool narrow = false) {
   std::printf("calibration %-40s %3d / %d intervals contain the truth (%.1f %%)%s\n", what.c_str(), hits, kSeeds,
               100.0 * hits / kSeeds, narrow ? ", known too narrow: held to 90 %" : "");
   EXPECT_GE(hits, narrow ? kHits90 : kHits) << what;
@@ -110,9 +125,35 @@ std::vector<std::string> seeded(int seed, std::vector<std::string> extra = {}) {
   return extra;
 }
 
+/// Whether an experiment's parameter is one of kKnownTooNarrow; if so, the fit must flag it.
+bool known_too_narrow(const std::string& what, FitModel model, int p) {
+  const bool narrow = std::find(kKnownTooNarrow.begin(), kKnownTooNarrow.end(), what) != kKnownTooNarrow.end();
+  if (narrow) {
+    EXPECT_TRUE(interval_too_narrow(model, p)) << what << ": fit.json must flag it";
+  }
+  return narrow;
+}
+
+/// One parameter's errors over the seeds: the bias and the dispersion against the reported std.
+struct ErrorTally {
+  double sum = 0, sum2 = 0, std_sum = 0;
+  int n = 0;
+  void add(double value, double std, double truth) {
+    const double e = value / truth - 1;
+    sum += e, sum2 += e * e, std_sum += std / truth, ++n;
+  }
+  /// "mean error -0.73 % = -0.15 sd; sd 4.77 % = 1.04 x the mean reported std 4.59 %".
+  void print() const {
+    const double mean = sum / n, sd = std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))), rstd = std_sum / n;
+    std::printf("  mean error %+.2f %% = %+.2f sd; sd %.2f %% = %.2f x the mean reported std %.2f %%\n", 100 * mean,
+                mean / sd, 100 * sd, sd / rstd, 100 * rstd);
+  }
+};
+
 /// The report's model on a scenario's inertia-identification logs: the four inertias' coverage.
 void report_model_calibration(const std::string& scenario, const std::string& plant) {
   std::array<int, 4> hits{};
+  std::array<ErrorTally, 4> errors{};
   int unconverged = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     TempDir d;
@@ -123,10 +164,15 @@ void report_model_calibration(const std::string& scenario, const std::string& pl
     for (std::size_t k = 0; k < 4; ++k) {
       const auto& e = at(r, kInertiaParams[k]);
       hits[k] += e.lo <= truth(s, kInertiaParams[k]) && truth(s, kInertiaParams[k]) <= e.hi;
+      errors[k].add(e.value, e.std, truth(s, kInertiaParams[k]));
     }
   }
   EXPECT_EQ(unconverged, 0);
-  for (std::size_t k = 0; k < 4; ++k) expect_calibrated(plant + " " + std::string(param_name(kInertiaParams[k])), hits[k]);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::string what = plant + " " + std::string(param_name(kInertiaParams[k]));
+    expect_calibrated(what, hits[k], known_too_narrow(what, FitModel::report, kInertiaParams[k]));
+    errors[k].print();
+  }
 }
 
 TEST(Calibration, RigidPlantInertias) { report_model_calibration(test::identification_scenario(), "rigid"); }
@@ -195,7 +241,7 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   std::array<int, 3> hits{};
   int mb_rejected = 0, report_rejected = 0, unconverged = 0;
   std::array<double, 4> bias{};                // report's model, mean relative error
-  std::array<double, 3> mb_error{}, mb_std{};  // exact model: mean relative error and std
+  std::array<ErrorTally, 3> mb_errors{};       // exact model: relative errors and stds
   double smallest_mb_p = 1, largest_report_p = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     TempDir d;
@@ -208,8 +254,7 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
       const auto& e = at(r, kBody[k]);
       const double t = body_truth(s, kBody[k]);
       hits[k] += e.lo <= t && t <= e.hi;
-      mb_error[k] += (e.value / t - 1) / kSeeds;
-      mb_std[k] += e.std / t / kSeeds;
+      mb_errors[k].add(e.value, e.std, t);
     }
     mb_rejected += r.specification.rejected;
     smallest_mb_p = std::min(smallest_mb_p, r.specification.p_value);
@@ -220,8 +265,9 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   }
   EXPECT_EQ(unconverged, 0);
   for (std::size_t k = 0; k < 3; ++k) {
-    expect_calibrated("multibody " + std::string(param_name(kBody[k])), hits[k]);
-    std::printf("  mean error %+.2f %%, mean std %.2f %%\n", 100 * mb_error[k], 100 * mb_std[k]);
+    const std::string what = "multibody " + std::string(param_name(kBody[k]));
+    expect_calibrated(what, hits[k], known_too_narrow(what, FitModel::multibody, kBody[k]));
+    mb_errors[k].print();
   }
   std::printf("J test at 1 %%: exact model rejected on %d / %d of its own logs (smallest p %.2g), report's model on %d / %d "
               "(largest p %.2g)\n", mb_rejected, kSeeds, smallest_mb_p, report_rejected, kSeeds, largest_report_p);

@@ -70,6 +70,11 @@ TEST(FitCli, LabLogThenFitThenVehicleFile) {
     EXPECT_TRUE(j["parameters"][p].contains("ci95"));
   }
   EXPECT_TRUE(j["parameters"]["mu_static"]["lower_bound"].get<bool>());  // the rigid plant never slips
+  // The intervals the calibration experiment found too narrow are flagged (fit_report.hpp), the others not.
+  EXPECT_TRUE(j["parameters"]["inertia_contact_pitch"]["interval_too_narrow"].get<bool>());
+  EXPECT_TRUE(j["parameters"]["inertia_pitch"]["interval_too_narrow"].get<bool>());
+  EXPECT_FALSE(j["parameters"]["inertia_roll"]["interval_too_narrow"].get<bool>());
+  EXPECT_FALSE(j["parameters"]["inertia_contact_yaw"]["interval_too_narrow"].get<bool>());
   EXPECT_FALSE(j["parameters"]["mu_kinetic"]["identifiable"].get<bool>());
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_EQ(j["rank"].get<int>(), 4);

@@ -3,7 +3,8 @@
 // the identified values (and a friction block) so identify -> simulate is one step.
 //
 // fit.json: { model: report | multibody, parameters: {name: {value, std, ci95: [lo, hi],
-//             identifiable, note, fixed, lower_bound, unit}} (the model's parameters),
+//             identifiable, note, fixed, lower_bound, unit, interval_too_narrow}} (the model's
+//             parameters; interval_too_narrow: interval_too_narrow() below),
 //             residual_rms: {equation: value (rad/s^2, N)}, samples, segments, converged,
 //             rank, flat_directions, correlated_pairs, specification_test: {statistic, df,
 //             p_value, alpha, rejected, ...} (Hansen's J, gmm.hpp), model_rejected,
@@ -30,6 +31,14 @@ struct Identification {
 /// Runs both fits: the inertias of params.model's model, and the friction.
 Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& inertia_options = {}, const FrictionFitOptions& friction_options = {});
+
+/// Whether `model`'s 95 % interval of parameter p is known to be too narrow: over the 346 seeds of
+/// tests/fit/test_fit_calibration.cpp it contained the truth less often than a calibrated interval
+/// does with probability 0.99 (319 / 346). The report's model: inertia_contact_pitch (rigid plant
+/// 90.5 %, spring plant 91.3 %) and inertia_pitch (spring plant 90.2 %); the exact model:
+/// inertia_roll, inertia_pitch, inertia_yaw (90.2, 90.5, 87.6 % on the multibody plant). fit.json
+/// says so per parameter (`interval_too_narrow`) and in a warning.
+bool interval_too_narrow(FitModel model, int p);
 
 /// fit.json's content.
 nlohmann::json fit_json(const Identification& id, const Log& log);

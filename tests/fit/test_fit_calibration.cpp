@@ -99,9 +99,10 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
 /// reported std). The report's model (scales fixed: one moment per axis, just identified, so
 /// Windmeijer's correction of the two-step covariance is zero and the estimate is exactly
 /// I - I0 = -m(I0) / A): 1, 2 and 4 s blocks give the same std within 1-3 % (S misses no serial
-/// correlation); the errors are biased low (-0.11 to -0.15 sd; roll -0.6 sd) and their sd is 1.04
-/// to 1.08 times the reported std: a bias of the estimate plus a small excess, not a covariance
-/// term that a documented estimator corrects. The exact model: the error sd is 1.17 (yaw) to 1.24
+/// correlation); the errors are biased low and spread more than the reported std says (all 346
+/// rigid seeds: contact pitch -0.24 sd, spread 1.10 x the reported std; pitch -0.17, 1.02;
+/// contact yaw -0.16, 1.01; roll -0.43, 0.95): a bias of the estimate plus an excess spread,
+/// not a covariance term that a documented estimator corrects. The exact model: the error sd is 1.17 (yaw) to 1.24
 /// (pitch) times the reported std (the larger of Ceres' and the block bootstrap's); Windmeijer's
 /// corrected std (tried) is 0.87 times the bootstrap's, so the estimated weight matrix does not
 /// explain it either; 16 moments instead of 32 (tried, 13 seeds) move roll's bias to -1.4 sd.

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sim2d/helpers.hpp"
+#include "spring3d/slip_rows.hpp"
 #include "wallpush/multibody/multibody_plant.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/scenario.hpp"
@@ -86,12 +87,15 @@ struct Mechanism {
 };
 
 /// Integrates (S2)-(S7) in one mode with the test's own RK4 (no events) and returns the largest
-/// |E(t) - E(0) - integral of the power| over the run, relative to the kinetic scale.
-double energy_balance_error(ContactMode mode, const Array& q0, const Command& u, double damping, double* moved) {
+/// |E(t) - E(0) - integral of the power| over the run, relative to the kinetic scale; `planar`:
+/// with (S9), (S10) (sliding along +y), and *held_moved (if given) set to the largest
+/// |Theta - Theta_0| + |z_e - z_e0| on the way.
+double energy_balance_error(ContactMode mode, const Array& q0, const Command& u, double damping, double* moved,
+                            bool planar = false, double* held_moved = nullptr) {
   Mechanism mech;
   const VehicleParams v;
-  mech.c = {multibody::multibody_coefficients(v), v.end_effector_mass, 1e5, damping};
-  const double mu_k = 0.6, dy = std::cos(0.7), dz = std::sin(0.7);
+  mech.c = {multibody::multibody_coefficients(v), v.end_effector_mass, 1e5, damping, planar};
+  const double mu_k = 0.6, dy = planar ? 1.0 : std::cos(0.7), dz = planar ? 0.0 : std::sin(0.7);
   const auto accel = [&](const Array& q) {
     return spring3d_accelerations<double>(q, mode, mu_k, dy, dz, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw,
                                           mech.c);
@@ -116,6 +120,8 @@ double energy_balance_error(ContactMode mode, const Array& q0, const Command& u,
     p_prev = p;
     scale = std::max(scale, std::abs(work));
     worst = std::max(worst, std::abs(mech.energy(q) - E0 - work));
+    if (held_moved)
+      *held_moved = std::max(*held_moved, std::abs(q[multibody::kTheta] - q0[multibody::kTheta]) + std::abs(q[kTipZ] - q0[kTipZ]));
   }
   *moved = std::hypot(q[kTipY] - q0[kTipY], q[kTipZ] - q0[kTipZ]) + std::abs(q[kTipX] - q0[kTipX]);
   return worst / std::max(scale, 1e-3);
@@ -152,6 +158,33 @@ TEST(Spring3dModel, EveryModeObeysTheEnergyBalanceOfTheMechanism) {
     q[kTipYRate] = q[kTipZRate] = 0;
     EXPECT_LT(energy_balance_error(ContactMode::stuck, q, u, 60.0, &moved), 1e-6) << "stuck, seed " << seed;
     EXPECT_EQ(moved, 0.0);
+  }
+}
+
+TEST(Spring3dModel, ThePlanarConstraintIsWorklessAndHoldsThePlane) {
+  // (S9), (S10): with contact pitch and the tip's height held (their rates 0), the constraint
+  // forces do no work, so the same energy balance holds in every mode, with the rail's vertical
+  // reaction in the wall power; Theta and z_e do not move (exactly: their rates stay 0).
+  // Measured: at most 1.0e-6 (the integration's, as unconstrained, hence 2e-6); with Jv_2 left in
+  // (S4)-(S5) (tried) the balance breaks by 5.9e-5 to 3.6e-2.
+  const Command u{12.0, 0.05, -0.08, 0.02};
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    double moved = 0, held = 0;
+    Array q = generic_state(seed);
+    q[multibody::kThetaRate] = 0, q[kTipZRate] = 0;
+    q[kTipX] = -0.05, q[kTipXRate] = 0.2 * (seed == 2 ? -1 : 1), q[kTipYRate] = 0.3;
+    const double e_lifted = energy_balance_error(ContactMode::lifted, q, u, 60.0, &moved, true, &held);
+    std::printf("planar lifted seed %d: %.3g\n", int(seed), e_lifted);
+    EXPECT_LT(e_lifted, 2e-6) << "lifted, seed " << seed;
+    EXPECT_GT(moved, 1e-3);
+    q[kTipX] = 0, q[kTipXRate] = 0;
+    const double e_sliding = energy_balance_error(ContactMode::sliding, q, u, 60.0, &moved, true, &held);
+    std::printf("planar sliding seed %d: %.3g\n", int(seed), e_sliding);
+    EXPECT_LT(e_sliding, 2e-6) << "sliding, seed " << seed;
+    EXPECT_GT(moved, 1e-3);
+    q[kTipYRate] = 0;
+    EXPECT_LT(energy_balance_error(ContactMode::stuck, q, u, 60.0, &moved, true, &held), 1e-6) << "stuck, seed " << seed;
+    EXPECT_EQ(held, 0.0) << "seed " << seed;
   }
 }
 
@@ -246,12 +279,7 @@ Onset onset(std::vector<std::string> sets, bool ramp_friction = true) {
   const int stick = c.col("stick"), contact = c.col("contact"), ratio = c.col("force_ratio"), mus = c.col("mu_static"),
             muk = c.col("mu_kinetic"), fl = c.col("force_lateral"), fv = c.col("force_vertical"), ey = c.col("ee_y"),
             ez = c.col("ee_z"), th = c.col("thrust"), pi = c.col("pitch"), ro = c.col("roll");
-  std::size_t first = 0;
-  for (std::size_t i = 1; i < c.rows.size(); ++i)
-    if (c.rows[i][stick] == 0) {
-      first = i;
-      break;
-    }
+  const std::size_t first = test::first_slip_row(c);
   if (first == 0) return o;
   o.slipped = true;
   const auto& last = c.rows[first - 1];

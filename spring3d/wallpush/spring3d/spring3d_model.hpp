@@ -38,6 +38,33 @@
 // down (the tip's in-plane velocity set to
 // zero, the vehicle's velocities changed by the same linear map as (S5), an impulse at the
 // tip); lifted -> stuck or sliding when the tip reaches x = 0 (a plastic impact: x_e' -> 0).
+//
+// The planar constraint (`planar: {enabled: true}`, sim2d's plane; spring3d_plant.hpp), for the
+// comparison with sim2d (report section 10.2 seen from above). Two ideal (workless: Theta' = 0,
+// z_e' = 0) constraints:
+//   (S9)  Theta = 0, Theta' = 0 (contact pitch held at 0): the arm and hence the centre of
+//         mass p_e - l u stay in the horizontal plane; the rotations' row and column 2 of (S2)
+//         are dropped (Theta'' = 0), Jv_2 leaves (S4) and (S5): M_a = (m + m_e) I - m u u^T
+//         - m^2 H_PsiPsi Jv_1 Jv_1^T, H_PsiPsi the Psi entry of the reduced M^-1;
+//   (S10) z_e = z_e0, z_e' = 0 (the tip on a lateral rail): a_e,z = 0 and F_c,z is the rail's
+//         vertical reaction, unknown in every mode; the cone (S7) becomes sim2d's lateral
+//         Coulomb law (eqs. 37-38): stuck while |F_c,y| <= mu_s N, sliding
+//         F_c = [-N, -mu_k N d_y, F_c,z] with d = (+-1, 0), unknowns a_e,y, N, F_c,z; lifted
+//         F_c = [0, 0, F_c,z], unknowns a_e,x, a_e,y, F_c,z;
+//   (S11) the arm's roll rho and the servo s stay free: at Theta = 0, rho is the vehicle's roll
+//         about the horizontal arm and s its pitch, which sim2d integrates with the rigid model
+//         (its lateral thrust -S_phi T is what the contact controller steers with); holding rho
+//         too left the controller without its yaw loop (measured: the slide twice sim2d's).
+// With (S9)-(S10) the translational mechanism is exactly sim2d's: a centre of mass m and a tip
+// m_e in the horizontal plane, joined by the axial spring-damper (S3) along u = [C_Psi, S_Psi, 0]
+// (sim2d's eqs. 32-35), the arm rigid in yaw relative to the vehicle (sim2d's wheel joint), the
+// tip on the wall x = 0 with sim2d's two-coefficient lateral friction. The rotations stay the
+// exact ones ((M7) without Theta), where sim2d keeps the rigid model's decoupled ones; the yaw
+// inertia about the centre of mass differs:
+//   (S12) a1 . I_W a1 = I_roll S_s^2 + I_yaw C_s^2 (rho = 0, s the vehicle's pitch) against
+//         sim2d's I_psi = I_yaw: 0.0499 against 0.056 kg m^2 at the report's 0.49 rad; equal at
+//         every pitch when I_roll = I_yaw (tests/spring3d/test_spring3d_planar.cpp).
+// The contact-pitch disturbance is dropped (the constraint takes it).
 #pragma once
 
 #include <array>
@@ -74,7 +101,19 @@ struct Spring3dCoefficients {
   T ee_mass;                                 ///< m_e, kg
   T stiffness;                               ///< k, N/m (eq. 34)
   T damping;                                 ///< c, N s/m
+  bool planar = false;                       ///< (S9), (S10): contact pitch and the tip's height held
 };
+
+/// (S9): contact pitch held in (M7): its row and column replaced by the identity's and f_2 = 0,
+/// so that the LDL^T solve gives Theta'' = 0 and the reduced system's solution in Psi, rho, s;
+/// Jv_2 leaves (S4), (S5) and the tip's impulses.
+template <class T>
+void hold_contact_pitch(multibody::MultibodyBodySystem<T>& s) {
+  for (int j = 0; j < 4; ++j) s.M[1][j] = s.M[j][1] = T(0);
+  s.M[1][1] = T(1);
+  s.f[1] = T(0);
+  s.Jb[1] = {T(0), T(0), T(0)};
+}
 
 /// What (S2)-(S8) give at one state in one mode.
 template <class T>
@@ -128,6 +167,7 @@ Spring3dAccelerations<T> spring3d_accelerations(const X& x, ContactMode mode, co
   const Vec3<T> Fx{-m * a_x[0], -m * a_x[1], -m * a_x[2]};
   s.f[0] = s.f[0] + dot(s.Jb[0], Fx);
   s.f[1] = s.f[1] + dot(s.Jb[1], Fx);
+  if (c.planar) hold_contact_pitch(s);  // (S9)
   const Ldlt4<T> L = ldlt4_factor(s.M);
   const std::array<T, 4> q0 = ldlt4_solve(L, s.f);
   // (S3) at a_e = 0.
@@ -175,7 +215,18 @@ Spring3dAccelerations<T> spring3d_accelerations(const X& x, ContactMode mode, co
   const auto column = [&](int j) { return mul(out.R, Mb(Vec3<T>{out.R[3 * j], out.R[3 * j + 1], out.R[3 * j + 2]})); };
   const Vec3<T> M1 = column(1), M2 = column(2);
   // (S6), (S7).
-  if (mode == ContactMode::lifted) {
+  if (c.planar) {  // (S10): a_e,z = 0, the rail's F_c,z the third unknown
+    if (mode == ContactMode::lifted) {
+      const Vec3<T> M0 = column(0);
+      const Vec3<T> z = solve3(Mat3<T>{M0[0], M1[0], T(0), M0[1], M1[1], T(0), M0[2], M1[2], T(-1)}, b);
+      out.a_e = {z[0], z[1], T(0)};
+      out.contact = {T(0), T(0), z[2]};
+    } else {
+      const Vec3<T> z = solve3(Mat3<T>{M1[0], T(1), T(0), M1[1], mu_k * d_y, T(0), M1[2], T(0), T(-1)}, b);
+      out.a_e = {T(0), z[0], T(0)};
+      out.contact = {-z[1], -z[1] * mu_k * d_y, z[2]};
+    }
+  } else if (mode == ContactMode::lifted) {
     const Vec3<T> M0 = column(0);
     out.a_e = solve3(Mat3<T>{M0[0], M1[0], M2[0], M0[1], M1[1], M2[1], M0[2], M1[2], M2[2]}, b);
     out.contact = {T(0), T(0), T(0)};

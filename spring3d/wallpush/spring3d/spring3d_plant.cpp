@@ -36,7 +36,8 @@ double reduced_mass(const VehicleParams& v) { return v.mass * v.end_effector_mas
 Spring3dPlant::Spring3dPlant(const VehicleParams& vehicle, const Spring3dConfig& config, Integrator integrator, double h)
     : vehicle_(vehicle),
       cfg_(config),
-      coeff_{multibody_coefficients(vehicle), vehicle.end_effector_mass, config.stiffness, config.damping},
+      coeff_{multibody_coefficients(vehicle), vehicle.end_effector_mass, config.stiffness, config.damping,
+             config.planar},
       integrator_(integrator),
       n_stuck_(spring3d_substeps(config.stiffness, config.damping, vehicle.mass, h, integrator)),
       n_free_(spring3d_substeps(config.stiffness, config.damping, reduced_mass(vehicle), h, integrator)) {
@@ -57,6 +58,7 @@ Spring3dState Spring3dPlant::initial_state(const RigidState& x0, double push) co
   for (int i = 0; i < kMultibodyStateSize; ++i) x.q[i] = xb[i];
   x.q[kArmLength] = coeff_.body.contact_distance - push / coeff_.stiffness;
   x.contact_x = -push;
+  if (cfg_.planar) x.q[kTheta] = x.q[kThetaRate] = 0;  // (S9): held at 0, sim2d's horizontal plane
   return x;
 }
 
@@ -106,11 +108,15 @@ Spring3dAccelerations<double> Spring3dPlant::transition(State& y, const Command&
   switch (y.mode) {
     case ContactMode::stuck: {
       a = accelerations(y, y.mode, u);
-      const double N = -a.contact[0], Ft = std::hypot(a.contact[1], a.contact[2]);
+      // (S7), or (S10) on the rail: the cone, or sim2d's lateral law (the rail carries F_c,z).
+      const double N = -a.contact[0], Ft = cfg_.planar ? std::abs(a.contact[1]) : std::hypot(a.contact[1], a.contact[2]);
       if (!(N > 0)) y.mode = ContactMode::lifted;
       else if (Ft > cfg_.friction_static(y.t) * N) {
         y.mode = ContactMode::sliding;
-        set_consistent_direction(y, u, std::atan2(-a.contact[2], -a.contact[1]));
+        if (cfg_.planar) {  // along the rail, against the friction the tip needed
+          y.dir_y = a.contact[1] > 0 ? -1.0 : 1.0;
+          y.dir_z = 0;
+        } else set_consistent_direction(y, u, std::atan2(-a.contact[2], -a.contact[1]));
       }
       break;
     }
@@ -157,7 +163,8 @@ Spring3dAccelerations<double> Spring3dPlant::transition(State& y, const Command&
 Spring3dState Spring3dPlant::step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
   using Array = std::array<double, kSpring3dStateSize>;
   State y = x;
-  const double wq[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
+  // (S9): the held contact pitch takes no disturbance.
+  const double wq[4] = {w.contact_yaw, cfg_.planar ? 0.0 : w.contact_pitch, w.roll, w.pitch};
   double left = h, hs = h / substeps(y.mode);
   // The accelerations at the sub-step's start when the last event check computed them there
   // (a moving tip's), for the integrator's first stage.
@@ -248,7 +255,8 @@ void Spring3dPlant::extra_values(const State& x, std::span<double> out) const {
   out[6] = x.mode == ContactMode::stuck ? 1.0 : 0.0;
   out[7] = x.mode == ContactMode::lifted ? 0.0 : 1.0;
   out[8] = x.q[kArmLength] - coeff_.body.contact_distance;
-  out[9] = N > 0 ? std::hypot(x.contact_y, x.contact_z) / N : 0.0;
+  // The cone's use; on the rail (S10) the friction's only (the rail carries F_c,z).
+  out[9] = N > 0 ? (cfg_.planar ? std::abs(x.contact_y) : std::hypot(x.contact_y, x.contact_z)) / N : 0.0;
   out[10] = cfg_.friction_static(x.t);
   out[11] = cfg_.friction_kinetic(x.t);
   out[12] = x.q[kRho];
@@ -326,6 +334,14 @@ Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
   } else r.node("spring");
   read_wall_friction(r, c.friction_static, c.friction_kinetic, c.stick_velocity);
   read_wall_slide(r, c.wall_slide);
+  if (r.has("planar")) {  // (S9)-(S11), spring3d_model.hpp
+    const MapReader m = r.map("planar");
+    c.planar = m.boolean("enabled", false);
+    if (c.planar && s.initial[wallpush::kContactPitch] != 0)
+      m.fail("enabled", "holds contact pitch at 0 (sim2d's horizontal plane): initial.contact_pitch must be 0, not " +
+                            format_number(s.initial[wallpush::kContactPitch]) + " rad");
+    m.finish();
+  } else r.node("planar");
   if (!(s.vehicle.end_effector_mass > 0))
     r.fail("vehicle", "end_effector_mass must be positive on plant: spring3d (the tip is a point mass)");
   for (const double mass : {s.vehicle.mass, reduced_mass(s.vehicle)})
@@ -368,7 +384,7 @@ PlantModule spring3d_plant_module() {
   m.name = "spring3d";
   m.description =
       "the exact vehicle on a spring arm, the tip on the wall plane: sticks, slides at mu_k in any direction, lifts off";
-  m.keys = {"spring", "friction", "wall_slide"};
+  m.keys = {"spring", "friction", "wall_slide", "planar"};
   m.parse = [](const MapReader& r, Scenario& s) -> std::any { return parse_spring3d(r, s); };
   m.run = run_spring3d;
   m.extra_columns = Spring3dPlant::kExtraColumns.size();

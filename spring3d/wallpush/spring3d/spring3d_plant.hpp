@@ -30,7 +30,8 @@ struct Scenario;
 
 namespace wallpush::spring3d {
 
-/// The plant's options (`plant: spring3d`: the scenario keys spring and friction, as sim2d's);
+/// The plant's options (`plant: spring3d`: the scenario keys spring, friction and wall_slide, as
+/// sim2d's, and spring3d's own planar);
 /// plain data with defaults, SI units.
 struct Spring3dConfig {
   double stiffness = 1.0e5;  ///< axial arm stiffness k, N/m (eq. 34): 0.15 mm at 15 N
@@ -141,7 +142,7 @@ RunSummary run_spring3d(const Scenario& s, SampleSink* sink, Controller* control
 /// The plant's options in a parsed scenario (its defaults when the scenario was built in code).
 Spring3dConfig spring3d_config(const Scenario& s);
 
-/// Registry entry: `plant: spring3d`, keys spring and friction. A program registers it with
+/// Registry entry: `plant: spring3d`, keys spring, friction, wall_slide and planar. A program registers it with
 /// register_plant(spring3d::spring3d_plant_module()).
 PlantModule spring3d_plant_module();
 

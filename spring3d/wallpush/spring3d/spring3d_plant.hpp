@@ -30,7 +30,8 @@ struct Scenario;
 
 namespace wallpush::spring3d {
 
-/// The plant's options (`plant: spring3d`: the scenario keys spring and friction, as sim2d's);
+/// The plant's options (`plant: spring3d`: the scenario keys spring, friction and wall_slide, as
+/// sim2d's, and spring3d's own planar);
 /// plain data with defaults, SI units.
 struct Spring3dConfig {
   double stiffness = 1.0e5;  ///< axial arm stiffness k, N/m (eq. 34): 0.15 mm at 15 N
@@ -38,6 +39,10 @@ struct Spring3dConfig {
   Schedule friction_static{kDefaultStaticFriction}, friction_kinetic{kDefaultKineticFriction};  ///< mu_s(t), mu_k(t) <= mu_s(t)
   double stick_velocity = 1e-3;  ///< in-plane tip speed below which a sliding tip sticks again, m/s
   WallSlideConfig wall_slide;    ///< optional wall-traversal controller (wall_slide.hpp)
+  /// `planar: {enabled}` (default false): sim2d's plane, (S9)-(S11) of spring3d_model.hpp:
+  /// contact pitch and the tip's height held, the wall's friction lateral only (the tip on a
+  /// rail that carries its vertical load), the contact-pitch disturbance dropped.
+  bool planar = false;
 };
 
 /// Sub-steps per plant step that resolve the arm's axial mode with the integrator: the mode's
@@ -137,7 +142,7 @@ RunSummary run_spring3d(const Scenario& s, SampleSink* sink, Controller* control
 /// The plant's options in a parsed scenario (its defaults when the scenario was built in code).
 Spring3dConfig spring3d_config(const Scenario& s);
 
-/// Registry entry: `plant: spring3d`, keys spring and friction. A program registers it with
+/// Registry entry: `plant: spring3d`, keys spring, friction, wall_slide and planar. A program registers it with
 /// register_plant(spring3d::spring3d_plant_module()).
 PlantModule spring3d_plant_module();
 

@@ -119,7 +119,9 @@ TEST(SlipStudy, TheOnsetFollowsTheVerticalBoundWhereTheDisturbanceIsSmall) {
       EXPECT_EQ(field(p, "first_slips_down"), 4.0);
       EXPECT_NEAR(field(p, "mean_first_slip_direction"), -std::numbers::pi / 2, 0.05);
     }
-    if (field(p, "friction.static") > 1.5 * field(p, "mu_bound_vertical") + 0.01) EXPECT_EQ(field(p, "p_slip"), 0.0);
+    if (field(p, "friction.static") > 1.5 * field(p, "mu_bound_vertical") + 0.01) {
+      EXPECT_EQ(field(p, "p_slip"), 0.0);
+    }
   }
   EXPECT_EQ(below, 5);  // (0.01, 0.11 at 2 N; 0.01 at 8, 14 and 20 N)
   std::filesystem::remove_all(dir);

@@ -584,6 +584,24 @@ std::unique_ptr<ContactController> contact_controller_of(py::handle scenario, co
                    "is " + s.controller.type + ": a ContactController needs type contact or contact-rate");
 }
 
+/// The scenario's built-in controller of any registered `controller.type` (baseline, contact,
+/// contact-rate, ...), for Python: a ContactController for the contact types, else the
+/// Controller interface; `vehicle` and `rate` as for contact_controller_of.
+py::object builtin_controller_of(py::handle scenario, const std::vector<std::string>& sets, py::handle vehicle,
+                                 py::handle rate) {
+  ScenarioSource src = read_source(scenario, sets);
+  if (!vehicle.is_none()) src.root["vehicle"] = to_yaml(vehicle, "vehicle");
+  if (!rate.is_none()) src.root["controller"]["rate"] = to_yaml(rate, "controller.rate");
+  std::unique_ptr<Controller> c = make_controller(parse_source(src));
+  // pybind11 finds the most derived class only among the bound ones: hand a contact type over as
+  // the ContactController it is (contact-rate is a subclass that is not bound).
+  if (auto* cc = dynamic_cast<ContactController*>(c.get())) {
+    (void)c.release();
+    return py::cast(std::unique_ptr<ContactController>(cc));
+  }
+  return py::cast(std::move(c));
+}
+
 /// design: the contact-yaw LQR design of `wallpush design --json` for a vehicle (None: the
 /// report's; an existing file: read as --vehicle reads it; else a built-in name or a dict, read
 /// as a scenario's `vehicle:`), the force range (N), the diagonals of Q and R and the model.
@@ -947,6 +965,18 @@ PYBIND11_MODULE(_wallpush, m) {
       .def(
           "pitch_setpoint", [](const ContactController& c, double force) { return pitch_for_force(c.model(), force); },
           py::arg("force"), "Eq. 11: the pitch setpoint (rad) for a wall force (N).");
+
+  m.def(
+      "builtin_controller",
+      [](py::object scenario, const std::vector<std::string>& sets, py::object vehicle, py::object rate) {
+        return builtin_controller_of(scenario.is_none() ? py::dict() : scenario, sets, vehicle, rate);
+      },
+      py::arg("scenario") = py::none(), py::arg("sets") = std::vector<std::string>{}, py::arg("vehicle") = py::none(),
+      py::arg("rate") = py::none(),
+      "The scenario's built-in controller of its controller.type (baseline, contact, contact-rate: any registered "
+      "one), from a scenario (path or dict; None: the defaults) and `--set` style overrides; vehicle and rate "
+      "replace the scenario's. A ContactController for the contact types, else a Controller whose update a "
+      "Python controller may call.");
 
   m.def("load_scenario", &load_scenario_py, py::arg("scenario"), py::arg("sets") = std::vector<std::string>{},
         "The validated scenario (path or dict) with the `--set` overrides applied, as plain data.");

@@ -90,6 +90,37 @@ def test_a_wrapped_builtin_is_the_builtin_to_the_bit(scenario, sets):
     assert wrapped.summary["max_abs_contact_yaw"] == builtin.summary["max_abs_contact_yaw"]
 
 
+@pytest.mark.parametrize(
+    "scenario, sets, kind",
+    [
+        ("report-step-response.yaml", ["duration=4"], "baseline"),  # report-contact-pitch sets contact gains
+        ("spring-step-response.yaml", ["duration=3"], "baseline"),
+        ("report-contact-pitch.yaml", ["duration=4"], "contact-rate"),
+        ("spring-step-response.yaml", ["duration=3"], "contact-rate"),
+    ],
+    ids=["baseline-rigid", "baseline-spring2d", "contact-rate-rigid", "contact-rate-spring2d"],
+)
+def test_every_builtin_controller_can_be_held_and_wrapped(scenario, sets, kind):
+    # builtin_controller gives the scenario's controller of any registered type; wrapped in a
+    # Python controller it gives the built-in run to the bit, on every plant.
+    path = SCENARIOS / scenario
+    sets = sets + [f"controller.type={kind}"]
+    builtin = wallpush.run(path, sets=sets)
+    inner = wallpush.builtin_controller(path, sets)
+    assert isinstance(inner, wallpush.Controller) and inner.name == builtin.summary["controller"] == kind
+    assert isinstance(inner, wallpush.ContactController) == (kind == "contact-rate")
+    wrapped = wallpush.run(path, sets=sets, controller=Wrapping(inner))
+    for name, column in builtin.timeseries.items():
+        np.testing.assert_array_equal(wrapped.timeseries[name], column, err_msg=name)
+    assert np.ptp(builtin.timeseries["torque_roll"]) > 0  # the controller acted
+
+
+def test_builtin_controller_refuses_an_unknown_type_as_the_program_does():
+    with pytest.raises(wallpush.InputError) as e:
+        wallpush.builtin_controller(SCENARIOS / "report-step-response.yaml", ["controller.type=nope"])
+    assert e.value.key == "controller.type" and "baseline" in str(e.value)
+
+
 def test_the_python_controller_goes_through_the_mixer_and_saturation():
     class FullThrust(wallpush.Controller):
         period = 0.02

@@ -24,11 +24,12 @@ from ._wallpush import (  # noqa: F401  (re-exported)
     InputError,
     Measurement,
     Setpoints,
+    builtin_controller,
 )
 
 __all__ = [
     "__version__", "InputError", "load_scenario", "run", "Result", "design", "Controller", "ContactController",
-    "Command", "Measurement", "Setpoints", "plant_names", "controller_names", "fit", "sweep", "merge", "read_sweep",
+    "Command", "Measurement", "Setpoints", "builtin_controller", "plant_names", "controller_names", "fit", "sweep", "merge", "read_sweep",
 ]
 
 #: The project version, the same as `wallpush --version`.

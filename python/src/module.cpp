@@ -566,40 +566,52 @@ py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Cont
   return py::make_tuple(summary, names, columns);
 }
 
-/// The scenario's contact controller (its vehicle model, designed gains and rate), for Python;
-/// `vehicle` (a built-in name, a file or a map) and `rate` (Hz), when given, replace the
-/// scenario's `vehicle` and `controller.rate`.
-std::unique_ptr<ContactController> contact_controller_of(py::handle scenario, const std::vector<std::string>& sets,
-                                                         py::handle vehicle, py::handle rate) {
+/// A scenario (path or dict) with its `--set` overrides, `vehicle` (a built-in name, a file or a
+/// map) and `rate` (Hz), when given, replacing its `vehicle` and `controller.rate`, and the
+/// built-in controller of its `controller.type` (make_controller).
+struct ScenarioController {
+  Scenario scenario;
+  std::unique_ptr<Controller> controller;
+};
+ScenarioController scenario_controller(py::handle scenario, const std::vector<std::string>& sets, py::handle vehicle,
+                                       py::handle rate) {
   ScenarioSource src = read_source(scenario, sets);
   if (!vehicle.is_none()) src.root["vehicle"] = to_yaml(vehicle, "vehicle");
   if (!rate.is_none()) src.root["controller"]["rate"] = to_yaml(rate, "controller.rate");
-  Scenario s = parse_source(src);
-  std::unique_ptr<Controller> c = make_controller(s);
-  if (auto* cc = dynamic_cast<ContactController*>(c.get())) {
-    (void)c.release();
-    return std::unique_ptr<ContactController>(cc);
-  }
-  throw InputError(s.file, 0, "controller.type",
-                   "is " + s.controller.type + ": a ContactController needs type contact or contact-rate");
+  ScenarioController sc{parse_source(src), nullptr};
+  sc.controller = make_controller(sc.scenario);
+  return sc;
+}
+
+/// `c` as the ContactController it is (contact, contact-rate), taking it over; null, leaving `c`
+/// as it was, for another type.
+std::unique_ptr<ContactController> take_contact_controller(std::unique_ptr<Controller>& c) {
+  auto* cc = dynamic_cast<ContactController*>(c.get());
+  if (!cc) return nullptr;
+  (void)c.release();
+  return std::unique_ptr<ContactController>(cc);
+}
+
+/// The scenario's contact controller (its vehicle model, designed gains and rate), for Python;
+/// the arguments as for scenario_controller.
+std::unique_ptr<ContactController> contact_controller_of(py::handle scenario, const std::vector<std::string>& sets,
+                                                         py::handle vehicle, py::handle rate) {
+  ScenarioController sc = scenario_controller(scenario, sets, vehicle, rate);
+  if (auto cc = take_contact_controller(sc.controller)) return cc;
+  throw InputError(sc.scenario.file, 0, "controller.type",
+                   "is " + sc.scenario.controller.type + ": a ContactController needs type contact or contact-rate");
 }
 
 /// The scenario's built-in controller of any registered `controller.type` (baseline, contact,
 /// contact-rate, ...), for Python: a ContactController for the contact types, else the
-/// Controller interface; `vehicle` and `rate` as for contact_controller_of.
+/// Controller interface; the arguments as for scenario_controller.
 py::object builtin_controller_of(py::handle scenario, const std::vector<std::string>& sets, py::handle vehicle,
                                  py::handle rate) {
-  ScenarioSource src = read_source(scenario, sets);
-  if (!vehicle.is_none()) src.root["vehicle"] = to_yaml(vehicle, "vehicle");
-  if (!rate.is_none()) src.root["controller"]["rate"] = to_yaml(rate, "controller.rate");
-  std::unique_ptr<Controller> c = make_controller(parse_source(src));
+  ScenarioController sc = scenario_controller(scenario, sets, vehicle, rate);
   // pybind11 finds the most derived class only among the bound ones: hand a contact type over as
   // the ContactController it is (contact-rate is a subclass that is not bound).
-  if (auto* cc = dynamic_cast<ContactController*>(c.get())) {
-    (void)c.release();
-    return py::cast(std::unique_ptr<ContactController>(cc));
-  }
-  return py::cast(std::move(c));
+  if (auto cc = take_contact_controller(sc.controller)) return py::cast(std::move(cc));
+  return py::cast(std::move(sc.controller));
 }
 
 /// design: the contact-yaw LQR design of `wallpush design --json` for a vehicle (None: the

@@ -336,7 +336,7 @@ Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
   read_wall_slide(r, c.wall_slide);
   if (r.has("planar")) {  // (S9)-(S11), spring3d_model.hpp
     const MapReader m = r.map("planar");
-    c.planar = m.boolean("enabled", false);
+    c.planar = m.boolean("enabled", c.planar);
     if (c.planar && s.initial[wallpush::kContactPitch] != 0)
       m.fail("enabled", "holds contact pitch at 0 (sim2d's horizontal plane): initial.contact_pitch must be 0, not " +
                             format_number(s.initial[wallpush::kContactPitch]) + " rad");

@@ -424,6 +424,23 @@ TEST(Mapping, RigidBodyIsForMotiveStreamsAndNotBesideAQuaternion) {
   EXPECT_NE(std::string(e.what()).find("either `name` or `id`"), std::string::npos) << e.what();
 }
 
+TEST(Mapping, ContactPointIsThreeCoordinatesOrAbsent) {
+  TempDir d;
+  const auto map = [&](const std::string& point) {
+    return d.write("m.yaml", "streams:\n  s:\n    file: x.csv\n    format: motive\n    rigid_body:\n      name: Box\n"
+                             "      contact_point: " + point + "\n");
+  };
+  const InputError e = expect_input_error([&] { load_mapping(map("[1, 2]")); });
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_EQ(e.key(), "streams.s.rigid_body.contact_point");
+  EXPECT_EQ(e.problem(), "needs the three coordinates [X, Y, Z] of the contact point, m, in Motive's frame");
+  EXPECT_EQ(expect_input_error([&] { load_mapping(map("[1, x, 3]")); }).key(), "streams.s.rigid_body.contact_point");
+  const auto point = load_mapping(map("[1.5, -2, 0.25]")).streams.at(0).rigid_body->contact_point;
+  ASSERT_TRUE(point.has_value());
+  EXPECT_EQ(*point, (std::array<double, 3>{1.5, -2, 0.25}));
+  EXPECT_FALSE(load_mapping(map("~")).streams.at(0).rigid_body->contact_point.has_value());
+}
+
 // ---- mapping errors ---------------------------------------------------------------------------
 
 TEST(Mapping, NamingAMissingColumnGivesTheMappingLine) {

@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <numbers>
 
+#include <Eigen/Geometry>
+
 #include "wallpush/fit/frames.hpp"
 #include "wallpush/fit/mapping.hpp"
+#include "wallpush/rigid_model.hpp"
 
 namespace wallpush::fit {
 
@@ -59,24 +62,26 @@ class MotiveLayout final : public LayoutWriter {
     motive.frame = "motive";
     const auto q = euler_to_frame_quaternion(motive, roll, pitch, psi);
     std::array<double, 3> e = quaternion_to_euler_yxz(q);  // Y, X, Z: the axis row's order
-    // The centre of mass on the rigid model's sphere about the contact point (frames.hpp F4).
+    // The centre of mass on the rigid model's sphere about the contact point (frames.hpp F4):
+    // p = c + (-r u(Psi, Theta)), the rigid model's own (rigid_com_state, rates unused).
+    std::array<double, kRigidStateSize> x{};
+    x[kContactYaw] = psi;
+    x[kContactPitch] = theta;
+    double com[3], com_rate[3];
+    rigid_com_state(x, m_.contact_distance, com, com_rate);
     const auto c = motive_to_w(m_.contact_point);
-    const double r = m_.contact_distance;
-    const std::array<double, 3> u{std::cos(theta) * std::cos(psi), std::cos(theta) * std::sin(psi), -std::sin(theta)};
-    const std::array<double, 3> p_w{c[0] - r * u[0], c[1] - r * u[1], c[2] - r * u[2]};
     std::string row = std::to_string(frames_) + fmt(",%.6f", clock);
     for (double& a : e) a += angle_noise_ * n01(rng);
     for (double a : e) row += fmt(",%.6f", a * kDeg);
-    const auto p = w_to_motive(p_w);
-    for (double x : p) row += fmt(",%.6f", (x + position_noise_ * n01(rng)) * 1e3);
+    const auto pm = w_to_motive({c[0] + com[0], c[1] + com[1], c[2] + com[2]});
+    const Eigen::Vector3d p(pm[0], pm[1], pm[2]);
+    for (double k : p) row += fmt(",%.6f", (k + position_noise_ * n01(rng)) * 1e3);
     // The markers, in the global frame (Coordinate Space Global): p + R m_i.
-    const double w = q[0], x = q[1], y = q[2], z = q[3];
+    const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
     for (const auto& mk : kMarkers) {
       const auto mm = w_to_motive(mk);  // the body frame written in Motive's axes (the body at rest)
-      const double rx = (1 - 2 * (y * y + z * z)) * mm[0] + 2 * (x * y - w * z) * mm[1] + 2 * (x * z + w * y) * mm[2];
-      const double ry = 2 * (x * y + w * z) * mm[0] + (1 - 2 * (x * x + z * z)) * mm[1] + 2 * (y * z - w * x) * mm[2];
-      const double rz = 2 * (x * z - w * y) * mm[0] + 2 * (y * z + w * x) * mm[1] + (1 - 2 * (x * x + y * y)) * mm[2];
-      for (double k : {p[0] + rx, p[1] + ry, p[2] + rz}) row += fmt(",%.6f", (k + position_noise_ * n01(rng)) * 1e3);
+      const Eigen::Vector3d at = p + R * Eigen::Vector3d(mm[0], mm[1], mm[2]);
+      for (double k : at) row += fmt(",%.6f", (k + position_noise_ * n01(rng)) * 1e3);
     }
     body_ += row + "\r\n";
     ++frames_;

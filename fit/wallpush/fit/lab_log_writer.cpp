@@ -13,6 +13,7 @@
 
 #include "wallpush/error.hpp"
 #include "wallpush/fit/log.hpp"
+#include "wallpush/fit/yaml_vector.hpp"
 #include "wallpush/output_files.hpp"
 #include "wallpush/yaml_reader.hpp"
 
@@ -47,15 +48,14 @@ void read_stream_model(const MapReader& r, const std::string& key, StreamModel* 
   m.finish();
 }
 
-std::array<double, 3> three_numbers(const MapReader& m, const std::string& key, std::array<double, 3> v, bool positive) {
-  if (!m.has(key)) return v;
-  const std::vector<double> x = m.numbers(key);
-  if (x.size() != 3) m.fail(key, "needs three numbers");
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (positive && !(x[i] > 0)) m.fail(key, "needs three positive numbers");
-    v[i] = x[i];
-  }
-  return v;
+/// A layout's three numbers at `key` (`fallback` when absent), each positive when `positive`.
+std::array<double, 3> three_numbers(const MapReader& m, const std::string& key, const std::array<double, 3>& fallback,
+                                    bool positive) {
+  const auto v = optional_vector3(m, key, "needs three numbers");
+  if (!v) return fallback;
+  for (double x : *v)
+    if (positive && !(x > 0)) m.fail(key, "needs three positive numbers");
+  return *v;
 }
 }  // namespace
 
@@ -228,6 +228,7 @@ void LabLogSink::open(const std::vector<std::string>& names) {
       s->src.push_back(static_cast<std::size_t>(it - names.begin()));
     }
     s->values.resize(s->src.size());
+    keep_prev_ = true;
     s->timing.seed(rng_());
     // The first tick at or after the run's start (t = 0): clock_offset + j / rate.
     s->tick = static_cast<std::int64_t>(std::ceil(-s->clock.clock_offset * s->clock.rate - 1e-9));
@@ -305,7 +306,7 @@ void LabLogSink::row(std::span<const double> v) {
   }
   last_t_ = t;
   ++rows_;
-  prev_.assign(v.begin(), v.end());
+  if (keep_prev_) prev_.assign(v.begin(), v.end());
 }
 
 void LabLogSink::sample_layout(Stream& s, std::span<const double> v) {

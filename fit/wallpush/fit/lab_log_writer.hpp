@@ -131,7 +131,9 @@ class LabLogSink : public SampleSink {
   bool multi_ = false, finished_ = false;
   std::unique_ptr<OutputFile> mapping_;  ///< the mapping YAML of a multi-file log
   std::vector<std::unique_ptr<OutputFile>> layout_files_;  ///< the real layouts' files
-  std::vector<double> prev_;             ///< the run's previous row (interpolation)
+  std::vector<double> prev_;             ///< the run's previous row (the real layouts interpolate and
+                                         ///< hold from it; kept only when a stream has one)
+  bool keep_prev_ = false;               ///< some stream has a real layout: row() keeps prev_
   double max_gap() const;                ///< s, the mapping's max_gap for real layouts (0: none)
   void sample_layout(Stream& s, std::span<const double> v);
   void init(const std::filesystem::path& file, const SensorModel& model, std::uint64_t seed);

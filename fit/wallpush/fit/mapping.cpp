@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "wallpush/fit/log.hpp"
+#include "wallpush/fit/yaml_vector.hpp"
 #include "wallpush/yaml_reader.hpp"
 
 namespace wallpush::fit {
@@ -124,11 +125,7 @@ Mapping load_mapping(const std::string& path) {
         b.id = br.string("id", "");
         if (b.name.empty() == b.id.empty()) br.fail("name", "needs either `name` or `id` of the rigid body");
         b.wall_yaw = br.number("wall_yaw", 0, -10, 10);
-        if (br.has("contact_point")) {
-          const std::vector<double> c = br.numbers("contact_point");
-          if (c.size() != 3) br.fail("contact_point", "needs the three coordinates [X, Y, Z] of the contact point, m, in Motive's frame");
-          b.contact_point = std::array<double, 3>{c[0], c[1], c[2]};
-        } else br.node("contact_point");
+        b.contact_point = optional_vector3(br, "contact_point", "needs the three coordinates [X, Y, Z] of the contact point, m, in Motive's frame");
         br.finish();
       }
       if (b.name.empty() && b.id.empty()) sr.fail("rigid_body", "needs the name or ID of a rigid body");

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -102,6 +104,21 @@ void expect_fit_starts_at(const FitParameters& start, const std::array<int, N>& 
   none.max_iterations = 0;
   const InertiaFitResult r = fit(none);
   for (int i : which) EXPECT_DOUBLE_EQ(at(r, i).value, start[i].initial) << param_name(i);
+}
+
+/// Prints each parameter of `which` of a recovery fit (`label`: the table's first word(s)) beside
+/// its truth (truth(s, p)), and checks it within `tolerance` relative of the truth and marked
+/// identifiable.
+template <std::size_t N>
+void expect_recovered(const char* label, const InertiaFitResult& r, const Scenario& s, const std::array<int, N>& which,
+                      double tolerance) {
+  for (int i : which) {
+    const double rel = at(r, i).value / truth(s, i) - 1;
+    std::printf("%s %-22s truth %.5f fit %.5f (%+.2f %%, %.2f std)\n", label, std::string(param_name(i)).c_str(),
+                truth(s, i), at(r, i).value, 100 * rel, (at(r, i).value - truth(s, i)) / at(r, i).std);
+    EXPECT_LT(std::abs(rel), tolerance) << param_name(i);
+    EXPECT_TRUE(at(r, i).identifiable) << at(r, i).note;
+  }
 }
 
 /// The shipped identification scenarios on the spring plant (inertias without slip; friction

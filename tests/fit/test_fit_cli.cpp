@@ -51,7 +51,7 @@ TEST(FitCli, BadLogsExitWith2NamingFileAndRowAndWriteNothing) {
     std::string err;
     EXPECT_EQ(wallpush(d, wallpush::test::concat({"fit"}, fit_args), &err), 2) << args;
     EXPECT_NE(err.find(expected), std::string::npos) << args << ": " << err;
-    EXPECT_FALSE(fs::exists(d.path() / ("o" + std::to_string(i++)))) << args;
+    EXPECT_FALSE(fs::exists((d.path() / "o") += std::to_string(i++))) << args;  // o1, o2, ...
   }
 }
 

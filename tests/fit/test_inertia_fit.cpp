@@ -30,13 +30,7 @@ TEST(InertiaFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   test::expect_fit_starts_at(start, kInertiaParams, [&](const InertiaFitOptions& o) { return fit_inertias(log, s.vehicle, start, o); });
   const InertiaFitResult r = fit_inertias(log, s.vehicle, start);
   EXPECT_TRUE(r.converged) << r.solver_message;
-  for (int i : kInertiaParams) {
-    const double rel = at(r, i).value / truth(s, i) - 1;
-    std::printf("recovery %-22s truth %.5f fit %.5f (%+.2f %%, %.2f std)\n", std::string(param_name(i)).c_str(),
-                truth(s, i), at(r, i).value, 100 * rel, (at(r, i).value - truth(s, i)) / at(r, i).std);
-    EXPECT_LT(std::abs(rel), 0.05) << param_name(i);
-    EXPECT_TRUE(at(r, i).identifiable) << at(r, i).note;
-  }
+  test::expect_recovered("recovery", r, s, kInertiaParams, 0.05);
   EXPECT_EQ(r.diagnostics.rank, 4);
   EXPECT_TRUE(r.diagnostics.flat_directions.empty());
 }

@@ -81,13 +81,7 @@ TEST(RealFormatLog, FitRecoversTheInertiasWithin5PercentThroughTheMapping) {
   test::expect_fit_starts_at(start, kInertiaParams, [&](const InertiaFitOptions& o) { return fit_inertias(l.log, s.vehicle, start, o); });
   const InertiaFitResult r = fit_inertias(l.log, s.vehicle, start);
   EXPECT_TRUE(r.converged) << r.solver_message;
-  for (int i : kInertiaParams) {
-    const double rel = at(r, i).value / truth(s, i) - 1;
-    std::printf("real formats %-22s truth %.5f fit %.5f (%+.2f %%, %.2f std)\n", std::string(param_name(i)).c_str(),
-                truth(s, i), at(r, i).value, 100 * rel, (at(r, i).value - truth(s, i)) / at(r, i).std);
-    EXPECT_LT(std::abs(rel), 0.05) << param_name(i);
-    EXPECT_TRUE(at(r, i).identifiable) << at(r, i).note;
-  }
+  test::expect_recovered("real formats", r, s, kInertiaParams, 0.05);
 }
 
 TEST(RealFormatLog, EstimatedSensorClockOffsetIsTheSimulatedOne) {
@@ -106,7 +100,9 @@ TEST(RealFormatLog, EstimatedSensorClockOffsetIsTheSimulatedOne) {
   // The flight controller's known offset (time since boot) is in the mapping as written.
   const Mapping m = load_mapping(shared_log().file("log.yaml"));
   for (const auto& st : m.streams) {
-    if (st.name == "fc") EXPECT_DOUBLE_EQ(st.clock_offset, -312.4);
+    if (st.name == "fc") {
+      EXPECT_DOUBLE_EQ(st.clock_offset, -312.4);
+    }
     EXPECT_EQ(st.estimate_offset, st.name == "sensor") << st.name;
   }
 }
@@ -194,9 +190,11 @@ TEST(RealFormatLog, EachWrittenLayoutIsReadLikeTheRealFileOfItsKind) {
   ASSERT_EQ(wm.streams[0].rigid_bodies.size(), 1u);
   EXPECT_EQ(wm.streams[0].rigid_bodies[0].rotation, rm.streams[0].rigid_bodies[0].rotation);
   EXPECT_EQ(wm.streams[0].rigid_bodies[0].rotation, "Euler YXZ");
-  for (const auto& c : rm.streams[0].conversions)
-    if (c.rfind("Coordinate Space", 0) != 0)
+  for (const auto& c : rm.streams[0].conversions) {
+    if (c.rfind("Coordinate Space", 0) != 0) {
       EXPECT_NE(std::find(wm.streams[0].conversions.begin(), wm.streams[0].conversions.end(), c), wm.streams[0].conversions.end()) << c;
+    }
+  }
   // ATI: decimals read as N as written (the real demo file's quirk), time from the sequence.
   const LogDescription wa = describe_file(l.file(pairs[1].written));
   const LogDescription ra = describe_file(test::real(pairs[1].real));
@@ -261,9 +259,20 @@ TEST(RealFormatLog, LayoutKeysAreStrictAndNeedAMappedLog) {
   EXPECT_EQ(bad("fc: {format: ulog2csv, rigid_body: x}\n").key(), "fc.rigid_body");
   EXPECT_EQ(bad("sensor: {format: motive}\n").key(), "sensor.format");
   EXPECT_EQ(bad("fc: {thrust_scale: 40}\n").key(), "fc.thrust_scale");  // a layout key on a canonical stream
-  EXPECT_EQ(bad("fc: {format: ulog2csv, torque_scale: [1, 0, 1]}\n").key(), "fc.torque_scale");
+  const InputError scale = bad("fc: {format: ulog2csv, torque_scale: [1, 0, 1]}\n");
+  EXPECT_EQ(scale.key(), "fc.torque_scale");
+  EXPECT_EQ(scale.problem(), "needs three positive numbers");
+  EXPECT_EQ(bad("fc: {format: ulog2csv, torque_scale: [1, 1]}\n").problem(), "needs three numbers");
   EXPECT_EQ(bad("fc: {format: ulog2csv, dropouts: {every: 1, min: 0.3, max: 1}}\n").key(), "fc.dropouts.every");
-  EXPECT_EQ(bad("mocap: {format: motive, contact_point: [1, 2]}\n").key(), "mocap.contact_point");
+  const InputError point = bad("mocap: {format: motive, contact_point: [1, 2]}\n");
+  EXPECT_EQ(point.key(), "mocap.contact_point");
+  EXPECT_EQ(point.problem(), "needs three numbers");
+  {  // a null triple is the default (as every other key), a list of three is read as given
+    const SensorModel dflt = load_sensor_model(d.write("m.yaml", "mocap: {format: motive, contact_point: ~}\n"));
+    EXPECT_EQ(dflt.motive.contact_point, MotiveLayoutModel{}.contact_point);
+    const SensorModel given = load_sensor_model(d.write("m.yaml", "fc: {format: ulog2csv, torque_scale: [2, 0.5, 0.25]}\n"));
+    EXPECT_EQ(given.ulog2csv.torque_scale, (std::array<double, 3>{2, 0.5, 0.25}));
+  }
   SensorModel m;
   m.mocap_layout.format = "motive";
   const InputError e = test::expect_input_error([&] { LabLogSink(d.file("log.csv"), m, 1, nullptr); });

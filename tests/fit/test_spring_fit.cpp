@@ -15,10 +15,8 @@
 namespace wallpush::fit {
 namespace {
 
-using test::at;
 using test::kInertiaParams;
 using test::TempDir;
-using test::truth;
 
 using test::kMuKineticTruth;
 using test::kMuStaticTruth;
@@ -32,13 +30,7 @@ TEST(SpringFit, InertiasWithin5PercentAndNoSlipFrictionBounds) {
   test::expect_fit_starts_at(start, kInertiaParams, [&](const InertiaFitOptions& o) { return fit_inertias(log, s.vehicle, start, o); });
   const InertiaFitResult r = fit_inertias(log, s.vehicle, start);
   EXPECT_TRUE(r.converged) << r.solver_message;
-  for (int i : kInertiaParams) {
-    const double rel = at(r, i).value / truth(s, i) - 1;
-    std::printf("spring recovery %-22s truth %.5f fit %.5f (%+.2f %%, %.2f std)\n", std::string(param_name(i)).c_str(),
-                truth(s, i), at(r, i).value, 100 * rel, (at(r, i).value - truth(s, i)) / at(r, i).std);
-    EXPECT_LT(std::abs(rel), 0.05) << param_name(i);
-    EXPECT_TRUE(at(r, i).identifiable) << at(r, i).note;
-  }
+  test::expect_recovered("spring recovery", r, s, kInertiaParams, 0.05);
   // mu_s 0.9 never reached: a lower bound below it, mu_k unknown.
   const FrictionFitResult f = fit_friction(log, default_parameters(s.vehicle));
   EXPECT_EQ(f.slip_events, 0u);

@@ -9,7 +9,7 @@
 # a pushed tip on a slippery wall falls away at sqrt(C / (m_e r)), 12 rad/s at 2.4 N).
 # Claim (seed 1, tests/spring3d Spring3dTraversal.SidewaysLandsAndHolds): the tip ends 2.3 mm
 # from 0.3 m and does not move after the brake is engaged; it rises 5.8 cm while sliding (W7's
-# height loop is weak). Moving the tip up the wall is not done yet (spring3d/README.md).
+# height loop is weak). Up and diagonally: spring3d-wall-traversal-up.yaml, -diagonal.yaml.
 description: "spring3d: release the brake, slide the tip 0.3 m along the wall, engage, hold"
 duration: 12.0           # s
 time_step: 0.001         # s

@@ -1,4 +1,4 @@
-// wallpush/wall_slide.cpp: brake-on hold and released slide, W1-W8 (see header), and the
+// wallpush/wall_slide.cpp: brake-on hold and released slide, W1-W10 (see header), and the
 // `wall_slide:` parser.
 #include "wallpush/wall_slide.hpp"
 
@@ -32,6 +32,10 @@ void read_wall_slide(const MapReader& root, WallSlideConfig& g) {
   g.max_contact_pitch = w.number("max_contact_pitch", g.max_contact_pitch, 0, 1.0);
   g.contact_pitch_kp = w.number("contact_pitch_kp", g.contact_pitch_kp, 0, kInf);
   g.contact_pitch_kd = w.number("contact_pitch_kd", g.contact_pitch_kd, 0, kInf);
+  g.step_gain = w.number("step_gain", g.step_gain, 0, kInf);
+  g.step_offset = w.number("step_offset", g.step_offset, 0, 1.0);
+  g.max_step_tilt = w.number("max_step_tilt", g.max_step_tilt, 0, 1.0);
+  g.step_tolerance = w.number("step_tolerance", g.step_tolerance, 0, kInf);
   w.finish();
 }
 
@@ -56,13 +60,35 @@ Command WallSlideController::update(double t, const Measurement& y, const Setpoi
   const double s_theta = std::sin(y.contact_pitch), c_theta = std::cos(y.contact_pitch);
   const double tip_z = y.z - r_ * s_theta, tip_z_rate = y.vz - r_ * c_theta * y.contact_pitch_rate;  // W3
   const double theta_hold = vertical ? -std::atan(tip_weight_ / std::max(sp.force, 0.1)) : 0.0;       // W7's first term
-  if (brake_(t) >= g_.release_below) {
+  const bool stepping = vertical && g_.step_gain > 0;
+  const bool released = brake_(t) < g_.release_below;
+  if (!released || stepping) {
     if (!vertical) return inner_->update(t, y, sp);
+    const double error = sp.altitude - tip_z;  // W10: the step's tilt, towards the target
+    const double step = !stepping || std::abs(error) <= g_.step_tolerance
+                            ? 0.0
+                            : -std::copysign(std::min(g_.step_offset + g_.step_gain * std::abs(error), g_.max_step_tilt), error);
     Setpoints held = sp;
-    held.altitude = tip_z + r_ * std::sin(theta_hold);  // W9: ride at the angle that carries the tip
-    return inner_->update(t, y, held);
+    held.altitude = tip_z + r_ * std::sin(theta_hold + step);  // W9: ride at the angle that carries the tip
+    if (!released) return inner_->update(t, y, held);
+    Command c = inner_->update(t, y, held);
+    slide_along(y, sp, c);
+    return c;
   }
   Command c = inner_->update(t, y, sp);
+  slide_along(y, sp, c);
+  if (vertical) {
+    const double lift = g_.vertical_kp * (sp.altitude - tip_z) - g_.vertical_kd * tip_z_rate;
+    const double theta_sp = theta_hold + std::clamp(lift, -g_.max_contact_pitch, g_.max_contact_pitch);  // W7
+    const double hold = g_.contact_pitch_kp * (theta_sp - y.contact_pitch) - g_.contact_pitch_kd * y.contact_pitch_rate;
+    const double tilt = std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1);
+    c.thrust = (weight_ + std::clamp(hold, -0.4 * weight_, 0.4 * weight_)) / tilt;  // W8
+  }
+  return c;
+}
+
+void WallSlideController::slide_along(const Measurement& y, const Setpoints& sp, Command& c) const {
+  const double s_theta = std::sin(y.contact_pitch), c_theta = std::cos(y.contact_pitch);
   const double s_psi = std::sin(y.contact_yaw), c_psi = std::cos(y.contact_yaw);
   const double tilt = std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1);
   const double tip = y.y + r_ * c_theta * s_psi;                                                                       // W1
@@ -70,13 +96,6 @@ Command WallSlideController::update(double t, const Measurement& y, const Setpoi
   const double roll_sp = -std::clamp(g_.kp * (sp.lateral - tip) - g_.kd * tip_rate, -g_.max_roll, g_.max_roll);  // W4
   c.torque_roll = g_.roll_kp * (roll_sp - y.roll) - g_.roll_kd * y.roll_rate;                                   // W5
   c.torque_yaw = -(g_.yaw_kp * y.contact_yaw + g_.yaw_kd * y.contact_yaw_rate) / tilt;                          // W6
-  if (vertical) {
-    const double lift = g_.vertical_kp * (sp.altitude - tip_z) - g_.vertical_kd * tip_z_rate;
-    const double theta_sp = theta_hold + std::clamp(lift, -g_.max_contact_pitch, g_.max_contact_pitch);  // W7
-    const double hold = g_.contact_pitch_kp * (theta_sp - y.contact_pitch) - g_.contact_pitch_kd * y.contact_pitch_rate;
-    c.thrust = (weight_ + std::clamp(hold, -0.4 * weight_, 0.4 * weight_)) / tilt;  // W8
-  }
-  return c;
 }
 
 }  // namespace wallpush

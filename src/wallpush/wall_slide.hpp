@@ -39,6 +39,19 @@
 //     z_tip + r S(-atan(m_e g / F_sp))                                       (W9)
 //   so the vehicle always rides at the angle that carries the tip's weight and the release
 //   finds the tip balanced (released at Theta = 0, an unsupported tip falls at ~g).
+//   W7-W8 do not carry the tip up (spring3d/README.md): with the tip sliding, a thrust change dT
+//   (body pitch p, tan p ~ F / (M g)) compresses the arm by S_p dT, which pushes the tip up by
+//   S_p |S_Theta| dT: at the balance (|S_Theta| ~ m_e g / F) the tip accelerates by about as
+//   much as the vehicle (C_p dT / M), so the thrust has no first-order authority over Theta.
+//   With the brake on the tip is held and the thrust turns the vehicle about it as usual.
+// Stepping (spring3d, `step_gain` > 0; W7-W8 off): the brake is released in short pulses (the
+//   scenario's schedule), and the contact controller rides the vehicle at the tilted angle
+//     e = z_sp - z_tip;  tilt = 0 if |e| <= step_tolerance, else
+//     tilt = -sgn(e) min(step_offset + step_gain |e|, max_step_tilt)                        (W10)
+//     altitude setpoint = z_tip + r S(-atan(m_e g / F_sp) + tilt)   (W9 with W10's tilt)
+//   both with the brake on and released; W1-W6 act while released. Tilted below the tip
+//   (tilt < 0), the arm pushes the tip up by about C |tilt|; with the brake on the tip holds,
+//   released it slides up until the brake stops it; the step shrinks with e.
 // The pitch torque stays the contact controller's (eq. 27: the force), and so does the thrust
 // along the wall only (spring2d).
 // On the planar spring2d plant (seen from above: no height) W7-W8 are off (`vertical` false)
@@ -74,6 +87,10 @@ struct WallSlideConfig {
   double max_contact_pitch = 0.05;  ///< largest |W7 tilt| while sliding, rad
   double contact_pitch_kp = 400;   ///< W8 contact-pitch stiffness while sliding, N/rad (> M C / m_e: see the header)
   double contact_pitch_kd = 20;    ///< W8 damping, N s/rad
+  double step_gain = 0;        ///< W10 stepping up/down the wall: step tilt per m of vertical tip error, rad/m; 0: off (W7-W8)
+  double step_offset = 0.1;    ///< W10 tilt at zero error (beyond the released cone, mu_s), rad
+  double max_step_tilt = 0.2;  ///< largest |W10 tilt|, rad
+  double step_tolerance = 0.002;  ///< W10 tilt is 0 within this vertical tip error, m
 };
 
 /// Reads the optional `wall_slide:` block of a plant's keys into `cfg` (enabled when present),
@@ -86,8 +103,8 @@ void read_wall_slide(const MapReader& root, WallSlideConfig& cfg);
 std::unique_ptr<Controller> make_wall_slide(const Scenario& s, const WallSlideConfig& cfg, const Schedule& brake,
                                             bool vertical);
 
-/// The wall-slide controller (W1-W7): the contact controller `inner` while mu_s(t) >=
-/// release_below, the released-brake slide law otherwise.
+/// The wall-slide controller (W1-W10): the contact controller `inner` while mu_s(t) >=
+/// release_below (W9, W10), the released-brake slide law otherwise (W1-W8, or W1-W6 and W10).
 class WallSlideController : public Controller {
  public:
   /// `inner`: the contact controller to wrap; `arm_length`: r, m; `model`: the controller's
@@ -106,6 +123,9 @@ class WallSlideController : public Controller {
   double tip_weight_, weight_;  ///< m_e g and (m + m_e) g of the model, N; NaN: W7-W8 off
   WallSlideConfig g_;
   Schedule brake_;
+
+  /// W1-W6: roll moves the vehicle along the wall, the yaw torque holds contact yaw (into `c`).
+  void slide_along(const Measurement& y, const Setpoints& sp, Command& c) const;
 };
 
 }  // namespace wallpush

@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim2d/helpers.hpp"
@@ -380,32 +382,117 @@ TEST(Spring3dPlant, AFallingForceSlipsTheTipDownAtTheStaticBound) {
   EXPECT_NEAR(o.slip_direction, -std::numbers::pi / 2, 0.05);  // down the wall
 }
 
+/// What a wall-traversal run did: where the tip ended, how far it moved after the brake was
+/// engaged for good (from `engaged_at`, s), the last time it slid (s), how many rows it was
+/// lifted, lift_off_events / time_lifted (s) of the summary, and the rows written (fewer than
+/// the duration's when the run diverged).
+struct Traversal {
+  double y = 0, z = 0, moved_after = 0, last_slid = 0, lifted_rows = 0, lift_offs = 0, time_lifted = 0;
+  std::size_t rows = 0;
+};
+
+Traversal traverse(const std::string& file, double engaged_at, std::vector<std::string> sets = {}) {
+  RunSummary r;
+  const Capture c = run(file, std::move(sets), &r);
+  const int t = c.col("t"), ey = c.col("ee_y"), ez = c.col("ee_z"), stick = c.col("stick"), contact = c.col("contact");
+  Traversal out;
+  out.rows = c.rows.size();
+  if (c.rows.empty()) return out;
+  out.y = c.rows.back()[ey];
+  out.z = c.rows.back()[ez];
+  const std::vector<double>* engaged = nullptr;
+  for (const auto& row : c.rows) {
+    if (row[contact] != 1) ++out.lifted_rows;
+    if (row[stick] == 0) out.last_slid = std::max(out.last_slid, row[t]);
+    if (row[t] >= engaged_at) {
+      if (!engaged) engaged = &row;
+      out.moved_after = std::max(out.moved_after, std::hypot(row[ey] - (*engaged)[ey], row[ez] - (*engaged)[ez]));
+    }
+  }
+  for (const auto& [k, v] : r.plant_metrics) {
+    if (k == "lift_off_events") out.lift_offs = v;
+    if (k == "time_lifted") out.time_lifted = v;
+  }
+  std::printf("%s: tip at (%.5f, %.5f) m, moved %.3g m after %.1f s, last slid at %.3f s, %g lift-offs for %.3f s\n",
+              file.c_str(), out.y, out.z, out.moved_after, engaged_at, out.last_slid, out.lift_offs, out.time_lifted);
+  return out;
+}
+
 TEST(Spring3dTraversal, SidewaysLandsAndHolds) {
   // Issue 13 point 5 (the sideways part): spring3d-wall-traversal.yaml releases the brake at
   // 2.5 s, slides the tip 0.3 m along the wall and engages the brake at 7 s. The tip must end
   // within 1 cm of 0.3 m (measured: 2.3 mm) and not move after the brake is engaged (from 7.2 s
   // on: less than 1 um; measured: 0). The height loop (W7) lets it rise 5.8 cm while sliding:
   // asserted below 10 cm so that a change shows, not claimed as a result.
-  Capture c = run("spring3d-wall-traversal.yaml", {});
-  const int t = c.col("t"), ey = c.col("ee_y"), ez = c.col("ee_z"), stick = c.col("stick"), contact = c.col("contact");
-  ASSERT_GT(c.rows.size(), 1000u);
-  const auto& end = c.rows.back();
-  std::printf("traversal: tip at y = %.5f m (target 0.3), z = %.4f m\n", end[ey], end[ez]);
-  EXPECT_NEAR(end[ey], 0.3, 0.01);
-  EXPECT_LT(std::abs(end[ez]), 0.10);
-  double moved_after = 0, slid = 0;
-  const std::vector<double>* engaged = nullptr;
-  for (const auto& row : c.rows) {
-    EXPECT_EQ(row[contact], 1) << "at t = " << row[t];
-    if (row[stick] == 0) slid = std::max(slid, row[t]);
-    if (row[t] >= 7.2) {
-      if (!engaged) engaged = &row;
-      moved_after = std::max(moved_after, std::hypot(row[ey] - (*engaged)[ey], row[ez] - (*engaged)[ez]));
+  const Traversal r = traverse("spring3d-wall-traversal.yaml", 7.2);
+  EXPECT_EQ(r.rows, 1201u);  // 12 s at 100 Hz: it ran to the end
+  EXPECT_NEAR(r.y, 0.3, 0.01);
+  EXPECT_LT(std::abs(r.z), 0.10);
+  EXPECT_EQ(r.lifted_rows, 0);  // never off the wall
+  EXPECT_GT(r.last_slid, 5.0);  // it did slide while released
+  EXPECT_LT(r.last_slid, 7.2);  // and not after the brake
+  EXPECT_LT(r.moved_after, 1e-6);
+}
+
+TEST(Spring3dTraversal, UpLandsAndHolds) {
+  // Issue 13 point 5 (up): spring3d-wall-traversal-up.yaml steps the tip 0.3 m up the wall in
+  // eleven 0.25 s brake releases (W10, stick-slip). Measured: the tip ends 1.5 mm below 0.3 m,
+  // 0 m sideways, moves 0 m after the brake is engaged for good (last release ends at 6.75 s;
+  // checked from 7.2 s), lifts off 6 times for 12 ms in all, each just after the brake stops a
+  // moving tip. Asserted: within 1 cm, < 0.1 mm after, at most 30 ms lifted. No disturbance, so
+  // the seed changes nothing (seeds 1-4 gave the same figures).
+  // Power: the same brake schedule with W10 off (step_gain 0: W7-W8 in each release) does not
+  // climb: the tip falls and the run diverges at 6.6 s (measured), so the landing is W10's.
+  const Traversal r = traverse("spring3d-wall-traversal-up.yaml", 7.2);
+  EXPECT_EQ(r.rows, 1201u);  // 12 s at 100 Hz: it ran to the end
+  EXPECT_NEAR(r.z, 0.3, 0.01);
+  EXPECT_NEAR(r.y, 0.0, 0.01);
+  EXPECT_GT(r.last_slid, 4.5);  // it slid in several releases (the last slip: 5.19 s, measured)
+  EXPECT_LT(r.last_slid, 7.0);  // and not after the brake
+  EXPECT_LT(r.moved_after, 1e-4);
+  EXPECT_LE(r.time_lifted, 0.03);
+  const Traversal off = traverse("spring3d-wall-traversal-up.yaml", 7.2, {"wall_slide.step_gain=0"});
+  EXPECT_GT(std::abs(off.z - 0.3), 0.05);
+}
+
+TEST(Spring3dTraversal, DiagonalLandsAndHolds) {
+  // Issue 13 point 5 (diagonal): spring3d-wall-traversal-diagonal.yaml moves the tip 0.3 m at 45
+  // degrees, to (0.3/sqrt2, 0.3/sqrt2) = (0.2121, 0.2121) m, in the eleven releases of the up
+  // scenario, roll pushing it sideways (W4-W6) and W10 up. Measured: it ends at (0.2069,
+  // 0.2164) m, 6.7 mm from the target, moves 0 m after the brake is engaged for good, and lifts
+  // off 18 times for 53 ms in all, after the brake stops a moving tip. Asserted: within 1 cm,
+  // < 0.1 mm after, at most 80 ms lifted.
+  // Power: with W10 off (step_gain 0) the tip reaches y 0.207 m but slides 0.136 m down
+  // (measured), 35 cm from the target.
+  const double target = 0.3 / std::numbers::sqrt2;
+  const Traversal r = traverse("spring3d-wall-traversal-diagonal.yaml", 7.2);
+  EXPECT_EQ(r.rows, 1201u);  // 12 s at 100 Hz: it ran to the end
+  EXPECT_LT(std::hypot(r.y - target, r.z - target), 0.01);
+  EXPECT_GT(r.last_slid, 6.0);
+  EXPECT_LT(r.last_slid, 7.0);
+  EXPECT_LT(r.moved_after, 1e-4);
+  EXPECT_LE(r.time_lifted, 0.08);
+  const Traversal off = traverse("spring3d-wall-traversal-diagonal.yaml", 7.2, {"wall_slide.step_gain=0"});
+  EXPECT_GT(std::hypot(off.y - target, off.z - target), 0.1);
+}
+
+TEST(Spring3dTraversal, StepKeysAreStrict) {
+  // W10's keys: a bad value or a misspelt key is refused at load, the message naming the key.
+  const std::string up = sim2d::test::scenario_path("spring3d-wall-traversal-up.yaml");
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"wall_slide.step_gain=-1", "step_gain"},
+           {"wall_slide.step_offset=abc", "step_offset"},
+           {"wall_slide.max_step_tilt=2", "max_step_tilt"},
+           {"wall_slide.step_tolerance=-0.1", "step_tolerance"},
+           {"wall_slide.step_gian=1", "step_gian"}}) {
+    try {
+      load_scenario(up, {set});
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
-  EXPECT_GT(slid, 5.0);  // it did slide while released
-  EXPECT_LT(slid, 7.2);  // and not after the brake
-  EXPECT_LT(moved_after, 1e-6);
+  EXPECT_NO_THROW(load_scenario(up, {}));
 }
 
 TEST(Spring3dPlant, AStuckTipAtNinetyPercentOfTheConeDoesNotMoveForAMinute) {

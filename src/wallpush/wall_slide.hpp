@@ -87,7 +87,7 @@ struct WallSlideConfig {
   double max_contact_pitch = 0.05;  ///< largest |W7 tilt| while sliding, rad
   double contact_pitch_kp = 400;   ///< W8 contact-pitch stiffness while sliding, N/rad (> M C / m_e: see the header)
   double contact_pitch_kd = 20;    ///< W8 damping, N s/rad
-  double step_gain = 0;        ///< W10 stepping up/down the wall: step tilt per m of vertical tip error, rad/m; 0: off (W7-W8)
+  double step_gain = 0;        ///< W10 stepping in height: step tilt per m of vertical tip error, rad/m; 0: off (W7-W8)
   double step_offset = 0.1;    ///< W10 tilt at zero error (beyond the released cone, mu_s), rad
   double max_step_tilt = 0.2;  ///< largest |W10 tilt|, rad
   double step_tolerance = 0.002;  ///< W10 tilt is 0 within this vertical tip error, m

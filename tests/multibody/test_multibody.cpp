@@ -113,6 +113,33 @@ TEST(MultibodyPlant, StaticBalanceOfEq11) {
   }
 }
 
+TEST(MultibodyModel, ClosedFormSolveIsTheLdltOfTheAssembledMassMatrix) {
+  // (M15)-(M18) against (M14): the plant's closed form and the L D L^T of M assembled entry by
+  // entry from the dot products of (M7), at 2000 random states (angles within 1.2 rad, rates
+  // 4 rad/s), thrusts and torques, on a vehicle with three distinct inertias. An entry of M
+  // that the closed form got wrong (a dropped coupling, a sign) moves q'' by far more than the
+  // 1e-10 relative tolerance (rounding: about 1e-14).
+  VehicleParams v;
+  const MultibodyCoefficients<double> c = multibody_coefficients(v);
+  ASSERT_GT(std::abs(c.inertia_yaw - c.inertia_roll), 1e-3 * c.inertia_yaw);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> angle(-1.2, 1.2), rate(-4, 4), torque(-0.5, 0.5), thrust(0, 30);
+  double worst = 0;
+  for (int n = 0; n < 2000; ++n) {
+    std::array<double, kMultibodyStateSize> x;
+    for (int i = 0; i < kMultibodyStateSize; ++i) x[i] = i % 2 == 0 ? angle(rng) : rate(rng);
+    const auto k = multibody_body_kinematics<double>(x, c.contact_distance);
+    const auto s = multibody_body_system<double>(x, thrust(rng), torque(rng), torque(rng), torque(rng), c, k);
+    const std::array<double, 4> ref = ldlt4_solve(ldlt4_factor(s.M), s.f);
+    const std::array<double, 4> q = multibody_solve<double>(s, c, k);
+    double scale = 0;
+    for (double r : ref) scale = std::max(scale, std::abs(r));
+    for (int i = 0; i < 4; ++i) worst = std::max(worst, std::abs(q[i] - ref[i]) / scale);
+  }
+  std::printf("closed form against L D L^T: largest relative difference %.2e\n", worst);
+  EXPECT_LT(worst, 1e-10);
+}
+
 TEST(MultibodyPlant, InitialStateMeasuresTheRigidStatesAngles) {
   const VehicleParams v;
   const MultibodyPlant plant(v, Integrator::euler);

@@ -46,6 +46,25 @@
 //         F_b = T e_z - m g b1   (cross products commute with the rotation R^T)
 //   (M14) M = L D L^T (no square roots: M is symmetric positive definite), then
 //         L y = f, D z = y, L^T q'' = z;   a_com = R (q1'' Jb_1 + q2'' Jb_2 + a_b), F_wall = R (F_b - m a_com,b).
+//         (spring3d's system, several right-hand sides; the plant and its kernel solve by M15-M18.)
+// The structure of M (body frame, b3 = [C_s, 0, S_s], b4 = e_y, I = diag(I_r, I_p, I_y)), which
+// the plant's solve uses instead of M14 (one reciprocal and one division by I_p, no M formed):
+//   (M15) Jv_1 . Jv_1 = r^2 (1 - (e_z . u)^2) = r^2 C_Theta^2, Jv_1 . Jv_2 = 0, Jv_2 . Jv_2 = r^2 (a2 . u = 0):
+//         m Jv_i . Jv_j = A diag(C_Theta^2, 1), A = m r^2, P = I_r I_y (per vehicle);
+//         M_34 = b3 . I e_y = 0, M_44 = I_p, M_i4 = I_p b_i,y (i = 1, 2).
+//   (M16) s'' first (row 4): s'' = f_4 / I_p - b1_y q1'' - b2_y q2''; in rows 1-3 it removes
+//         I_p b_i,y b_j,y from M_ij and b_i,y f_4 from f_i:
+//         f'_i = b_i,x tq_x + b_i,z tq_z + Jb_i . F  (tq = tau_b - I alpha_b - w x I w, F = F_b - m a_b:
+//         f_i = b_i . tq + Jb_i . F of M7), eps = f_3 = C_s tq_x + S_s tq_z;
+//         in the xz plane with e = (C_s, S_s), n = (-S_s, C_s): E = e.Ie = I_r C_s^2 + I_y S_s^2,
+//         K = e.In = (I_y - I_r) S_s C_s, and (b_i . n) = c_i: c_1 = C_rho C_Theta, c_2 = -S_rho,
+//         (b_i . e) = a_i . u: -S_Theta, 0;  M_i3 = E (b_i . e) + K c_i: M_13 = K c_1 - E S_Theta, M_23 = K c_2.
+//   (M17) rho'' next (row 3): Schur complement of E, I' - I'e e^T I' / E = (det I' / E) n n^T
+//         (I' = diag(I_r, I_y), det I' = P), so with G_i = E f'_i - M_i3 eps
+//         E M'' = A E diag(C_Theta^2, 1) + P c c^T,  det(E M'') = D = A E C_Theta^2 (A E + P),
+//         q1'' = ((A E + P c_2^2) G_1 - P c_1 c_2 G_2) / D,  q2'' = ((A E C_Theta^2 + P c_1^2) G_2 - P c_1 c_2 G_1) / D;
+//         1 / D and 1 / E from one reciprocal rho = 1 / (D E): 1 / D = rho E, 1 / E = rho D.
+//   (M18) rho'' = (eps - M_13 q1'' - M_23 q2'') / E, then s'' by M16.
 // The report's model (rigid_model.hpp, eqs. 8, 15, 18) is (M7) with the Euler kinematic
 // coupling of roll and contact yaw, the inertia projections and the moment of the pushing
 // force about the contact point dropped.
@@ -116,6 +135,7 @@ struct MultibodyBodyKinematics {
   Vec3<T> b1, b2, b3;        ///< joint axes 1-3 in the body frame (b4 = e_y) (M12)
   Vec3<T> pb;                ///< centre of mass in the body frame, m (M12)
   Vec3<T> w1, w2, w3, w;     ///< partial angular velocities in the body frame, rad/s (M13)
+  T sT, cT, sR;              ///< S_Theta, C_Theta, S_rho (C_rho = b2[1], C_s = b3[0], S_s = b3[2]): what M15-M18 read
 };
 
 /// R's last row, the vertical in the body frame b1 of (M12), from the sines and cosines of
@@ -134,6 +154,7 @@ template <class T, class X>
 MultibodyBodyKinematics<T> multibody_body_kinematics(const X& x, const T& r, const T& sT, const T& cT, const T& sR,
                                                      const T& cR, const T& sS, const T& cS) {
   MultibodyBodyKinematics<T> k;
+  k.sT = sT, k.cT = cT, k.sR = sR;
   k.b1 = vehicle_vertical_in_body(sT, cT, sR, cR, sS, cS);
   k.b2 = {sS * sR, cR, -(cS * sR)};
   k.b3 = {cS, T(0), sS};
@@ -241,6 +262,8 @@ struct MultibodyBodySystem {
   Vec3<T> Jb[2];    ///< Jb_1, Jb_2 of (M13), m (Jb_3 = Jb_4 = 0)
   Vec3<T> a_b;      ///< velocity-dependent part of a_com in the body frame, m/s^2 (M13)
   Vec3<T> F_b;      ///< thrust and weight in the body frame, T e_z - m g b1, N (M13)
+  Vec3<T> torque;   ///< tau_b - I alpha_b - w x I w in the body frame, N m (f_i = b_i . torque + Jb_i . force)
+  Vec3<T> force;    ///< F_b - m a_b in the body frame, N
 };
 
 /// (M7), (M13): the system M q'' = f in the body frame, for thrust T (N) and body torques (N m).
@@ -278,6 +301,8 @@ MultibodyBodySystem<T> multibody_body_system(const X& x, const T& thrust, const 
   const T mg = c.mass * c.gravity;
   s.F_b = {-mg * k.b1[0], -mg * k.b1[1], thrust - mg * k.b1[2]};
   const Vec3<T> Fb{s.F_b[0] - c.mass * s.a_b[0], s.F_b[1] - c.mass * s.a_b[1], s.F_b[2] - c.mass * s.a_b[2]};
+  s.torque = torque_b;
+  s.force = Fb;
   // (M7): M_ij = m Jb_i . Jb_j + b_i . I b_j (the first term for i, j < 2 only), f_i.
   const Vec3<T>& b1 = k.b1;
   const Vec3<T>& b2 = k.b2;
@@ -358,14 +383,45 @@ std::array<T, 4> ldlt4_solve(const Ldlt4<T>& F, const T (&f)[4]) {
   return q;
 }
 
-/// (M7) in the body frame (M12)-(M14): q'' and the centre of mass acceleration in the body frame.
+/// (M15)-(M18): q'' = M^-1 f of the body system s by the closed form of M's structure (what
+/// ldlt4_factor, ldlt4_solve give, without forming M; the equations in the formula block).
+template <class T>
+std::array<T, 4> multibody_solve(const MultibodyBodySystem<T>& s, const MultibodyCoefficients<T>& c,
+                                 const MultibodyBodyKinematics<T>& k) {
+  const T &sT = k.sT, &cT = k.cT, &sR = k.sR, &cR = k.b2[1], &cS = k.b3[0], &sS = k.b3[2];
+  const T Ir = c.inertia_roll, Iy = c.inertia_yaw;
+  // (M15) the constants of the vehicle and the arm.
+  const T A = c.mass * c.contact_distance * c.contact_distance, P = Ir * Iy;
+  // (M16) E, K; eps = f_3; the pitch axis eliminated: f'_1, f'_2.
+  const T E = Ir * cS * cS + Iy * sS * sS, K = (Iy - Ir) * sS * cS;
+  const T eps = cS * s.torque[0] + sS * s.torque[2];
+  const T f0 = k.b1[0] * s.torque[0] + k.b1[2] * s.torque[2] + dot(s.Jb[0], s.force);
+  const T f1 = k.b2[0] * s.torque[0] + k.b2[2] * s.torque[2] + dot(s.Jb[1], s.force);
+  // (M17) the roll axis eliminated: M_13, M_23, G = E g, the 2x2 system E M'' q = G.
+  const T c1 = cR * cT, c2 = -sR;
+  const T M02 = K * c1 - E * sT, M12 = K * c2;
+  const T G0 = E * f0 - M02 * eps, G1 = E * f1 - M12 * eps;
+  const T AE = A * E;
+  const T Pc12 = P * c1 * c2;
+  const T D = AE * (cT * cT) * (AE + P);
+  const T rho = T(1) / (D * E);  // one reciprocal for 1 / D = rho E and 1 / E = rho D
+  std::array<T, 4> q;
+  q[0] = ((AE + P * c2 * c2) * G0 - Pc12 * G1) * (rho * E);
+  q[1] = ((AE * (cT * cT) + P * c1 * c1) * G1 - Pc12 * G0) * (rho * E);
+  // (M18) back substitution: rho'', then s''.
+  q[2] = (eps - M02 * q[0] - M12 * q[1]) * (rho * D);
+  q[3] = s.torque[1] / c.inertia_pitch - k.b1[1] * q[0] - k.b2[1] * q[1];
+  return q;
+}
+
+/// (M7) in the body frame (M12), (M13), solved by (M15)-(M18): q'' and the centre of mass acceleration in the body frame.
 template <class T, class X>
 MultibodyAccelerations<T> multibody_body_accelerations(const X& x, const T& thrust, const T& tau_x, const T& tau_y,
                                                        const T& tau_z, const MultibodyCoefficients<T>& c,
                                                        const MultibodyBodyKinematics<T>& k) {
   const MultibodyBodySystem<T> s = multibody_body_system<T>(x, thrust, tau_x, tau_y, tau_z, c, k);
   MultibodyAccelerations<T> out;
-  out.qdd = ldlt4_solve(ldlt4_factor(s.M), s.f);
+  out.qdd = multibody_solve<T>(s, c, k);
   #pragma GCC unroll 4
   for (int i = 0; i < 3; ++i) out.a_com[i] = out.qdd[0] * s.Jb[0][i] + out.qdd[1] * s.Jb[1][i] + s.a_b[i];
   return out;

@@ -41,10 +41,17 @@ class RigidPlant {
     return State(derivative_of(to_array(x), u, w).data());
   }
 
-  /// One step of length h (s) with u and w held constant.
-  State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
-    const auto f = [&](const Array& xs) __attribute__((always_inline)) { return derivative_of(xs, u, w); };
-    return State(integrate_step(integrator_, to_array(x), f, h).data());
+  /// One step of length h (s) with u and w held constant. Euler (the report's) is written out on
+  /// the state itself, x+_i = x_i + h f_i(x) (integrator.hpp's formula, the same bits), and
+  /// inlined into the loop so that the state stays in registers (no copy through memory, whose
+  /// narrow stores and wide loads stall store forwarding); RK4 goes through integrate_step.
+  [[gnu::always_inline]] State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
+    if (integrator_ != Integrator::euler) return step_rk4(x, u, w, h);
+    const double wa[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
+    State out;
+    rigid_derivative(x, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, wa, coeff_,
+                     [&](int i, double v) { out[i] = x[i] + h * v; });
+    return out;
   }
 
   /// What a controller measures: the angles and rates, body yaw = contact yaw (the arm is fixed
@@ -69,6 +76,11 @@ class RigidPlant {
 
  private:
   using Array = std::array<double, kRigidStateSize>;
+  /// One RK4 step (integrate_step), out of the loop's line.
+  [[gnu::noinline]] State step_rk4(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
+    const auto f = [&](const Array& xs) __attribute__((always_inline)) { return derivative_of(xs, u, w); };
+    return State(integrate_step(Integrator::rk4, to_array(x), f, h).data());
+  }
   static Array to_array(const State& x) {
     Array a;
     for (int i = 0; i < kRigidStateSize; ++i) a[i] = x[i];

@@ -162,6 +162,15 @@ std::string first_non_finite(const Measurement& y);
 /// The first non-finite field of a command or wall force ("" when all are finite).
 std::string first_non_finite(const Command& u);
 std::string first_non_finite(const WallForce& f);
+/// True when every field is finite: the loop's check at each controller update, which names
+/// the field (first_non_finite, a string) only when one is not.
+inline bool all_finite(const Command& u) {
+  return std::isfinite(u.thrust) && std::isfinite(u.torque_roll) && std::isfinite(u.torque_pitch) &&
+         std::isfinite(u.torque_yaw);
+}
+inline bool all_finite(const WallForce& f) {
+  return std::isfinite(f.normal) && std::isfinite(f.lateral) && std::isfinite(f.vertical);
+}
 
 /// Names of the common time-series columns (before the plant's own).
 std::vector<std::string> common_columns();
@@ -262,6 +271,8 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   // Steps until the next controller update and the next row (counters, not k % n: a division
   // per step is a tenth of a rigid step's cost).
   std::int64_t to_update = 0, to_row = 0;
+  // The running maxima in locals (registers), into the summary after the loop.
+  double max_yaw = 0, max_roll = 0, max_cp = 0;
   for (; k < n_steps; ++k) {
     const double t = static_cast<double>(k) * h;
     const bool update = to_update == 0, record = sink && n_out && to_row == 0;
@@ -283,8 +294,8 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
         fail("exception of unknown type", t, "controller " + controller.name());
         break;
       }
-      if (const std::string bad = first_non_finite(cmd); !bad.empty()) {
-        fail("controller output " + bad, t, "controller " + controller.name());
+      if (!all_finite(cmd)) {
+        fail("controller output " + first_non_finite(cmd), t, "controller " + controller.name());
         break;
       }
       u = mixer.deliver(cmd, &saturated);
@@ -296,8 +307,8 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     }
     if (update || record) {
       const WallForce f = plant.wall_force(x, u);
-      if (const std::string bad = first_non_finite(f); !bad.empty()) {
-        fail(bad, t, plant_label<P>());
+      if (!all_finite(f)) {
+        fail(first_non_finite(f), t, plant_label<P>());
         break;
       }
       if (update) add_force(f);
@@ -317,9 +328,9 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     if constexpr (kCached) a = plant.angles(x, cache);
     else a = plant.angles(x);
     const double a_yaw = std::abs(a.contact_yaw), a_roll = std::abs(a.roll), a_cp = std::abs(a.contact_pitch);
-    s.max_abs_contact_yaw = std::max(s.max_abs_contact_yaw, a_yaw);
-    s.max_abs_roll = std::max(s.max_abs_roll, a_roll);
-    s.max_abs_contact_pitch = std::max(s.max_abs_contact_pitch, a_cp);
+    max_yaw = std::max(max_yaw, a_yaw);
+    max_roll = std::max(max_roll, a_roll);
+    max_cp = std::max(max_cp, a_cp);
     if (track_settling && t1 >= t_change && std::abs(a.contact_yaw - yaw_after) > band) last_outside = t1;
     if (!P::finite(x)) {
       fail(state_fault(x), t1, plant_label<P>());
@@ -335,6 +346,9 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
       break;
     }
   }
+  s.max_abs_contact_yaw = max_yaw;
+  s.max_abs_roll = max_roll;
+  s.max_abs_contact_pitch = max_cp;
   s.steps = k;
   s.simulated_time = static_cast<double>(k) * h;
   if (s.stable && !s.interrupted) {

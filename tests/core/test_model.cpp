@@ -132,6 +132,46 @@ TEST(RigidPlant, Rk4IsFourthOrderAndEulerFirst) {
   EXPECT_NEAR(std::log2(e_eu_1 / e_eu_2), 1.0, 0.1);
 }
 
+// The Euler step, written out on the state and inlined into the loop, is integrator.hpp's
+// x+ = x + h f(x) to the bit (f from derivative(), the array path RK4 and the kernel use), and
+// within 1e-12 of the same step with f evaluated from eqs. 8, 15, 18 by std::sin and std::cos
+// (fast_sincos is within 2 ulp of them): a wrong index or a lost disturbance term fails both.
+TEST(RigidPlant, EulerStepIsXPlusHTimesTheDerivativeToTheBit) {
+  const VehicleParams v;
+  const RigidPlant p(v, Integrator::euler);
+  const auto c = rigid_coefficients(v);
+  const double h = 1e-3;
+  const RigidState xs[] = {state(0.05, -0.3, 0.02, 0.1, 0.01, 0.2, 0.45, -0.05),
+                           state(-0.7, 1.2, -0.4, -0.9, -0.6, 0.8, -1.3, 2.0),
+                           state(2.9, 0, 0.9, 0, 0.95, 0, 1.5, 0)};
+  const Command us[] = {{15.0, 0.02, 0.01, 0.01}, {3.0, -0.4, 0.3, -0.2}};
+  const AngularDisturbance ws[] = {{}, {0.8, -1.1, 2.3, -0.7}};
+  int checked = 0;
+  for (const RigidState& x : xs)
+    for (const Command& u : us)
+      for (const AngularDisturbance& w : ws) {
+        const RigidState got = p.step(x, u, w, h);
+        const RigidState d = p.derivative(x, u, w);
+        const double sp = std::sin(x[kRoll]), cp = std::cos(x[kRoll]), st = std::sin(x[kPitch]),
+                     ct = std::cos(x[kPitch]);
+        const double ref[kRigidStateSize] = {
+            x[kContactYawRate],
+            (-st * u.torque_roll + ct * sp * u.torque_pitch + ct * cp * u.torque_yaw +
+             sp * u.thrust * c.contact_distance) / c.inertia_contact_yaw + w.contact_yaw,
+            x[kContactPitchRate],
+            c.contact_distance * std::cos(x[kContactPitch]) * (cp * ct * u.thrust - c.mass * c.gravity) /
+                    c.inertia_contact_pitch + w.contact_pitch,
+            x[kRollRate], u.torque_roll / c.inertia_roll + w.roll,
+            x[kPitchRate], u.torque_pitch / c.inertia_pitch + w.pitch};
+        for (int i = 0; i < kRigidStateSize; ++i) {
+          EXPECT_EQ(got[i], x[i] + h * d[i]) << "entry " << i;
+          EXPECT_NEAR(got[i], x[i] + h * ref[i], 1e-12 * (1 + std::abs(x[i]))) << "entry " << i;
+          ++checked;
+        }
+      }
+  EXPECT_EQ(checked, 3 * 2 * 2 * kRigidStateSize);
+}
+
 TEST(RigidPlant, MeasurementGeometry) {
   const RigidPlant p(VehicleParams{}, Integrator::euler);
   const Measurement y = p.measure(state(0.3, 0.1, 0.2, -0.05, 0, 0, 0.4, 0));

@@ -678,6 +678,7 @@ py::object fit_py(py::object log, py::object map, py::object vehicle, py::dict o
     else if (name == "free") r.free = texts();
     else if (name == "smoothing") r.smoothing = number();
     else if (name == "slip_threshold") r.slip_threshold = number();
+    else if (name == "discretisation") r.discretisation = text();
     else if (name == "write_vehicle") r.write_vehicle = text();
     else if (name == "out") r.out = text();
     else if (name == "no_plots") no_plots = PyObject_IsTrue(v.ptr()) == 1;
@@ -686,8 +687,8 @@ py::object fit_py(py::object log, py::object map, py::object vehicle, py::dict o
         throw bad("must be a whole number of bytes >= 0, not " + py::repr(v).cast<std::string>());
       r.max_memory = v.cast<std::uint64_t>();
     } else
-      throw bad("is not an option of wallpush.fit (its options: model, params, fix, free, smoothing, slip_threshold, "
-                "max_memory, write_vehicle, out, no_plots)");
+      throw bad("is not an option of wallpush.fit (its options: model, params, fix, free, smoothing, discretisation, "
+                "slip_threshold, max_memory, write_vehicle, out, no_plots)");
   }
   r.plots = !no_plots;
   fit::FitOutcome o;

@@ -54,6 +54,11 @@ void register_fit(CLI::App& app, Commands& cmds) {
   c->add_option("--free", o->free, "Fit a parameter that is fixed by default, e.g. --free thrust_scale; repeatable");
   c->add_option("--write-vehicle", o->write_vehicle, "Write a vehicle YAML with the identified inertias and friction");
   c->add_option("--smoothing", o->smoothing, "Half-width of the acceleration smoothing kernel, s (default 0.05)")->check(CLI::PositiveNumber);
+  c->add_option("--discretisation", o->discretisation,
+                 "How the log's angles came from the accelerations: euler (explicit Euler at the log's period, the "
+                 "simulator's default integrator) or zoh (a continuous plant with held accelerations: a real vehicle); "
+                 "default euler")
+      ->check(CLI::IsMember({"euler", "zoh"}));
   c->add_option("--slip-threshold", o->slip_threshold, "Slip speed above which the end-effector slides, m/s (default 0.01)")->check(CLI::PositiveNumber);
   c->add_option("--max-memory", o->max_memory,
                  "Memory budget of the fit, SIZE in bytes or e.g. 8G: a log whose fit would need more (estimated "

@@ -17,8 +17,8 @@
 //   figures cannot go stale). Each parameter is checked on its own; the four of one experiment
 //   all pass with probability >= 1 - 4 x 0.0091 = 0.963 when calibrated. The seeds are fixed, so
 //   a run's outcome is reproducible (no flaky retries): the probabilities are over the seed set.
-//   Six parameters fail this (kKnownTooNarrow: coverage 87.6-91.3 %); they are held to 90 %, and
-//   the fit flags them in fit.json (interval_too_narrow); why they are not fixed: kKnownTooNarrow.
+//   The parameters of kKnownTooNarrow are held to 90 % instead, and the fit flags them in
+//   fit.json (interval_too_narrow); what was found and fixed, and what is left: kKnownTooNarrow.
 // Run time (Release, this 2-core host, measured as user CPU per seed): rigid 0.36 s, spring
 // inertias 0.75 s, spring friction 0.19 s, multibody (two fits) 0.76 s, synthetic 0.01 s: about
 // 12 CPU minutes for the label, the experiments are separate ctest tests (ctest -j2 runs them side
@@ -87,28 +87,23 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
   for (int n = 20; n < kSeeds; ++n) EXPECT_LT(1 - binomial_at_least(threshold(n), n, 0.90), 0.9) << n;
 }
 
-/// The parameters whose 95 % intervals this experiment found too narrow (measured coverage:
-/// rigid contact pitch 313 / 346, 90.5 %; spring pitch 312 / 346, 90.2 %; spring contact pitch
-/// 316 / 346, 91.3 %; the exact model on the multibody plant: roll 312 (90.2 %), pitch 313
-/// (90.5 %), yaw 303 (87.6 %); each below 319, which a calibrated parameter misses with
-/// probability 0.009). They are held to 90 %: at least kHits90 = 298 hits (P(pass) = 0.991 at 90 %, 0.31 at
-/// 85 %), so they cannot get worse unnoticed; the fit flags them in fit.json
-/// (`interval_too_narrow`, fit_report.hpp, checked below) and fit/README.md says so.
-/// Why the weaker check is kept (measured on seeds 1-80 rigid, 1-41 multibody, with the figures
-/// each experiment now prints: mean error / its sd over the seeds, and that sd / the mean
-/// reported std). The report's model (scales fixed: one moment per axis, just identified, so
-/// Windmeijer's correction of the two-step covariance is zero and the estimate is exactly
-/// I - I0 = -m(I0) / A): 1, 2 and 4 s blocks give the same std within 1-3 % (S misses no serial
-/// correlation); the errors are biased low and spread more than the reported std says (all 346
-/// rigid seeds: contact pitch -0.24 sd, spread 1.10 x the reported std; pitch -0.17, 1.02;
-/// contact yaw -0.16, 1.01; roll -0.43, 0.95): a bias of the estimate plus an excess spread,
-/// not a covariance term that a documented estimator corrects. The exact model: the error sd is 1.17 (yaw) to 1.24
-/// (pitch) times the reported std (the larger of Ceres' and the block bootstrap's); Windmeijer's
-/// corrected std (tried) is 0.87 times the bootstrap's, so the estimated weight matrix does not
-/// explain it either; 16 moments instead of 32 (tried, 13 seeds) move roll's bias to -1.4 sd.
-/// Without angle and rate noise in the logs (rigid, 25 seeds) the picture stays (roll -0.67 sd,
-/// sd ratios 1.0-1.17): the bias is not the sensor noise's. Until the cause is found, the flag
-/// tells the user.
+/// The parameters whose 95 % intervals this experiment found too narrow, held to 90 %: at least
+/// kHits90 = 298 hits (P(pass) = 0.991 at 90 %, 0.31 at 85 %), so they cannot get worse
+/// unnoticed; the fit flags them in fit.json (`interval_too_narrow`, fit_report.hpp, checked
+/// below) and fit/README.md says so.
+/// Found and fixed: the estimates were biased low (rigid plant, 346 seeds: contact pitch -0.24 sd,
+/// pitch -0.17, contact yaw -0.16, roll -0.43) by the filter pair's discretisation: it took the
+/// log for a continuous plant with held accelerations while the plants integrate explicit Euler,
+/// off by half a sample (inertia_fit.hpp D0-D2; without noise the bias was -1.28 % roll, -1.18 %
+/// contact pitch; test_inertia_fit.cpp TheFilterPairMatchesThePlantsDiscretisation). With the
+/// Euler filter (346 rigid seeds): roll 332 (96.0 %), pitch 327, contact yaw 327 (94.5 %), mean
+/// errors -0.08 to +0.03 sd, error sd 0.95-1.02 x the reported std.
+/// Left: rigid contact pitch 317 / 346 (91.6 %): its bias is gone (-0.03 sd) but its error sd is
+/// 1.10 x the reported std (the spread; 1, 2 and 4 s blocks gave the same std within 1-3 %, so
+/// not serial correlation S misses). The spring plant's pitch and contact pitch and the exact
+/// model's three inertias were measured with the Euler filter on fewer seeds only (spring, 60:
+/// pitch 55, contact pitch 58; multibody, 60: roll 58, pitch 54, yaw 56, error sd 0.89, 1.12,
+/// 1.11 x the reported std) and stay here until a 346-seed run shows 319 hits.
 const std::array<std::string, 6> kKnownTooNarrow{"rigid inertia_contact_pitch", "spring inertia_pitch",
                                                  "spring inertia_contact_pitch", "multibody inertia_roll",
                                                  "multibody inertia_pitch",      "multibody inertia_yaw"};

@@ -4,8 +4,10 @@
 // calibration of the 95 % intervals: test_fit_calibration.cpp (ctest label `calibration`).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "fit_test_util.hpp"
 #include "wallpush/fit/fit_report.hpp"
@@ -39,6 +41,45 @@ TEST(InertiaFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   }
   EXPECT_EQ(r.diagnostics.rank, 4);
   EXPECT_TRUE(r.diagnostics.flat_directions.empty());
+}
+
+/// The relative errors of the four inertias (kInertiaParams order) fitted with `d` to a log
+/// of the identification scenario with no sensor noise and a negligible disturbance (-60 dBW):
+/// what is left is deterministic, the filter pair's discretisation error (inertia_fit.hpp D0-D2).
+std::array<double, 4> noise_free_errors(const std::string& integrator, Discretisation d) {
+  TempDir dir(integrator);
+  Scenario s;
+  SensorModel quiet;
+  quiet.angle_noise = quiet.rate_noise = quiet.force_noise = quiet.position_noise = quiet.slip_velocity_noise = 0;
+  const Log log = test::simulate_lab_log(dir, test::identification_scenario(),
+                                         {"integrator=" + integrator, "disturbance.power_dbw=-60"}, quiet, "log.csv", &s);
+  InertiaFitOptions o;
+  o.discretisation = d;
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s), o);
+  EXPECT_TRUE(r.converged) << r.solver_message;
+  std::array<double, 4> e{};
+  for (std::size_t k = 0; k < 4; ++k) e[k] = at(r, kInertiaParams[k]).value / truth(s, kInertiaParams[k]) - 1;
+  std::printf("noise-free %-5s log, %-5s filter: roll %+.4f %%, pitch %+.4f %%, contact yaw %+.4f %%, contact pitch %+.4f %%\n",
+              integrator.c_str(), d == Discretisation::euler ? "euler" : "zoh", 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
+  return e;
+}
+
+TEST(InertiaFit, TheFilterPairMatchesThePlantsDiscretisation) {
+  // The independent truth: the scenario's inertias. Without noise the estimate's error is the
+  // filter pair's alone. Measured: euler filter on the Euler log within 0.005 % (the zoh filter
+  // -1.28, -0.34, -0.17, -1.18 %); zoh filter on the rk4 log 0.00, 0.00, +0.15, -0.03 % (the
+  // euler filter +1.33, +0.34, +0.32, +1.17 %). The wrong filter's error is a quarter to half of
+  // the realistic log's std (roll 2.9 %, contact pitch 4.7 %), a bias of every seed.
+  const auto euler = noise_free_errors("euler", Discretisation::euler);
+  const auto euler_zoh = noise_free_errors("euler", Discretisation::zoh);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(std::abs(euler[k]), 2e-4) << param_name(kInertiaParams[k]);
+  EXPECT_LT(euler_zoh[0], -0.01);  // roll
+  EXPECT_LT(euler_zoh[3], -0.01);  // contact pitch
+  const auto rk4_zoh = noise_free_errors("rk4", Discretisation::zoh);
+  const auto rk4_euler = noise_free_errors("rk4", Discretisation::euler);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(std::abs(rk4_zoh[k]), 3e-3) << param_name(kInertiaParams[k]);
+  EXPECT_GT(rk4_euler[0], 0.01);
+  EXPECT_GT(rk4_euler[3], 0.01);
 }
 
 TEST(InertiaFit, PlainEquationErrorIsBiasedInClosedLoopTheInstrumentedFitIsNot) {

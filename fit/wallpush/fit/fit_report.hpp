@@ -32,12 +32,14 @@ struct Identification {
 Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& inertia_options = {}, const FrictionFitOptions& friction_options = {});
 
-/// Whether `model`'s 95 % interval of parameter p is known to be too narrow: over the 346 seeds of
-/// tests/fit/test_fit_calibration.cpp it contained the truth less often than a calibrated interval
-/// does with probability 0.99 (319 / 346). The report's model: inertia_contact_pitch (rigid plant
-/// 90.5 %, spring plant 91.3 %) and inertia_pitch (spring plant 90.2 %); the exact model:
-/// inertia_roll, inertia_pitch, inertia_yaw (90.2, 90.5, 87.6 % on the multibody plant). fit.json
-/// says so per parameter (`interval_too_narrow`) and in a warning.
+/// Whether `model`'s 95 % interval of parameter p is known (or not yet shown not) to be too narrow:
+/// over the 346 seeds of tests/fit/test_fit_calibration.cpp it contained the truth less often than
+/// a calibrated interval does with probability 0.99 (319 / 346), or it was last measured so and
+/// its fixed estimator not yet run on all 346. The report's model: inertia_contact_pitch (rigid
+/// plant 91.6 %, with the Euler filter of inertia_fit.hpp D1) and inertia_pitch (spring plant;
+/// 91.7 % on 60 seeds); the exact model: inertia_roll, inertia_pitch, inertia_yaw (96.7, 90.0,
+/// 93.3 % on 60 seeds of the multibody plant). fit.json says so per parameter
+/// (`interval_too_narrow`) and in a warning.
 bool interval_too_narrow(FitModel model, int p);
 
 /// fit.json's content.

@@ -22,6 +22,8 @@ FitOutcome run_fit(const FitRequest& r) {
     throw InputError("", 0, "--smoothing", "must be a positive number of seconds, not " + format_number(r.smoothing));
   if (!(r.slip_threshold > 0 && std::isfinite(r.slip_threshold)))
     throw InputError("", 0, "--slip-threshold", "must be a positive speed in m/s, not " + format_number(r.slip_threshold));
+  if (r.discretisation != "euler" && r.discretisation != "zoh")
+    throw InputError("", 0, "--discretisation", "must be euler or zoh, not '" + r.discretisation + "'");
   FitOutcome o;
   o.vehicle = r.vehicle.empty() ? VehicleParams{} : load_vehicle_file(r.vehicle);
   FitParameters params = default_parameters(o.vehicle, model);
@@ -33,6 +35,7 @@ FitOutcome run_fit(const FitRequest& r) {
   o.log = load_log(r.log, r.map, limits);
   InertiaFitOptions io;
   io.smoothing = r.smoothing;
+  io.discretisation = r.discretisation == "zoh" ? Discretisation::zoh : Discretisation::euler;
   FrictionFitOptions fo;
   fo.slip_threshold = r.slip_threshold;
   std::unique_ptr<OutputDirectory> dir;

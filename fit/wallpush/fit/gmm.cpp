@@ -10,19 +10,29 @@
 #include <numbers>
 #include <cstdint>
 #include <sstream>
+#include <tuple>
 #include <unsupported/Eigen/SpecialFunctions>
 
 #include "wallpush/fit/solver_interrupt.hpp"
 
 namespace wallpush::fit {
 
-Kernel::Kernel(int half, double step) : m(half), h(step) {
+std::pair<double, double> hold_weights(Discretisation d) {
+  return d == Discretisation::euler ? std::pair{1.0, 0.0} : std::pair{0.5, 0.5};
+}
+
+Kernel::Kernel(int half, double step, Discretisation d) : m(half), h(step) {
+  std::tie(w_prev, w_next) = hold_weights(d);
   double sum = 0;
   for (int j = -m; j <= m; ++j) {
     c.push_back(1.0 + std::cos(std::numbers::pi * j / (m + 1)));
     sum += c.back();
   }
   for (double& v : c) v /= sum;
+  for (const double v : c) {
+    c_prev.push_back(v * w_prev);
+    c_next.push_back(v * w_next);
+  }
   w.assign(c.size() + 2, 0.0);
   for (std::size_t j = 0; j < c.size(); ++j) {
     w[j] += c[j] / (h * h);
@@ -34,7 +44,7 @@ Kernel::Kernel(int half, double step) : m(half), h(step) {
 double Kernel::smooth(std::span<const double> x, std::size_t k) const {
   const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
   double acc = 0;
-  for (std::size_t j = 0; j < c.size(); ++j) acc += c[j] * 0.5 * (p[j] + p[j + 1]);
+  for (std::size_t j = 0; j < c.size(); ++j) acc += c_prev[j] * p[j] + c_next[j] * p[j + 1];
   return acc;
 }
 
@@ -45,18 +55,18 @@ void Kernel::smooth(std::span<const double* const> windows, double* out) const {
     const double *p0 = windows[i], *p1 = windows[i + 1], *p2 = windows[i + 2], *p3 = windows[i + 3];
     double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
     for (std::size_t j = 0; j < taps; ++j) {
-      const double cj = c[j] * 0.5;
-      a0 += cj * (p0[j] + p0[j + 1]);
-      a1 += cj * (p1[j] + p1[j + 1]);
-      a2 += cj * (p2[j] + p2[j + 1]);
-      a3 += cj * (p3[j] + p3[j + 1]);
+      const double cp = c_prev[j], cn = c_next[j];
+      a0 += cp * p0[j] + cn * p0[j + 1];
+      a1 += cp * p1[j] + cn * p1[j + 1];
+      a2 += cp * p2[j] + cn * p2[j + 1];
+      a3 += cp * p3[j] + cn * p3[j + 1];
     }
     out[i] = a0, out[i + 1] = a1, out[i + 2] = a2, out[i + 3] = a3;
   }
   for (; i < n; ++i) {
     const double* p = windows[i];
     double acc = 0;
-    for (std::size_t j = 0; j < taps; ++j) acc += c[j] * 0.5 * (p[j] + p[j + 1]);
+    for (std::size_t j = 0; j < taps; ++j) acc += c_prev[j] * p[j] + c_next[j] * p[j + 1];
     out[i] = acc;
   }
 }

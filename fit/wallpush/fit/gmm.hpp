@@ -31,6 +31,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wallpush/fit/inertia_fit.hpp"
@@ -40,15 +41,18 @@
 namespace wallpush::fit {
 
 /// The filter pair of the formula blocks: a raised-cosine kernel c_j (j = -m..m, sum 1) for the
-/// right-hand sides, F[g]_k = sum_j c_j (g_{k+j-1} + g_{k+j}) / 2, and the matching
+/// right-hand sides, F[g]_k = sum_j c_j (w_- g_{k+j-1} + w_+ g_{k+j}), and the matching
 /// second-difference filter for the angles, D2[y]_k = sum_j c_j (y_{k+j+1} - 2 y_{k+j} + y_{k+j-1}) / h^2.
-/// For accelerations held over each sample interval, (y_{i+1} - 2 y_i + y_{i-1}) / h^2 =
-/// (a_{i-1} + a_i) / 2 exactly, so D2[y] = F[y''] with no smoothing error.
+/// The hold weights (w_-, w_+) follow how the log's samples came from the accelerations
+/// (Discretisation, D0-D2 in inertia_fit.hpp), so that D2[y] = F[y''] exactly with no smoothing
+/// error: (1, 0) for explicit Euler, (1/2, 1/2) for a continuous plant with held accelerations.
 struct Kernel {
   int m = 0;
   double h = 0;
+  double w_prev = 1, w_next = 0;  // w_-, w_+ (hold_weights)
   std::vector<double> c, w;  // c: j = -m..m; w = c * [1, -2, 1] / h^2: j = -m-1..m+1
-  Kernel(int half, double step);
+  std::vector<double> c_prev, c_next;  // c * w_-, c * w_+: F's taps on g_{k+j-1} and g_{k+j}
+  Kernel(int half, double step, Discretisation d);
   /// Samples needed on each side of k.
   std::size_t reach() const { return static_cast<std::size_t>(m) + 1; }
   /// F[x](k) (reads k-m-1..k+m).
@@ -64,6 +68,10 @@ struct Kernel {
   /// sum_j c_j (x_{k+j+1} - x_{k+j-1}) / 2h (reads k-m-1..k+m+1): the smoothed rate, 1/s times x's unit.
   double first(std::span<const double> x, std::size_t k) const;
 };
+
+/// The weights (w_-, w_+) of g_{i-1} and g_i that make the second difference of sampled angles
+/// exact (D1, D2 in inertia_fit.hpp): euler (1, 0), zoh (1/2, 1/2).
+std::pair<double, double> hold_weights(Discretisation d);
 
 /// The kernel's half-width m in samples for the log's period: max(2, smoothing / h).
 int kernel_half_width(const Log& log, const InertiaFitOptions& opt);

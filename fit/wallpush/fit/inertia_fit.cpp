@@ -155,7 +155,7 @@ constexpr std::size_t kBasisChunk = 1 << 15;
 /// the filters' exact 0 without evaluating them.
 Filtered filter_log(const Log& log, const Series& s, const std::array<double, 4>& s0, const InertiaFitOptions& opt,
                     bool instruments) {
-  const Kernel sg(kernel_half_width(log, opt), log.period());
+  const Kernel sg(kernel_half_width(log, opt), log.period(), opt.discretisation);
   const std::size_t R = sg.reach();
   const std::size_t L = instruments ? 2 * R + 1 : 0;
   const EvaluationPoints points = evaluation_points(log, R + L, R, opt);

@@ -11,9 +11,24 @@
 // Write each as I_a y_a'' = g_a(s), g_a the right-hand side (linear in the scales s: the Jet
 // derivatives of rigid_accelerations with unit inertias give g_a = G_a0 + sum_j s_j G_aj exactly).
 //
-// Residual of axis a at sample k (F: a raised-cosine smoother of half-width m, D2 the second
-// difference smoothed by the same kernel, so that D2[y] = F[y''] exactly for accelerations held
-// over each sample; both non-causal over k-m-1..k+m+1):
+// Discretisation (how the logged angles y_i came from the accelerations a_i = y''(t_i), h the
+// log's period; InertiaFitOptions::discretisation):
+//   (D0) d2_i = (y_{i+1} - 2 y_i + y_{i-1}) / h^2
+//   (D1) euler: d2_i = a_{i-1}                  (explicit Euler, x+ = x + h f(x): the simulator's
+//                                                plants at integrator: euler, logged every step)
+//   (D2) zoh:   d2_i = (a_{i-1} + a_i) / 2      (a continuous plant with each sample's
+//                                                acceleration held over [t_i, t_i+1]: a real
+//                                                vehicle; the simulator at integrator: rk4, nearly)
+// The right-hand-side filter takes the same weights, so that D2[y] = F[y''] exactly. The wrong
+// one is off by half a sample, F[g] against F[g'] h / 2, which the lagged instruments do not
+// average out: on the identification scenario without noise or disturbance the zoh filter on an
+// Euler log gives roll -1.28 %, pitch -0.34 %, contact yaw -0.17 %, contact pitch -1.18 % (the
+// euler filter: all within 0.005 %), and the euler filter on an rk4 log +1.33, +0.34, +0.32,
+// +1.17 % (tests/fit/test_inertia_fit.cpp measures both).
+//
+// Residual of axis a at sample k (F: a raised-cosine smoother of half-width m with the hold
+// weights of D1/D2, D2 the second difference smoothed by the same kernel; both non-causal over
+// k-m-1..k+m+1):
 //   e_a(k) = I_a D2[y_a](k) - F[g_a(s)](k)
 // Plain least squares on e (filtering both sides) is biased in closed loop: F[g] contains the
 // commands of k..k+m, which react to the disturbance that is also inside D2[y] (tests/fit shows
@@ -85,8 +100,15 @@ struct FitDiagnostics {
   std::vector<std::string> correlated_pairs;         ///< "a ~ b: 0.99"
 };
 
+/// How the log's samples came from the plant's accelerations (D1, D2 above).
+enum class Discretisation {
+  euler,  ///< explicit Euler at the log's period (the simulator's default integrator)
+  zoh     ///< a continuous plant, accelerations held over each sample (a real vehicle)
+};
+
 /// Options of the inertia fit.
 struct InertiaFitOptions {
+  Discretisation discretisation = Discretisation::euler;  ///< D1 or D2, the filter's hold weights
   double smoothing = 0.05;         ///< s, half-width m of the smoothing kernel
   double block = 1.0;              ///< s, block length of the moment covariance S
   int decimation = 10;             ///< use every n-th sample for the moments

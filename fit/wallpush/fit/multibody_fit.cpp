@@ -107,7 +107,7 @@ struct Coordinates {
 };
 
 Coordinates make_coordinates(const Log& log, const std::array<double, 4>& scales, const InertiaFitOptions& opt) {
-  Coordinates c(Kernel(kernel_half_width(log, opt), log.period()));
+  Coordinates c(Kernel(kernel_half_width(log, opt), log.period(), opt.discretisation));
   const std::size_t n = log.size();
   const auto& cyaw = log.at("contact_yaw");
   const auto& cpitch = log.at("contact_pitch");
@@ -328,7 +328,8 @@ InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& veh
     const KaneTerms t = kane_terms(c.state(i), a, c.thrust[i], c.tx[i], c.ty[i], c.tz[i], c0);
     if (i == first) previous = t;
     for (std::size_t k = 0; k < kCoords; ++k)
-      for (std::size_t p = 0; p < 4; ++p) e[p][k][i] = t.inertial[p][k] - 0.5 * (previous.applied[p][k] + t.applied[p][k]);
+      for (std::size_t p = 0; p < 4; ++p)
+        e[p][k][i] = t.inertial[p][k] - (c.kernel.w_prev * previous.applied[p][k] + c.kernel.w_next * t.applied[p][k]);
     previous = t;
   });
   // (K4) at the points.

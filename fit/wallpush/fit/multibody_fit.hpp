@@ -14,10 +14,11 @@
 // starting inertias give f = f_0 + sum_j I_j f_j exactly. Per sample i, with the kernel c_j of
 // inertia_fit.hpp (half-width m), q^_i = sum_j c_j q_{i+j}, q^'_i = sum_j c_j (q_{i+j+1} -
 // q_{i+j-1}) / 2h and the raw second difference a_i = (q_{i+1} - 2 q_i + q_{i-1}) / h^2:
-//   (K3) e_i(I) = M(q^_i, I) a_i - (f_{i-1} + f_i) / 2,   f_i = f(q^_i, q^'_i, u_i, I)   (N m)
+//   (K3) e_i(I) = M(q^_i, I) a_i - (w_- f_{i-1} + w_+ f_i),   f_i = f(q^_i, q^'_i, u_i, I)   (N m)
 //   (K4) E(k) = sum_j c_j e_{k+j}(I)   per coordinate: the residual, linear in I.
-// With M constant, (K4) is I D2[q] - F[f] of inertia_fit.hpp (D2[q] = F[q''] exactly for
-// accelerations held over each sample). The approximation (K3) makes: the slowly varying
+// (w_-, w_+) the hold weights of the log's discretisation (inertia_fit.hpp D1, D2: (1, 0) for
+// explicit Euler, the default; (1/2, 1/2) for a continuous plant). With M constant, (K4) is
+// I D2[q] - F[f] of inertia_fit.hpp (D2[q] = F[q''] exactly). The approximation (K3) makes: the slowly varying
 // configuration factors M and f are evaluated at the smoothed q^, q^' instead of q, q': off by
 // about sigma_w^2 q'' / 2 in angle (sigma_w = 18 ms, the kernel's standard deviation at its 50 ms
 // half-width: 1e-3 rad at 6 rad/s^2) and sigma_w^2 q''' / 2 in rate. Their noise is nearly

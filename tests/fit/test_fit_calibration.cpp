@@ -100,10 +100,12 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
 /// errors -0.08 to +0.03 sd, error sd 0.95-1.02 x the reported std.
 /// Left: rigid contact pitch 317 / 346 (91.6 %): its bias is gone (-0.03 sd) but its error sd is
 /// 1.10 x the reported std (the spread; 1, 2 and 4 s blocks gave the same std within 1-3 %, so
-/// not serial correlation S misses). The spring plant's pitch and contact pitch and the exact
-/// model's three inertias were measured with the Euler filter on fewer seeds only (spring, 60:
-/// pitch 55, contact pitch 58; multibody, 60: roll 58, pitch 54, yaw 56, error sd 0.89, 1.12,
-/// 1.11 x the reported std) and stay here until a 346-seed run shows 319 hits.
+/// not serial correlation S misses). The exact model on the multibody plant, 346 seeds with the Euler
+/// filter: roll 314 (90.8 %), pitch 311 (89.9 %), yaw 306 (88.4 %); mean errors -0.27, +0.18,
+/// -0.04 sd, error sd 1.08, 1.19, 1.22 x the reported std (the larger of Ceres' and the block
+/// bootstrap's): the discretisation was not its cause; its spread is. The spring plant's pitch
+/// and contact pitch were measured with the Euler filter on 60 seeds only (55 and 58) and stay
+/// here until a 346-seed run shows 319 hits.
 const std::array<std::string, 6> kKnownTooNarrow{"rigid inertia_contact_pitch", "spring inertia_pitch",
                                                  "spring inertia_contact_pitch", "multibody inertia_roll",
                                                  "multibody inertia_pitch",      "multibody inertia_yaw"};
@@ -230,7 +232,7 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   // noise) on the multibody plant: the exact model's coverage and its J test's size (at 1 %: at
   // most 8 rejections in 346, P = 0.9911 when the size is 1 %); the same logs fitted with the
   // report's model: the J test's power (at least 338 rejections: P = 0.991 when the power is 99 %,
-  // 0.009 when it is 95 %; measured 345 / 346, largest p 0.011) and the report's bias per
+  // 0.009 when it is 95 %; measured 346 / 346, largest p 0.0082) and the report's bias per
   // parameter (the mean relative error over the seeds).
   constexpr std::array<int, 3> kBody{kInertiaRoll, kInertiaPitch, kInertiaYaw};
   const auto body_truth = [](const Scenario& s, int p) { return p == kInertiaYaw ? inertias(s.vehicle).yaw : truth(s, p); };
@@ -272,9 +274,10 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   for (std::size_t k = 0; k < 4; ++k)
     std::printf("report's model on the exact plant, mean over %d seeds: %-22s %+.1f %%\n", kSeeds,
                 std::string(param_name(kInertiaParams[k])).c_str(), 100 * bias[k]);
-  // The report's model absorbs what it misses into its inertias (346 seeds measured: roll +14.0 %,
-  // contact yaw +94.0 %, contact pitch +91.5 %; pitch -0.1 %, within its noise; the exact model's
-  // mean errors -0.41, -0.06, -0.23 % against mean std 1.22, 1.48, 2.12 %; J smallest p 0.018).
+  // The report's model absorbs what it misses into its inertias (346 seeds measured with the Euler
+  // filter: roll +15.0 %, contact yaw +94.2 %, contact pitch +92.9 %; pitch +0.2 %, within its
+  // noise; rejected 346 / 346, largest p 0.0082; the exact model's mean errors -0.36, +0.31,
+  // -0.10 % against mean std 1.22, 1.49, 2.12 %; J smallest p 0.014).
   EXPECT_GT(bias[0], 0.10);  // inertia_roll
   EXPECT_GT(bias[2], 0.50);  // inertia_contact_yaw
   EXPECT_GT(bias[3], 0.30);  // inertia_contact_pitch

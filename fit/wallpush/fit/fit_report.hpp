@@ -37,8 +37,8 @@ Identification identify(const Log& log, const VehicleParams& vehicle, const FitP
 /// a calibrated interval does with probability 0.99 (319 / 346), or it was last measured so and
 /// its fixed estimator not yet run on all 346. The report's model: inertia_contact_pitch (rigid
 /// plant 91.6 %, with the Euler filter of inertia_fit.hpp D1) and inertia_pitch (spring plant;
-/// 91.7 % on 60 seeds); the exact model: inertia_roll, inertia_pitch, inertia_yaw (96.7, 90.0,
-/// 93.3 % on 60 seeds of the multibody plant). fit.json says so per parameter
+/// 91.7 % on 60 seeds); the exact model: inertia_roll, inertia_pitch, inertia_yaw (90.8, 89.9,
+/// 88.4 % on the multibody plant). fit.json says so per parameter
 /// (`interval_too_narrow`) and in a warning.
 bool interval_too_narrow(FitModel model, int p);
 

@@ -103,12 +103,13 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
 /// not serial correlation S misses). The exact model on the multibody plant, 346 seeds with the Euler
 /// filter: roll 314 (90.8 %), pitch 311 (89.9 %), yaw 306 (88.4 %); mean errors -0.27, +0.18,
 /// -0.04 sd, error sd 1.08, 1.19, 1.22 x the reported std (the larger of Ceres' and the block
-/// bootstrap's): the discretisation was not its cause; its spread is. The spring plant's pitch
-/// and contact pitch were measured with the Euler filter on 60 seeds only (55 and 58) and stay
-/// here until a 346-seed run shows 319 hits.
-const std::array<std::string, 6> kKnownTooNarrow{"rigid inertia_contact_pitch", "spring inertia_pitch",
-                                                 "spring inertia_contact_pitch", "multibody inertia_roll",
-                                                 "multibody inertia_pitch",      "multibody inertia_yaw"};
+/// bootstrap's): the discretisation was not its cause; its spread is. The spring plant with the Euler
+/// filter: roll 335 (96.8 %), contact yaw 327 (94.5 %), contact pitch 320 (92.5 %: passes 319,
+/// narrowly; its error sd 1.07 x the reported std, so likely the rigid plant's spread too), pitch
+/// 314 (90.8 %: bias +0.00 sd, error sd 1.08 x the reported std).
+const std::array<std::string, 5> kKnownTooNarrow{"rigid inertia_contact_pitch", "spring inertia_pitch",
+                                                 "multibody inertia_roll", "multibody inertia_pitch",
+                                                 "multibody inertia_yaw"};
 
 /// Prints and checks one parameter's coverage (95 %, or 90 % when `narrow`: one of kKnownTooNarrow).
 void expect_calibrated(const std::string& what, int hits, bool narrow = false) {

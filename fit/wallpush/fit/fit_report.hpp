@@ -32,13 +32,12 @@ struct Identification {
 Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& inertia_options = {}, const FrictionFitOptions& friction_options = {});
 
-/// Whether `model`'s 95 % interval of parameter p is known (or not yet shown not) to be too narrow:
-/// over the 346 seeds of tests/fit/test_fit_calibration.cpp it contained the truth less often than
-/// a calibrated interval does with probability 0.99 (319 / 346), or it was last measured so and
-/// its fixed estimator not yet run on all 346. The report's model: inertia_contact_pitch (rigid
-/// plant 91.6 %, with the Euler filter of inertia_fit.hpp D1) and inertia_pitch (spring plant;
-/// 91.7 % on 60 seeds); the exact model: inertia_roll, inertia_pitch, inertia_yaw (90.8, 89.9,
-/// 88.4 % on the multibody plant). fit.json says so per parameter
+/// Whether `model`'s 95 % interval of parameter p is known to be too narrow: over the 346 seeds
+/// of tests/fit/test_fit_calibration.cpp it contained the truth less often than a calibrated
+/// interval does with probability 0.99 (319 / 346) on one of the plants. The report's model:
+/// inertia_contact_pitch (rigid plant 91.6 %, with the Euler filter of inertia_fit.hpp D1) and
+/// inertia_pitch (spring plant 90.8 %); the exact model: inertia_roll, inertia_pitch,
+/// inertia_yaw (90.8, 89.9, 88.4 % on the multibody plant). fit.json says so per parameter
 /// (`interval_too_narrow`) and in a warning.
 bool interval_too_narrow(FitModel model, int p);
 

@@ -3,6 +3,7 @@
 // logs, spikes. The calibration of the intervals: test_fit_calibration.cpp (label `calibration`).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -55,6 +56,45 @@ TEST(FrictionFit, NoSlipVelocityColumn) {
   const FrictionFitResult r = fit_friction(log, params());
   EXPECT_TRUE(r.mu_static.lower_bound);
   EXPECT_FALSE(r.mu_kinetic.identifiable);
+}
+
+TEST(FrictionFit, SlipsInThreeDirectionsOfTheWallPlane) {
+  // Sideways (+y), straight down and diagonal (down and to -y), four times each: the plane
+  // fit (F1-F5) must find the 12 break-away events with their directions and recover both
+  // coefficients as well as the planar fit does on its 1-D logs. A fit on |F_lat| alone (the
+  // planar law) would see no force in the downward slips: 0.7 * cos(-pi/2) = 0.
+  const std::vector<double> angles{0.0, -M_PI / 2, -3 * M_PI / 4};
+  const Log log = test::stick_slip_plane_log(0.7, 0.5, angles, 12, 5);
+  const FrictionFitResult r = fit_friction(log, params());
+  EXPECT_FALSE(r.planar);
+  ASSERT_EQ(r.slip_events, 12u);
+  ASSERT_EQ(r.events.size(), 12u);
+  for (std::size_t i = 0; i < r.events.size(); ++i) {
+    // atan2 over 20 samples at 0-1 cm/s with 2 mm/s noise: a few 0.01 rad.
+    EXPECT_NEAR(std::remainder(r.events[i].direction - angles[i % 3], 2 * M_PI), 0.0, 0.15) << i;
+    EXPECT_NEAR(r.events[i].ratio, 0.7, 0.05) << i;
+  }
+  EXPECT_NEAR(r.mu_static.value, 0.7, test::kSyntheticMuStaticTolerance);
+  EXPECT_NEAR(r.mu_kinetic.value, 0.5, test::kSyntheticMuKineticTolerance);
+  EXPECT_TRUE(r.mu_static.identifiable && r.mu_kinetic.identifiable);
+  EXPECT_EQ(r.sign, 1.0);
+  // Without the in-plane components the same log is planar: the downward slides carry no
+  // lateral force, so the kinetic coefficient is far off (the power of the test above).
+  Log planar = log;
+  for (const char* n : {"ee_slip_velocity_y", "ee_slip_velocity_z"}) {
+    const auto it = std::find(planar.names.begin(), planar.names.end(), n);
+    planar.values.erase(planar.values.begin() + (it - planar.names.begin()));
+    planar.names.erase(it);
+  }
+  const FrictionFitResult p = fit_friction(planar, params());
+  EXPECT_TRUE(p.planar);
+  EXPECT_GT(std::abs(p.mu_kinetic.value - 0.5), 0.1);
+}
+
+TEST(FrictionFit, APlanarLogGivesDirectionsAlongY) {
+  const FrictionFitResult r = fit_friction(test::stick_slip_log(0.7, 0.5, 4, 6), params());
+  ASSERT_EQ(r.events.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(std::abs(r.events[i].direction), i % 2 == 0 ? 0.0 : M_PI) << i;
 }
 
 }  // namespace

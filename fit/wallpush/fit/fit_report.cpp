@@ -79,6 +79,11 @@ nlohmann::json fit_json(const Identification& id, const Log& log) {
   j["segments"] = log.segments.size();
   j["slip_events"] = id.friction.slip_events;
   j["sliding_samples"] = id.friction.sliding_samples;
+  // (friction_fit.hpp F4) per event: s, |F_t| / F_n, rad in the wall plane (0 = +y, pi/2 = up).
+  j["break_away_events"] = nlohmann::json::array();
+  for (const auto& e : id.friction.events)
+    j["break_away_events"].push_back({{"t", e.t}, {"ratio", e.ratio}, {"first_slip_direction", e.direction}});
+  j["friction_plane"] = id.friction.planar ? "lateral (planar log)" : "wall plane (y, z)";
   j["converged"] = id.inertia.converged;
   j["solver"] = id.inertia.solver_message;
   j["rank"] = id.inertia.diagnostics.rank;

@@ -4,6 +4,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -13,14 +14,16 @@ namespace wallpush::fit {
 
 namespace {
 
-/// Sliding friction residual of one sample (header, mu_kinetic).
+/// Sliding friction residual of one sample (F5), D = 1 (planar) or 2 in-plane components; g is
+/// tanh(s / v_s) v / s, which does not depend on mu_k.
+template <int D>
 struct SlidingCost {
-  double fl, fn, v, vs, c;
+  std::array<double, 2> f, g;
+  double fn, c;
   const double* inv_sigma;
   template <class T>
   bool operator()(const T* mu, T* r) const {
-    using std::tanh;
-    r[0] = (fl - c * mu[0] * fn * tanh(T(v / vs))) * *inv_sigma;
+    for (int i = 0; i < D; ++i) r[i] = (f[i] - c * mu[0] * fn * g[i]) * *inv_sigma;
     return true;
   }
 };
@@ -79,16 +82,26 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   out.mu_kinetic.fixed = params[kMuKinetic].fixed;
   const auto& fn = log.at("force_normal");
   const auto& fl = log.at("force_lateral");
-  const std::vector<double>* vp = log.find("ee_slip_velocity");
-  // Spike-robust ratio.
+  // (F1), (F2): the in-plane vectors; a planar log has zero vertical components.
+  const std::vector<double>*vy = log.find("ee_slip_velocity_y"), *vz = log.find("ee_slip_velocity_z");
+  const bool plane = vy && vz;
+  if (!plane) vy = log.find("ee_slip_velocity");
+  out.planar = !plane;
+  const std::vector<double> zeros(plane ? 0 : log.size(), 0.0);
+  const std::vector<double>& fv = plane ? log.at("force_vertical") : zeros;
+  const std::vector<double>* vp = vy;
+  std::vector<double> speed(vp ? log.size() : 0);
+  for (std::size_t k = 0; k < speed.size(); ++k) speed[k] = plane ? std::hypot((*vy)[k], (*vz)[k]) : std::abs((*vy)[k]);
+  // Spike-robust ratio (F3).
   std::vector<double> ratio(log.size(), 0.0);
-  for (std::size_t k = 0; k < log.size(); ++k) ratio[k] = fn[k] > opt.min_normal ? std::abs(fl[k]) / fn[k] : 0.0;
+  for (std::size_t k = 0; k < log.size(); ++k)
+    ratio[k] = fn[k] > opt.min_normal ? std::hypot(fl[k], fv[k]) / fn[k] : 0.0;
   std::vector<double> rmed(log.size(), 0.0);
   for (const auto& s : log.segments) median_filter(ratio, s, 5, &rmed);
   double max_ratio = 0;
   for (const auto& s : log.segments)
     for (std::size_t k = s.begin; k < s.end; ++k)
-      if (!vp || std::abs((*vp)[k]) <= opt.slip_threshold) max_ratio = std::max(max_ratio, rmed[k]);
+      if (!vp || speed[k] <= opt.slip_threshold) max_ratio = std::max(max_ratio, rmed[k]);
 
   const auto fixed_or = [&](ParamEstimate& e, int p) {
     if (!params[p].fixed) return false;
@@ -112,11 +125,12 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
     out.mu_kinetic.note = why + ": mu_kinetic is not identifiable";
   };
   if (!vp) {
-    lower_bound("no ee_slip_velocity column");
-    kinetic_unknown("no ee_slip_velocity column");
+    lower_bound("no slip velocity column (ee_slip_velocity, or ee_slip_velocity_y and _z)");
+    kinetic_unknown("no slip velocity column");
     return out;
   }
   const auto& v = *vp;
+  const auto vert = [&](std::size_t k) { return plane ? (*vz)[k] : 0.0; };
   // Break-away events and sliding samples.
   const auto h = log.period();
   const auto before = static_cast<std::size_t>(std::max(1.0, std::round(opt.breakaway_window / h)));
@@ -126,7 +140,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   for (const auto& s : log.segments) {
     std::size_t stick_run = 0;
     for (std::size_t k = s.begin; k < s.end; ++k) {
-      const bool slide = std::abs(v[k]) > opt.slip_threshold && fn[k] > opt.min_normal;
+      const bool slide = speed[k] > opt.slip_threshold && fn[k] > opt.min_normal;
       if (slide) {
         sliding.push_back(k);
         if (stick_run >= 20) {
@@ -137,12 +151,17 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
             if (rmed[j] > rmed[peak]) peak = j;
           const std::size_t n = std::min(before, peak - (k - stick_run));
           double timing = 0;
-          if (n >= 5) peaks.push_back(breakaway_ratio(ratio, rmed, peak, n, &timing));
+          if (n >= 5) {
+            peaks.push_back(breakaway_ratio(ratio, rmed, peak, n, &timing));
+            double sy = 0, sz = 0;  // (F4): the first slip's direction
+            for (std::size_t j = k; j < std::min(s.end, k + 20); ++j) sy += v[j], sz += vert(j);
+            out.events.push_back({log.t[k], peaks.back(), std::atan2(sz, sy)});
+          }
           timing_sum += timing;
         }
         stick_run = 0;
       } else {
-        ++stick_run;
+        stick_run = fn[k] > opt.min_normal ? stick_run + 1 : 0;  // off the wall is not stuck (F4)
       }
     }
   }
@@ -161,7 +180,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
       double s2 = 0;
       std::size_t c = 0;
       for (std::size_t k = 1; k < log.size(); ++k)
-        if (fn[k] > opt.min_normal && std::abs(v[k]) <= opt.slip_threshold) s2 += std::pow(ratio[k] - rmed[k], 2), ++c;
+        if (fn[k] > opt.min_normal && speed[k] <= opt.slip_threshold) s2 += std::pow(ratio[k] - rmed[k], 2), ++c;
       sd = std::max(sd, c ? std::sqrt(s2 / static_cast<double>(c)) : 0.0);
     }
     sd = std::hypot(sd, timing_sum / n);
@@ -179,7 +198,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   }
   if (fixed_or(out.mu_kinetic, kMuKinetic)) return out;
   double sflv = 0;
-  for (std::size_t k : sliding) sflv += fl[k] * v[k];
+  for (std::size_t k : sliding) sflv += fl[k] * v[k] + fv[k] * vert(k);
   out.sign = sflv >= 0 ? 1.0 : -1.0;
   double mu = params[kMuKinetic].initial, inv_sigma = 1.0;
   ceres::Problem::Options po;
@@ -189,10 +208,15 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   ceres::LossFunctionWrapper loss(new ceres::HuberLoss(opt.huber), ceres::TAKE_OWNERSHIP);
   const std::size_t stride = std::max<std::size_t>(1, sliding.size() / 20000);
   std::vector<ceres::CostFunction*> costs;
+  const int dim = plane ? 2 : 1;
+  // (F5)'s tanh(s / v_s) v / s; planar it is tanh(v / v_s) bit for bit (tanh is odd).
+  const auto unit_tanh = [&](std::size_t k, double c) { return std::tanh(speed[k] / opt.sign_smoothing) * (c / speed[k]); };
   for (std::size_t i = 0; i < sliding.size(); i += stride) {
     const std::size_t k = sliding[i];
-    auto* cf = new ceres::AutoDiffCostFunction<SlidingCost, 1, 1>(
-        new SlidingCost{fl[k], fn[k], v[k], opt.sign_smoothing, out.sign, &inv_sigma});
+    const std::array<double, 2> f{fl[k], fv[k]}, g{unit_tanh(k, v[k]), unit_tanh(k, vert(k))};
+    ceres::CostFunction* cf;
+    if (plane) cf = new ceres::AutoDiffCostFunction<SlidingCost<2>, 2, 1>(new SlidingCost<2>{f, g, fn[k], out.sign, &inv_sigma});
+    else cf = new ceres::AutoDiffCostFunction<SlidingCost<1>, 1, 1>(new SlidingCost<1>{f, g, fn[k], out.sign, &inv_sigma});
     problem.AddResidualBlock(cf, &loss, &mu);
     costs.push_back(cf);
   }
@@ -207,9 +231,9 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
     std::vector<double> r;
     const double* p[1] = {&mu};
     for (auto* cf : costs) {
-      double x = 0;
-      cf->Evaluate(p, &x, nullptr);
-      r.push_back(std::abs(x) / inv_sigma);
+      double x[2] = {0, 0};
+      cf->Evaluate(p, x, nullptr);
+      for (int i = 0; i < dim; ++i) r.push_back(std::abs(x[i]) / inv_sigma);
     }
     auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
     std::nth_element(r.begin(), mid, r.end());
@@ -253,13 +277,14 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
         score = 0;
         ++clusters;
       }
-      double r = 0, j = 0;
-      jac[0] = &j;
-      costs[c]->Evaluate(p, &r, jac);
-      double rho[3];
-      loss.Evaluate(r * r, rho);
-      bread += rho[1] * j * j;
-      score += rho[1] * j * r;
+      double r[2] = {0, 0}, j[2] = {0, 0};
+      jac[0] = j;
+      costs[c]->Evaluate(p, r, jac);
+      double rho[3], rr = 0, jj = 0, jr = 0;
+      for (int d = 0; d < dim; ++d) rr += r[d] * r[d], jj += j[d] * j[d], jr += j[d] * r[d];
+      loss.Evaluate(rr, rho);
+      bread += rho[1] * jj;
+      score += rho[1] * jr;
     }
     meat += score * score;
     if (clusters >= 2 && bread > 0) {
@@ -277,7 +302,10 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   }
   for (std::size_t i = 0; i < sliding.size(); i += std::max<std::size_t>(1, sliding.size() / 2000)) {
     const std::size_t k = sliding[i];
-    out.curve.push_back({v[k], fl[k] / fn[k], out.sign * mu * std::tanh(v[k] / opt.sign_smoothing)});
+    if (!plane) out.curve.push_back({v[k], fl[k] / fn[k], out.sign * mu * std::tanh(v[k] / opt.sign_smoothing)});
+    else
+      out.curve.push_back({speed[k], (fl[k] * v[k] + fv[k] * vert(k)) / (speed[k] * fn[k]),
+                           out.sign * mu * std::tanh(speed[k] / opt.sign_smoothing)});
   }
   return out;
 }

@@ -40,7 +40,7 @@ std::string canonical_unit(std::string_view n) {
   if (n.ends_with("_rate")) return "rad/s";
   if (n == "thrust" || n.starts_with("force_") || n == "setpoint_force") return "N";
   if (n.starts_with("torque_")) return "N m";
-  if (n == "ee_slip_velocity") return "m/s";
+  if (n.starts_with("ee_slip_velocity")) return "m/s";  // and its _y, _z components
   if (n == "ee_y") return "m";
   return "rad";  // roll, pitch, contact_yaw, contact_pitch, setpoint_contact_yaw
 }

@@ -193,7 +193,7 @@ void LabLogSink::open(const std::vector<std::string>& names) {
     if (n.rfind("force_", 0) == 0) return model_.force_noise;
     if (n == "thrust" || n.rfind("torque_", 0) == 0) return model_.command_noise;
     if (n == "ee_y") return model_.position_noise;
-    if (n == "ee_slip_velocity") return model_.slip_velocity_noise;
+    if (n.rfind("ee_slip_velocity", 0) == 0) return model_.slip_velocity_noise;  // and _y, _z
     return 0.0;
   };
   std::string tag = ".";  // (built up in steps: GCC 12's -Wrestrict misreads "." + string)

@@ -25,8 +25,10 @@ const std::vector<std::string>& required_columns() {
 }
 
 const std::vector<std::string>& optional_columns() {
-  static const std::vector<std::string> c{"roll_rate",        "pitch_rate", "contact_yaw_rate", "contact_pitch_rate",
-                                          "ee_slip_velocity", "ee_y",       "setpoint_force",   "setpoint_contact_yaw"};
+  static const std::vector<std::string> c{"roll_rate",        "pitch_rate",         "contact_yaw_rate",
+                                          "contact_pitch_rate", "ee_slip_velocity", "ee_slip_velocity_y",
+                                          "ee_slip_velocity_z", "ee_y",             "setpoint_force",
+                                          "setpoint_contact_yaw"};
   return c;
 }
 

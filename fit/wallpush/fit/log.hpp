@@ -7,7 +7,10 @@
 //             torque_roll, torque_pitch, torque_yaw (N m),
 //             force_normal, force_lateral, force_vertical (N, the sensor's reading of the push)
 //   optional: roll_rate, pitch_rate, contact_yaw_rate, contact_pitch_rate (rad/s),
-//             ee_slip_velocity (m/s), ee_y (m), setpoint_force (N), setpoint_contact_yaw (rad)
+//             ee_slip_velocity (m/s; planar plant: signed along y, spring3d: the in-plane speed),
+//             ee_slip_velocity_y, ee_slip_velocity_z (m/s, the tip's velocity in the wall plane,
+//             spring3d; with both the friction fit works in the plane, friction_fit.hpp F1-F2),
+//             ee_y (m), setpoint_force (N), setpoint_contact_yaw (rad)
 //   other columns are ignored (and listed as ignored).
 #pragma once
 

@@ -161,7 +161,8 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
         }
         stick_run = 0;
       } else {
-        stick_run = fn[k] > opt.min_normal ? stick_run + 1 : 0;  // off the wall is not stuck (F4)
+        // Off the wall is not stuck (F4; the plane's lift-off); planar logs count as before.
+        stick_run = !plane || fn[k] > opt.min_normal ? stick_run + 1 : 0;
       }
     }
   }

@@ -15,8 +15,8 @@
 //                                                          against sensor spikes)
 //   (F4) mu_static = mean over break-away events of the ratio at break-away: the peak of rho in
 //               the `breakaway_window` before the slide is detected (s_k rises above
-//               slip_threshold after >= 20 stick samples, each with F_n > min_normal: a tip
-//               landing after a lift-off is no break-away), from a line fitted to rho over the
+//               slip_threshold after >= 20 stick samples; in the plane each with F_n >
+//               min_normal: a tip landing after a lift-off is no break-away), from a line fitted to rho over the
 //               stick samples before the peak (spikes left out); the event's first-slip
 //               direction is atan2(sum v_z, sum v_y) over the 20 samples from the detection
 //               (rad in the wall plane: 0 = +y, pi/2 = up)

@@ -11,7 +11,7 @@
 
 namespace wallpush {
 
-void read_wall_slide(const MapReader& root, WallSlideConfig& g) {
+void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical) {
   if (!root.has("wall_slide")) {
     root.node("wall_slide");
     return;
@@ -27,6 +27,13 @@ void read_wall_slide(const MapReader& root, WallSlideConfig& g) {
   g.roll_kd = w.number("roll_kd", g.roll_kd, 0, kInf);
   g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
   g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
+  if (!vertical) {  // W7-W8 and W10 act on the tip's height, which the planar plant has not
+    for (const char* key : {"vertical_kp", "vertical_kd", "max_contact_pitch", "contact_pitch_kp", "contact_pitch_kd",
+                            "step_gain", "step_offset", "max_step_tilt", "step_tolerance"})
+      if (w.has(key)) w.fail(key, "is only for plant spring3d (the planar plant has no height)");
+    w.finish();
+    return;
+  }
   g.vertical_kp = w.number("vertical_kp", g.vertical_kp, 0, kInf);
   g.vertical_kd = w.number("vertical_kd", g.vertical_kd, 0, kInf);
   g.max_contact_pitch = w.number("max_contact_pitch", g.max_contact_pitch, 0, 1.0);

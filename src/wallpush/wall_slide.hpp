@@ -94,8 +94,9 @@ struct WallSlideConfig {
 };
 
 /// Reads the optional `wall_slide:` block of a plant's keys into `cfg` (enabled when present),
-/// or marks it read; bad values throw InputError naming the key.
-void read_wall_slide(const MapReader& root, WallSlideConfig& cfg);
+/// or marks it read; bad values throw InputError naming the key. `vertical`: the plant has the
+/// wall's height (spring3d); when false (spring2d) the W7-W8 and W10 keys are refused.
+void read_wall_slide(const MapReader& root, WallSlideConfig& cfg, bool vertical);
 
 /// The wall-slide controller around the scenario's controller when `cfg` is enabled, else null
 /// (the run then makes the scenario's own). `brake`: the plant's mu_s(t); `vertical`: the plant

@@ -420,7 +420,7 @@ Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
     sp.position_iterations = static_cast<int>(b.integer("position_iterations", sp.position_iterations, 1, 500));
     b.finish();
   } else r.node("box2d");
-  read_wall_slide(r, sp.wall_slide);
+  read_wall_slide(r, sp.wall_slide, /*vertical=*/false);
   return sp;
 }
 

@@ -333,7 +333,7 @@ Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
     m.finish();
   } else r.node("spring");
   read_wall_friction(r, c.friction_static, c.friction_kinetic, c.stick_velocity);
-  read_wall_slide(r, c.wall_slide);
+  read_wall_slide(r, c.wall_slide, /*vertical=*/true);
   if (r.has("planar")) {  // (S9)-(S11), spring3d_model.hpp
     const MapReader m = r.map("planar");
     c.planar = m.boolean("enabled", c.planar);

@@ -54,8 +54,8 @@
 //   released it slides up until the brake stops it; the step shrinks with e.
 // The pitch torque stays the contact controller's (eq. 27: the force), and so does the thrust
 // along the wall only (spring2d).
-// On the planar spring2d plant (seen from above: no height) W7-W8 are off (`vertical` false)
-// and W1-W6, with Theta = Theta' = 0, are section 10.1's controller.
+// On the planar spring2d plant (seen from above: no height) W7-W8 and W10 are off (`vertical`
+// false; their keys are refused) and W1-W6, with Theta = Theta' = 0, are section 10.1's controller.
 #pragma once
 
 #include <memory>

@@ -419,19 +419,25 @@ Traversal traverse(const std::string& file, double engaged_at, std::vector<std::
 }
 
 TEST(Spring3dTraversal, SidewaysLandsAndHolds) {
-  // Issue 13 point 5 (the sideways part): spring3d-wall-traversal.yaml releases the brake at
-  // 2.5 s, slides the tip 0.3 m along the wall and engages the brake at 7 s. The tip must end
-  // within 1 cm of 0.3 m (measured: 2.3 mm) and not move after the brake is engaged (from 7.2 s
-  // on: less than 1 um; measured: 0). The height loop (W7) lets it rise 5.8 cm while sliding:
-  // asserted below 10 cm so that a change shows, not claimed as a result.
-  const Traversal r = traverse("spring3d-wall-traversal.yaml", 7.2);
-  EXPECT_EQ(r.rows, 1201u);  // 12 s at 100 Hz: it ran to the end
+  // Issue 13 point 5 (sideways): spring3d-wall-traversal.yaml steps the tip 0.3 m along the
+  // wall at constant height, to (0.3, 0) m, in eighteen 0.25 s brake releases (2.5-9.55 s),
+  // roll pushing it sideways (W4-W6) and W10 holding its height. The target is a point of the
+  // wall plane, so both coordinates are asserted within 1 cm. Measured: it ends at (0.2961,
+  // 0.0013) m, 4.1 mm from the target, moves 0 m after the brake is engaged for good (checked
+  // from 9.8 s), last slips at 9.15 s, lifts off 5 times for 14 ms in all, after the brake stops
+  // a moving tip. Seeds 1-4 give the same figures (no disturbance).
+  // Power: with W10 off (step_gain 0: W7-W8 in each release) the tip rises 3.59 cm (measured;
+  // the earlier continuous release with W7-W8 rose 5.8 cm), so the height check fails without it.
+  const Traversal r = traverse("spring3d-wall-traversal.yaml", 9.8);
+  EXPECT_EQ(r.rows, 1501u);  // 15 s at 100 Hz: it ran to the end
   EXPECT_NEAR(r.y, 0.3, 0.01);
-  EXPECT_LT(std::abs(r.z), 0.10);
-  EXPECT_EQ(r.lifted_rows, 0);  // never off the wall
-  EXPECT_GT(r.last_slid, 5.0);  // it did slide while released
-  EXPECT_LT(r.last_slid, 7.2);  // and not after the brake
-  EXPECT_LT(r.moved_after, 1e-6);
+  EXPECT_NEAR(r.z, 0.0, 0.01);
+  EXPECT_GT(r.last_slid, 7.0);  // it slid in many releases
+  EXPECT_LT(r.last_slid, 9.6);  // and not after the brake
+  EXPECT_LT(r.moved_after, 1e-4);
+  EXPECT_LE(r.time_lifted, 0.03);
+  const Traversal off = traverse("spring3d-wall-traversal.yaml", 9.8, {"wall_slide.step_gain=0"});
+  EXPECT_GT(std::abs(off.z), 0.02);
 }
 
 TEST(Spring3dTraversal, UpLandsAndHolds) {

@@ -4,9 +4,8 @@
 # 0.4 s from 2.5 s, the brake on in between. In each release roll pushes the vehicle along the
 # wall (W4-W6) while the contact controller rides at the angle that carries the tip's weight,
 # tilted by W10 against the tip's height error; with the brake on the tip holds. A continuous
-# release with W7-W8 (the earlier version of this scenario) let the tip rise 5.8 cm: W7's tilt
-# pushes a tip that is above the target further up once W8 is stiff, and with W7 off or of the
-# other sign the tip falls and the run diverges (spring3d/README.md).
+# release with W7-W8 (the earlier version of this scenario) let the tip rise 5.8 cm; W7 off or
+# of the other sign did not help: the tip fell and the run diverged (spring3d/README.md).
 # Claim (tests/spring3d Spring3dTraversal.SidewaysLandsAndHolds): the tip ends 4.1 mm from the
 # target (y 0.2961, z 0.0013 m), moves 0 m after the brake is engaged for good; it lifts off 5
 # times for 14 ms in all, after the brake engages on a moving tip. No disturbance.

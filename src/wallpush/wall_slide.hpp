@@ -54,8 +54,8 @@
 //   released it slides up until the brake stops it; the step shrinks with e.
 // The pitch torque stays the contact controller's (eq. 27: the force), and so does the thrust
 // along the wall only (spring2d).
-// On the planar spring2d plant (seen from above: no height) W7-W8 are off (`vertical` false)
-// and W1-W6, with Theta = Theta' = 0, are section 10.1's controller.
+// On the planar spring2d plant (seen from above: no height) W7-W8 and W10 are off (`vertical`
+// false; their keys are refused) and W1-W6, with Theta = Theta' = 0, are section 10.1's controller.
 #pragma once
 
 #include <memory>
@@ -94,8 +94,9 @@ struct WallSlideConfig {
 };
 
 /// Reads the optional `wall_slide:` block of a plant's keys into `cfg` (enabled when present),
-/// or marks it read; bad values throw InputError naming the key.
-void read_wall_slide(const MapReader& root, WallSlideConfig& cfg);
+/// or marks it read; bad values throw InputError naming the key. `vertical`: the plant has the
+/// wall's height (spring3d); when false (spring2d) the W7-W8 and W10 keys are refused.
+void read_wall_slide(const MapReader& root, WallSlideConfig& cfg, bool vertical);
 
 /// The wall-slide controller around the scenario's controller when `cfg` is enabled, else null
 /// (the run then makes the scenario's own). `brake`: the plant's mu_s(t); `vertical`: the plant

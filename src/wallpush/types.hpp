@@ -53,7 +53,8 @@ struct Measurement {
   double vx = 0.0, vy = 0.0, vz = 0.0;  ///< its velocity in W, m/s
 };
 
-/// The four angles the loop watches every step (cheap to read from any plant state), rad.
+/// The four angles the loop watches every step (cheap to read from any plant state), rad. The
+/// loop reads the pitch only for the divergence rule |pitch| > pi/2 (divergence.hpp).
 struct MonitoredAngles {
   double contact_yaw, contact_pitch, roll, pitch;
 };

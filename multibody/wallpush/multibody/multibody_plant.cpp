@@ -32,8 +32,9 @@ WallForce MultibodyPlant::wall_force(const State& x, const Command& u) const {
 }
 
 MonitoredAngles MultibodyPlant::angles(const State& x) const {
-  StepCache unused;
-  return angles(x, unused);
+  double roll, pitch;
+  euler_roll_pitch<double>(x, roll, pitch);
+  return {x[kPsi], x[kTheta], roll, pitch};
 }
 
 MultibodyPlant::State MultibodyPlant::initial_state(const RigidState& x0) const {

@@ -104,13 +104,16 @@ class MultibodyPlant {
   WallForce wall_force(const State& x, const Command& u) const;
   /// Contact yaw, contact pitch and the Euler roll and pitch.
   MonitoredAngles angles(const State& x) const;
-  /// angles(), keeping the sines it computed in `cache` for the next step ((M10) without the
-  /// rates); flatten, as step().
+  /// What the loop monitors each step, keeping the sines it computed in `cache` for the next
+  /// step ((M10)'s roll without the rates); flatten, as step(). Its pitch is 0, not the Euler
+  /// pitch: the loop reads the pitch only for the rule |pitch| > pi/2 (MonitoredAngles), which
+  /// cannot fire on this plant, whose Euler pitch atan2(-b1x, sqrt(b1y^2 + b1z^2)) has a
+  /// non-negative second argument and so lies in [-pi/2, pi/2]; 0 gives the rule's answer and
+  /// saves an atan2 and a square root a step. angles(x) and measure() give the true pitch.
   [[gnu::flatten]] MonitoredAngles angles(const State& x, StepCache& cache) const {
     cache = multibody_angle_sines<double>(x);
-    double roll, pitch;
-    euler_roll_pitch<double>(cache, roll, pitch);
-    return {x[kPsi], x[kTheta], roll, pitch};
+    const Vec3<double> b1 = vehicle_vertical_in_body(cache.sT, cache.cT, cache.sR, cache.cR, cache.sS, cache.cS);
+    return {x[kPsi], x[kTheta], model_atan2(b1[1], b1[2]), 0.0};  // (M10) roll, as euler_roll_pitch
   }
   static bool finite(const State& x) { return x.allFinite(); }
   void extra_values(const State& x, std::span<double> out) const {

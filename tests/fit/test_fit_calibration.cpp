@@ -288,17 +288,11 @@ TEST(Calibration, Spring3dFrictionInTheWallPlane) {
   // identification-friction-3d.yaml (issue 13 point 7): spring3d, eight brake releases with
   // break-away sideways and diagonally (released mu_s 0.3, mu_k 0.25); the fit knows only
   // Coulomb's law in the plane (friction_fit.hpp F1-F5), the log comes from spring3d's hybrid
-  // multibody plant. mu_kinetic starts at the default 0.6. mu_kinetic: within the issue's 0.02
-  // on every seed and calibrated by the rule of the file header (power there; measured worst
-  // 0.0064, mean +0.0042, 344 / 346 = 99.4 %).
-  // mu_static does NOT meet the issue yet (measured on these 346 seeds: worst error 0.0336,
-  // mean -0.0057, its 95 % intervals contain the truth 231 / 346 = 66.8 % of the time): the
-  // break-away ratio reads low (the slide is detected 8-13 ms after the onset and the peak of
-  // the noisy ratio at 1.9-7 N is taken from the stick samples before it) by about 1.5 of its
-  // reported std, a bias, not a spread an event bootstrap would fix. It is held where it is, so
-  // it cannot get worse unnoticed: worst error 0.035 and at least kHits60 = 210 hits, which a coverage
-  // of 0.668 reaches with probability binomial_at_least(kHits60, 346, 0.668) > 0.99 and 0.60
-  // with probability 0.42 (both checked below; 0.9927 at 0.668). fit/README.md says so.
+  // multibody plant. mu_kinetic starts at the default 0.6. Both within the issue's 0.02 on every
+  // seed and calibrated by the rule of the file header (power there). Measured on these 346
+  // seeds: mu_kinetic worst 0.0064, mean +0.0042, 344 / 346 = 99.4 %; mu_static (read at the
+  // onset, F4b, misread events left out, F4c) worst 0.0117, mean -0.0003, 322 / 346 = 93.1 %
+  // (before F4b/F4c: worst 0.0336, mean -0.0057, 231 / 346 = 66.8 %).
   const std::string scenario = std::string(WALLPUSH_SCENARIOS) + "/identification-friction-3d.yaml";
   FrictionTally tally{0.3, 0.25};
   double lo_dir = 10, hi_dir = -10;  // the first-slip directions seen, rad
@@ -319,13 +313,8 @@ TEST(Calibration, Spring3dFrictionInTheWallPlane) {
               kSeeds, tally.worst_s, tally.mean_s, tally.worst_k, tally.mean_k);
   EXPECT_LE(tally.worst_k, 0.02);
   expect_calibrated("spring3d mu_kinetic", tally.hits_k);
-  constexpr int kHits60 = 210;  // the mu_static hold (above)
-  EXPECT_GT(binomial_at_least(kHits60, kSeeds, 0.668), 0.99);
-  EXPECT_LT(binomial_at_least(kHits60, kSeeds, 0.60), 0.5);
-  std::printf("calibration %-40s %3d / %d intervals contain the truth (%.1f %%), known too narrow: held to %d\n",
-              "spring3d mu_static", tally.hits_s, kSeeds, 100.0 * tally.hits_s / kSeeds, kHits60);
-  EXPECT_LE(tally.worst_s, 0.035);
-  EXPECT_GE(tally.hits_s, kHits60);
+  EXPECT_LE(tally.worst_s, 0.02);
+  expect_calibrated("spring3d mu_static", tally.hits_s);
 }
 
 }  // namespace

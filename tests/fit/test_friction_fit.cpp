@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "stick_slip_log.hpp"
 #include "wallpush/fit/friction_fit.hpp"
@@ -89,6 +91,28 @@ TEST(FrictionFit, SlipsInThreeDirectionsOfTheWallPlane) {
   const FrictionFitResult p = fit_friction(planar, params());
   EXPECT_TRUE(p.planar);
   EXPECT_GT(std::abs(p.mu_kinetic.value - 0.5), 0.1);
+}
+
+TEST(FrictionFit, ThePlaneBreakAwayIsReadAtTheOnset) {
+  // The synthetic plane log's stick ramp reaches mu_s exactly at the onset, then the ratio drops
+  // to mu_k while the slip speed rises as a sine, crossing slip_threshold about 20 samples
+  // (20 ms) later. Read at the onset (F4b) each event's ratio is mu_s within 0.006: the stick
+  // line's noise there is about 0.0012 (0.03 N on 6-8 N over 50 samples), and a read 7 samples
+  // off the onset on the ramp (0.7 / 800 a sample) or a line taking in the slide's first samples
+  // would miss by more. F4c leaves no event out of this clean log.
+  const std::vector<double> angles{0.0, -M_PI / 2, -3 * M_PI / 4};
+  const FrictionFitResult r = fit_friction(test::stick_slip_plane_log(0.7, 0.5, angles, 12, 7), params());
+  ASSERT_EQ(r.events.size(), 12u);
+  double worst = 0;
+  for (const auto& e : r.events) worst = std::max(worst, std::abs(e.ratio - 0.7));
+  std::printf("plane break-away ratios: worst error %.4f\n", worst);
+  EXPECT_LT(worst, 0.006);
+  EXPECT_NEAR(r.mu_static.value, 0.7, 0.003);
+  EXPECT_NE(r.mu_static.note.find("12 of 12"), std::string::npos) << r.mu_static.note;
+  // The interval holds the truth and is no wider than a few stick-line errors.
+  EXPECT_LE(r.mu_static.lo, 0.7);
+  EXPECT_GE(r.mu_static.hi, 0.7);
+  EXPECT_LT(r.mu_static.std, 0.003);
 }
 
 TEST(FrictionFit, APlanarLogGivesDirectionsAlongY) {

@@ -44,11 +44,12 @@ void median_filter(const std::vector<double>& x, const Segment& s, int half, std
   }
 }
 
-/// The ratio at break-away (peak sample k): a least-squares line through the stick samples
-/// [k - n, k) (spikes, more than 5 robust sigma off the median-filtered ratio, left out),
-/// evaluated half a sample before k.
+/// The ratio at break-away (planar: at the peak sample k; in the plane: at the onset k, F4b): a
+/// least-squares line through the stick samples [k - n, k) (spikes, more than 5 robust sigma off
+/// the median-filtered ratio, left out), evaluated half a sample before k. *timing is the line's
+/// change over timing_samples samples (how well k is placed: 5 planar, 1 in the plane).
 double breakaway_ratio(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t k, std::size_t n,
-                       double* timing) {
+                       double* timing, double timing_samples) {
   std::vector<double> dev;
   for (std::size_t j = k - n; j < k; ++j) dev.push_back(std::abs(ratio[j] - rmed[j]));
   auto mid = dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2);
@@ -63,8 +64,43 @@ double breakaway_ratio(const std::vector<double>& ratio, const std::vector<doubl
   const double det = s0 * s2 - s1 * s1;
   if (s0 < 3 || det <= 0) return rmed[k - 1];
   const double b = (s0 * sxy - s1 * sy) / det, a = (sy - b * s1) / s0;
-  *timing = std::abs(b) * 5;  // the peak is located to within the median filter's half-width
+  *timing = std::abs(b) * timing_samples;  // planar: the peak is located to within the median filter's half-width
   return a + b * -0.5;
+}
+
+/// The slide's onset in the plane (F4b), a sample index: the change point c in [k - 30, k], above
+/// lo + 5, that best splits the ratio into a stick line over [c - n, c) and a constant over the
+/// slide's start [c, k + 5) (least squares; spikes, more than 5 robust sigma off the
+/// median-filtered ratio, left out). The slip speed is too noisy near zero to place it.
+std::size_t slide_onset(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t k,
+                        std::size_t end, std::size_t lo, std::size_t n) {
+  const std::size_t last = std::min(end, k + 5);
+  std::vector<double> dev;
+  for (std::size_t j = k - std::min(k - lo, n); j < last; ++j) dev.push_back(std::abs(ratio[j] - rmed[j]));
+  auto mid = dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2);
+  std::nth_element(dev.begin(), mid, dev.end());
+  const double limit = 5 * 1.4826 * std::max(*mid, 1e-12);
+  const auto ok = [&](std::size_t j) { return std::abs(ratio[j] - rmed[j]) <= limit; };
+  std::size_t best = k;
+  double best_sse = std::numeric_limits<double>::infinity();
+  for (std::size_t c = k; c > lo + 5 && c + 30 >= k; --c) {
+    double s0 = 0, s1 = 0, s2 = 0, sy = 0, sxy = 0, syy = 0;
+    for (std::size_t j = c - std::min(n, c - lo); j < c; ++j) {
+      if (!ok(j)) continue;
+      const double x = static_cast<double>(j) - static_cast<double>(c), y = ratio[j];
+      s0 += 1, s1 += x, s2 += x * x, sy += y, sxy += x * y, syy += y * y;
+    }
+    const double det = s0 * s2 - s1 * s1;
+    if (s0 < 5 || det <= 0) continue;
+    const double b = (s0 * sxy - s1 * sy) / det, a = (sy - b * s1) / s0;
+    double sse = syy - a * sy - b * sxy;  // the stick line's residual sum of squares
+    double p0 = 0, py = 0, pyy = 0;
+    for (std::size_t j = c; j < last; ++j)
+      if (ok(j)) p0 += 1, py += ratio[j], pyy += ratio[j] * ratio[j];
+    if (p0 > 0) sse += pyy - py * py / p0;
+    if (sse < best_sse) best_sse = sse, best = c;
+  }
+  return best;
 }
 
 std::string fmt(double v) {
@@ -147,12 +183,19 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
           // The slide is detected late (the speed grows from zero): the break-away is the peak
           // of the (median-filtered) ratio within the window before detection.
           std::size_t peak = k - 1;
-          for (std::size_t j = k - std::min(before, stick_run); j < k; ++j)
-            if (rmed[j] > rmed[peak]) peak = j;
+          double timing_samples = 5;
+          if (plane) {
+            // (F4b): the stick line read at the onset, the ratio's change point before detection.
+            peak = slide_onset(ratio, rmed, k, s.end, k - stick_run, before);
+            timing_samples = 1;
+          } else {
+            for (std::size_t j = k - std::min(before, stick_run); j < k; ++j)
+              if (rmed[j] > rmed[peak]) peak = j;
+          }
           const std::size_t n = std::min(before, peak - (k - stick_run));
           double timing = 0;
           if (n >= 5) {
-            peaks.push_back(breakaway_ratio(ratio, rmed, peak, n, &timing));
+            peaks.push_back(breakaway_ratio(ratio, rmed, peak, n, &timing, timing_samples));
             double sy = 0, sz = 0;  // (F4): the first slip's direction
             for (std::size_t j = k; j < std::min(s.end, k + 20); ++j) sy += v[j], sz += vert(j);
             out.events.push_back({log.t[k], peaks.back(), std::atan2(sz, sy)});
@@ -168,6 +211,20 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   }
   out.slip_events = peaks.size();
   out.sliding_samples = sliding.size();
+  if (plane && peaks.size() >= 5) {
+    // (F4c): an event whose ratio is off the events' median by more than 4 robust sigma (MAD)
+    // is a misread break-away (a landing, a misplaced onset) and is left out of the mean.
+    std::vector<double> sorted = peaks, dev;
+    std::sort(sorted.begin(), sorted.end());
+    const double med = sorted[sorted.size() / 2];
+    for (double p : peaks) dev.push_back(std::abs(p - med));
+    std::sort(dev.begin(), dev.end());
+    const double limit = 4 * 1.4826 * std::max(dev[dev.size() / 2], 1e-4);
+    std::vector<double> kept;
+    for (double p : peaks)
+      if (std::abs(p - med) <= limit) kept.push_back(p);
+    peaks = kept;
+  }
   if (peaks.empty()) lower_bound("no slip event in the log");
   else if (!fixed_or(out.mu_static, kMuStatic)) {
     double mean = 0, var = 0;
@@ -191,7 +248,9 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
     e.lo = mean - 1.96 * sd;
     e.hi = mean + 1.96 * sd;
     e.estimated = true;
-    e.note = "peak |F_lat|/F_n at " + std::to_string(peaks.size()) + " break-away event(s)";
+    e.note = plane ? "|F_t|/F_n at the onset of " + std::to_string(peaks.size()) + " of " + std::to_string(out.slip_events) +
+                         " break-away event(s)"
+                   : "peak |F_lat|/F_n at " + std::to_string(peaks.size()) + " break-away event(s)";
   }
   if (sliding.size() < 20) {
     kinetic_unknown(sliding.empty() ? "no sliding samples" : "fewer than 20 sliding samples");

@@ -20,6 +20,12 @@
 //               stick samples before the peak (spikes left out); the event's first-slip
 //               direction is atan2(sum v_z, sum v_y) over the 20 samples from the detection
 //               (rad in the wall plane: 0 = +y, pi/2 = up)
+//   (F4b) in the plane the ratio is read at the onset instead of the peak: c = the change point
+//               in [k_det - 30, k_det] minimising  sum_{[c-n,c)} (rho_j - a - b (j - c))^2
+//               + sum_{[c, k_det+5)} (rho_j - mean)^2  (the stick line, then the slide's start;
+//               spikes left out), break-away ratio a - b / 2, timing uncertainty |b| (one sample)
+//   (F4c) in the plane, with >= 5 events: an event with |ratio - median| > 4 * 1.4826 MAD
+//               (MAD floored at 1e-4) is a misread onset and is left out of the mean
 //   (F5) mu_kinetic: Ceres fit over the sliding samples (s_k > slip_threshold), Huber then
 //               Cauchy loss (sensor spikes), one residual per in-plane component
 //               r_k = (F_t,k - c mu_k F_n,k tanh(s_k / v_s) v_k / s_k) / sigma

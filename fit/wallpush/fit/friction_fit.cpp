@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "wallpush/fit/solver_interrupt.hpp"
@@ -44,59 +46,82 @@ void median_filter(const std::vector<double>& x, const Segment& s, int half, std
   }
 }
 
-/// The ratio at break-away (planar: at the peak sample k; in the plane: at the onset k, F4b): a
-/// least-squares line through the stick samples [k - n, k) (spikes, more than 5 robust sigma off
-/// the median-filtered ratio, left out), evaluated half a sample before k. *timing is the line's
-/// change over timing_samples samples (how well k is placed: 5 planar, 1 in the plane).
-double breakaway_ratio(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t k, std::size_t n,
-                       double* timing, double timing_samples) {
+/// The median of x (the upper one of an even count), x reordered.
+double median_of(std::vector<double>& x) {
+  auto mid = x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2);
+  std::nth_element(x.begin(), mid, x.end());
+  return *mid;
+}
+
+/// The robust spike limit of the formula block (F4, F4b, F4c): `sigmas` robust standard
+/// deviations, sigma = 1.4826 median(dev) (a normal sample's sigma from its median absolute
+/// deviation), the median floored at `floor`; `dev`, the absolute deviations from a median, is
+/// reordered.
+double robust_limit(std::vector<double>& dev, double sigmas, double floor) {
+  return sigmas * 1.4826 * std::max(median_of(dev), floor);
+}
+
+/// The spike limit of the ratio over [from, to) (F4, F4b): 5 robust sigma of its deviation from
+/// the median-filtered ratio.
+double spike_limit(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t from, std::size_t to) {
   std::vector<double> dev;
-  for (std::size_t j = k - n; j < k; ++j) dev.push_back(std::abs(ratio[j] - rmed[j]));
-  auto mid = dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2);
-  std::nth_element(dev.begin(), mid, dev.end());
-  const double limit = 5 * 1.4826 * std::max(*mid, 1e-12);
-  double s0 = 0, s1 = 0, s2 = 0, sy = 0, sxy = 0;
-  for (std::size_t j = k - n; j < k; ++j) {
+  dev.reserve(to - from);
+  for (std::size_t j = from; j < to; ++j) dev.push_back(std::abs(ratio[j] - rmed[j]));
+  return robust_limit(dev, 5, 1e-12);
+}
+
+/// A stick line rho_j = a + b (j - origin) (F4, F4b), b per sample, and its residual sum of
+/// squares.
+struct StickLine {
+  double a = 0, b = 0, sse = 0;
+};
+
+/// The least-squares stick line through the ratio's samples [from, to) that are no spike
+/// (|ratio - rmed| <= limit); none when fewer than min_samples are left or they fix no slope.
+std::optional<StickLine> stick_line(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t from,
+                                    std::size_t to, std::size_t origin, double limit, double min_samples) {
+  double s0 = 0, s1 = 0, s2 = 0, sy = 0, sxy = 0, syy = 0;
+  for (std::size_t j = from; j < to; ++j) {
     if (std::abs(ratio[j] - rmed[j]) > limit) continue;
-    const double x = static_cast<double>(j) - static_cast<double>(k);
-    s0 += 1, s1 += x, s2 += x * x, sy += ratio[j], sxy += x * ratio[j];
+    const double x = static_cast<double>(j) - static_cast<double>(origin), y = ratio[j];
+    s0 += 1, s1 += x, s2 += x * x, sy += y, sxy += x * y, syy += y * y;
   }
   const double det = s0 * s2 - s1 * s1;
-  if (s0 < 3 || det <= 0) return rmed[k - 1];
-  const double b = (s0 * sxy - s1 * sy) / det, a = (sy - b * s1) / s0;
-  *timing = std::abs(b) * timing_samples;  // planar: the peak is located to within the median filter's half-width
-  return a + b * -0.5;
+  if (s0 < min_samples || det <= 0) return std::nullopt;
+  StickLine l;
+  l.b = (s0 * sxy - s1 * sy) / det;
+  l.a = (sy - l.b * s1) / s0;
+  l.sse = syy - l.a * sy - l.b * sxy;
+  return l;
+}
+
+/// The ratio at break-away (planar: at the peak sample k; in the plane: at the onset k, F4b): the
+/// stick line through [k - n, k) evaluated half a sample before k. *timing is the line's change
+/// over timing_samples samples (how well k is placed: 5 planar, 1 in the plane).
+double breakaway_ratio(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t k, std::size_t n,
+                       double* timing, double timing_samples) {
+  const auto line = stick_line(ratio, rmed, k - n, k, k, spike_limit(ratio, rmed, k - n, k), 3);
+  if (!line) return rmed[k - 1];
+  *timing = std::abs(line->b) * timing_samples;  // planar: the peak is located to within the median filter's half-width
+  return line->a + line->b * -0.5;
 }
 
 /// The slide's onset in the plane (F4b), a sample index: the change point c in [k - 30, k], above
 /// lo + 5, that best splits the ratio into a stick line over [c - n, c) and a constant over the
-/// slide's start [c, k + 5) (least squares; spikes, more than 5 robust sigma off the
-/// median-filtered ratio, left out). The slip speed is too noisy near zero to place it.
+/// slide's start [c, k + 5) (least squares; spikes left out, their limit from
+/// [max(lo, k - n), min(end, k + 5))). The slip speed is too noisy near zero to place it.
 std::size_t slide_onset(const std::vector<double>& ratio, const std::vector<double>& rmed, std::size_t k,
                         std::size_t end, std::size_t lo, std::size_t n) {
   const std::size_t last = std::min(end, k + 5);
-  std::vector<double> dev;
-  for (std::size_t j = k - std::min(k - lo, n); j < last; ++j) dev.push_back(std::abs(ratio[j] - rmed[j]));
-  auto mid = dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2);
-  std::nth_element(dev.begin(), mid, dev.end());
-  const double limit = 5 * 1.4826 * std::max(*mid, 1e-12);
-  const auto ok = [&](std::size_t j) { return std::abs(ratio[j] - rmed[j]) <= limit; };
+  const double limit = spike_limit(ratio, rmed, k - std::min(k - lo, n), last);
   std::size_t best = k;
   double best_sse = std::numeric_limits<double>::infinity();
   for (std::size_t c = k; c > lo + 5 && c + 30 >= k; --c) {
-    double s0 = 0, s1 = 0, s2 = 0, sy = 0, sxy = 0, syy = 0;
-    for (std::size_t j = c - std::min(n, c - lo); j < c; ++j) {
-      if (!ok(j)) continue;
-      const double x = static_cast<double>(j) - static_cast<double>(c), y = ratio[j];
-      s0 += 1, s1 += x, s2 += x * x, sy += y, sxy += x * y, syy += y * y;
-    }
-    const double det = s0 * s2 - s1 * s1;
-    if (s0 < 5 || det <= 0) continue;
-    const double b = (s0 * sxy - s1 * sy) / det, a = (sy - b * s1) / s0;
-    double sse = syy - a * sy - b * sxy;  // the stick line's residual sum of squares
-    double p0 = 0, py = 0, pyy = 0;
+    const auto line = stick_line(ratio, rmed, c - std::min(n, c - lo), c, c, limit, 5);
+    if (!line) continue;
+    double sse = line->sse, p0 = 0, py = 0, pyy = 0;  // and the slide's start about its mean
     for (std::size_t j = c; j < last; ++j)
-      if (ok(j)) p0 += 1, py += ratio[j], pyy += ratio[j] * ratio[j];
+      if (std::abs(ratio[j] - rmed[j]) <= limit) p0 += 1, py += ratio[j], pyy += ratio[j] * ratio[j];
     if (p0 > 0) sse += pyy - py * py / p0;
     if (sse < best_sse) best_sse = sse, best = c;
   }
@@ -123,21 +148,22 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   const bool plane = vy && vz;
   if (!plane) vy = log.find("ee_slip_velocity");
   out.planar = !plane;
-  const std::vector<double> zeros(plane ? 0 : log.size(), 0.0);
-  const std::vector<double>& fv = plane ? log.at("force_vertical") : zeros;
-  const std::vector<double>* vp = vy;
-  std::vector<double> speed(vp ? log.size() : 0);
+  const std::vector<double>* fv = plane ? &log.at("force_vertical") : nullptr;
+  // The vertical components, zero in a planar log: the slip velocity's (F2) and the force's (F1).
+  const auto vert = [&](std::size_t k) { return plane ? (*vz)[k] : 0.0; };
+  const auto vertical_force = [&](std::size_t k) { return plane ? (*fv)[k] : 0.0; };
+  std::vector<double> speed(vy ? log.size() : 0);
   for (std::size_t k = 0; k < speed.size(); ++k) speed[k] = plane ? std::hypot((*vy)[k], (*vz)[k]) : std::abs((*vy)[k]);
   // Spike-robust ratio (F3).
   std::vector<double> ratio(log.size(), 0.0);
   for (std::size_t k = 0; k < log.size(); ++k)
-    ratio[k] = fn[k] > opt.min_normal ? std::hypot(fl[k], fv[k]) / fn[k] : 0.0;
+    ratio[k] = fn[k] > opt.min_normal ? std::hypot(fl[k], vertical_force(k)) / fn[k] : 0.0;
   std::vector<double> rmed(log.size(), 0.0);
   for (const auto& s : log.segments) median_filter(ratio, s, 5, &rmed);
   double max_ratio = 0;
   for (const auto& s : log.segments)
     for (std::size_t k = s.begin; k < s.end; ++k)
-      if (!vp || speed[k] <= opt.slip_threshold) max_ratio = std::max(max_ratio, rmed[k]);
+      if (!vy || speed[k] <= opt.slip_threshold) max_ratio = std::max(max_ratio, rmed[k]);
 
   const auto fixed_or = [&](ParamEstimate& e, int p) {
     if (!params[p].fixed) return false;
@@ -160,13 +186,12 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
     out.mu_kinetic.identifiable = false;
     out.mu_kinetic.note = why + ": mu_kinetic is not identifiable";
   };
-  if (!vp) {
+  if (!vy) {
     lower_bound("no slip velocity column (ee_slip_velocity, or ee_slip_velocity_y and _z)");
     kinetic_unknown("no slip velocity column");
     return out;
   }
-  const auto& v = *vp;
-  const auto vert = [&](std::size_t k) { return plane ? (*vz)[k] : 0.0; };
+  const auto& v = *vy;
   // Break-away events and sliding samples.
   const auto h = log.period();
   const auto before = static_cast<std::size_t>(std::max(1.0, std::round(opt.breakaway_window / h)));
@@ -214,12 +239,10 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   if (plane && peaks.size() >= 5) {
     // (F4c): an event whose ratio is off the events' median by more than 4 robust sigma (MAD)
     // is a misread break-away (a landing, a misplaced onset) and is left out of the mean.
-    std::vector<double> sorted = peaks, dev;
-    std::sort(sorted.begin(), sorted.end());
-    const double med = sorted[sorted.size() / 2];
-    for (double p : peaks) dev.push_back(std::abs(p - med));
-    std::sort(dev.begin(), dev.end());
-    const double limit = 4 * 1.4826 * std::max(dev[dev.size() / 2], 1e-4);
+    std::vector<double> dev = peaks;
+    const double med = median_of(dev);
+    for (std::size_t i = 0; i < peaks.size(); ++i) dev[i] = std::abs(peaks[i] - med);
+    const double limit = robust_limit(dev, 4, 1e-4);
     std::vector<double> kept;
     for (double p : peaks)
       if (std::abs(p - med) <= limit) kept.push_back(p);
@@ -258,7 +281,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   }
   if (fixed_or(out.mu_kinetic, kMuKinetic)) return out;
   double sflv = 0;
-  for (std::size_t k : sliding) sflv += fl[k] * v[k] + fv[k] * vert(k);
+  for (std::size_t k : sliding) sflv += fl[k] * v[k] + vertical_force(k) * vert(k);
   out.sign = sflv >= 0 ? 1.0 : -1.0;
   double mu = params[kMuKinetic].initial, inv_sigma = 1.0;
   ceres::Problem::Options po;
@@ -273,7 +296,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
   const auto unit_tanh = [&](std::size_t k, double c) { return std::tanh(speed[k] / opt.sign_smoothing) * (c / speed[k]); };
   for (std::size_t i = 0; i < sliding.size(); i += stride) {
     const std::size_t k = sliding[i];
-    const std::array<double, 2> f{fl[k], fv[k]}, g{unit_tanh(k, v[k]), unit_tanh(k, vert(k))};
+    const std::array<double, 2> f{fl[k], vertical_force(k)}, g{unit_tanh(k, v[k]), unit_tanh(k, vert(k))};
     ceres::CostFunction* cf;
     if (plane) cf = new ceres::AutoDiffCostFunction<SlidingCost<2>, 2, 1>(new SlidingCost<2>{f, g, fn[k], out.sign, &inv_sigma});
     else cf = new ceres::AutoDiffCostFunction<SlidingCost<1>, 1, 1>(new SlidingCost<1>{f, g, fn[k], out.sign, &inv_sigma});
@@ -364,7 +387,7 @@ FrictionFitResult fit_friction(const Log& log, const FitParameters& params, cons
     const std::size_t k = sliding[i];
     if (!plane) out.curve.push_back({v[k], fl[k] / fn[k], out.sign * mu * std::tanh(v[k] / opt.sign_smoothing)});
     else
-      out.curve.push_back({speed[k], (fl[k] * v[k] + fv[k] * vert(k)) / (speed[k] * fn[k]),
+      out.curve.push_back({speed[k], (fl[k] * v[k] + vertical_force(k) * vert(k)) / (speed[k] * fn[k]),
                            out.sign * mu * std::tanh(speed[k] / opt.sign_smoothing)});
   }
   return out;

@@ -41,34 +41,62 @@ Kernel::Kernel(int half, double step, Discretisation d) : m(half), h(step) {
   }
 }
 
-double Kernel::smooth(std::span<const double> x, std::size_t k) const {
-  const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
+namespace {
+
+/// F's sum at one window p = &g[k - m - 1] (gmm.hpp), in one fixed order: acc += c_-,j p_j +
+/// c_+,j p_{j+1}. Without the taps on g_{k+j} (Next false: euler's w_+ = 0, whose c_+,j p_{j+1}
+/// are zeros) acc += c_-,j p_j, the same bits for finite samples (adding a zero changes no
+/// nonzero sum, and acc, from +0, is never -0) at half the multiply-adds.
+template <bool Next>
+double tap_sum(const Kernel& kn, const double* p) {
   double acc = 0;
-  for (std::size_t j = 0; j < c.size(); ++j) acc += c_prev[j] * p[j] + c_next[j] * p[j + 1];
+  for (std::size_t j = 0; j < kn.c.size(); ++j) {
+    if constexpr (Next) acc += kn.c_prev[j] * p[j] + kn.c_next[j] * p[j + 1];
+    else acc += kn.c_prev[j] * p[j];
+  }
   return acc;
 }
 
-void Kernel::smooth(std::span<const double* const> windows, double* out) const {
-  const std::size_t n = windows.size(), taps = c.size();
+/// F at several windows (Kernel::smooth), four sums interleaved in registers, each in
+/// tap_sum's order.
+template <bool Next>
+void tap_sums(const Kernel& kn, std::span<const double* const> windows, double* out) {
+  const std::size_t n = windows.size(), taps = kn.c.size();
+  const double *cprev = kn.c_prev.data(), *cnext = kn.c_next.data();
   std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {  // four sums in registers, each in smooth()'s order
+  for (; i + 4 <= n; i += 4) {
     const double *p0 = windows[i], *p1 = windows[i + 1], *p2 = windows[i + 2], *p3 = windows[i + 3];
     double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
     for (std::size_t j = 0; j < taps; ++j) {
-      const double cp = c_prev[j], cn = c_next[j];
-      a0 += cp * p0[j] + cn * p0[j + 1];
-      a1 += cp * p1[j] + cn * p1[j + 1];
-      a2 += cp * p2[j] + cn * p2[j + 1];
-      a3 += cp * p3[j] + cn * p3[j + 1];
+      const double cp = cprev[j];
+      if constexpr (Next) {
+        const double cn = cnext[j];
+        a0 += cp * p0[j] + cn * p0[j + 1];
+        a1 += cp * p1[j] + cn * p1[j + 1];
+        a2 += cp * p2[j] + cn * p2[j + 1];
+        a3 += cp * p3[j] + cn * p3[j + 1];
+      } else {
+        a0 += cp * p0[j];
+        a1 += cp * p1[j];
+        a2 += cp * p2[j];
+        a3 += cp * p3[j];
+      }
     }
     out[i] = a0, out[i + 1] = a1, out[i + 2] = a2, out[i + 3] = a3;
   }
-  for (; i < n; ++i) {
-    const double* p = windows[i];
-    double acc = 0;
-    for (std::size_t j = 0; j < taps; ++j) acc += c_prev[j] * p[j] + c_next[j] * p[j + 1];
-    out[i] = acc;
-  }
+  for (; i < n; ++i) out[i] = tap_sum<Next>(kn, windows[i]);
+}
+
+}  // namespace
+
+double Kernel::smooth(std::span<const double> x, std::size_t k) const {
+  const double* p = x.data() + k - static_cast<std::size_t>(m) - 1;
+  return w_next == 0 ? tap_sum<false>(*this, p) : tap_sum<true>(*this, p);
+}
+
+void Kernel::smooth(std::span<const double* const> windows, double* out) const {
+  if (w_next == 0) tap_sums<false>(*this, windows, out);
+  else tap_sums<true>(*this, windows, out);
 }
 
 double Kernel::second(std::span<const double> x, std::size_t k) const {

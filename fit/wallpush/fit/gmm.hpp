@@ -55,7 +55,8 @@ struct Kernel {
   Kernel(int half, double step, Discretisation d);
   /// Samples needed on each side of k.
   std::size_t reach() const { return static_cast<std::size_t>(m) + 1; }
-  /// F[x](k) (reads k-m-1..k+m).
+  /// F[x](k) (reads k-m-1..k+m; with euler's weights, w_+ = 0, only k-m-1..k+m-1: the zero taps
+  /// on g_{k+j} are skipped, the same bits for finite x).
   double smooth(std::span<const double> x, std::size_t k) const;
   /// F of several arrays at once, out[i] = F[x_i](k_i), given the first sample each reads,
   /// windows[i] = &x_i[k_i - m - 1]: each sum in smooth()'s order (the same bits), the sums

@@ -11,6 +11,12 @@
 
 namespace wallpush {
 
+namespace {
+/// max(C_theta C_phi, 0.1) of the body's pitch and roll: the thrust's vertical share, kept off
+/// zero (W6, W8).
+double tilt_of(const Measurement& y) { return std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1); }
+}  // namespace
+
 void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical) {
   if (!root.has("wall_slide")) {
     root.node("wall_slide");
@@ -79,30 +85,29 @@ Command WallSlideController::update(double t, const Measurement& y, const Setpoi
     held.altitude = tip_z + r_ * std::sin(theta_hold + step);  // W9: ride at the angle that carries the tip
     if (!released) return inner_->update(t, y, held);
     Command c = inner_->update(t, y, held);
-    slide_along(y, sp, c);
+    slide_along(y, sp, {s_theta, c_theta, tilt_of(y)}, c);
     return c;
   }
+  const Trig trig{s_theta, c_theta, tilt_of(y)};
   Command c = inner_->update(t, y, sp);
-  slide_along(y, sp, c);
+  slide_along(y, sp, trig, c);
   if (vertical) {
     const double lift = g_.vertical_kp * (sp.altitude - tip_z) - g_.vertical_kd * tip_z_rate;
     const double theta_sp = theta_hold + std::clamp(lift, -g_.max_contact_pitch, g_.max_contact_pitch);  // W7
     const double hold = g_.contact_pitch_kp * (theta_sp - y.contact_pitch) - g_.contact_pitch_kd * y.contact_pitch_rate;
-    const double tilt = std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1);
-    c.thrust = (weight_ + std::clamp(hold, -0.4 * weight_, 0.4 * weight_)) / tilt;  // W8
+    c.thrust = (weight_ + std::clamp(hold, -0.4 * weight_, 0.4 * weight_)) / trig.tilt;  // W8
   }
   return c;
 }
 
-void WallSlideController::slide_along(const Measurement& y, const Setpoints& sp, Command& c) const {
-  const double s_theta = std::sin(y.contact_pitch), c_theta = std::cos(y.contact_pitch);
+void WallSlideController::slide_along(const Measurement& y, const Setpoints& sp, const Trig& trig, Command& c) const {
+  const double s_theta = trig.s_theta, c_theta = trig.c_theta;
   const double s_psi = std::sin(y.contact_yaw), c_psi = std::cos(y.contact_yaw);
-  const double tilt = std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1);
   const double tip = y.y + r_ * c_theta * s_psi;                                                                       // W1
   const double tip_rate = y.vy + r_ * c_theta * c_psi * y.contact_yaw_rate - r_ * s_theta * s_psi * y.contact_pitch_rate;  // W2
   const double roll_sp = -std::clamp(g_.kp * (sp.lateral - tip) - g_.kd * tip_rate, -g_.max_roll, g_.max_roll);  // W4
   c.torque_roll = g_.roll_kp * (roll_sp - y.roll) - g_.roll_kd * y.roll_rate;                                   // W5
-  c.torque_yaw = -(g_.yaw_kp * y.contact_yaw + g_.yaw_kd * y.contact_yaw_rate) / tilt;                          // W6
+  c.torque_yaw = -(g_.yaw_kp * y.contact_yaw + g_.yaw_kd * y.contact_yaw_rate) / trig.tilt;                         // W6
 }
 
 }  // namespace wallpush

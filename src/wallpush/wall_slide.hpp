@@ -125,8 +125,13 @@ class WallSlideController : public Controller {
   WallSlideConfig g_;
   Schedule brake_;
 
+  /// The measurement's trigonometry that W2-W3, W6 and W8 share, computed once per update.
+  struct Trig {
+    double s_theta, c_theta;  ///< sin and cos of the contact pitch Theta (W1-W3)
+    double tilt;              ///< max(C_theta C_phi, 0.1): the thrust's vertical share (W6, W8)
+  };
   /// W1-W6: roll moves the vehicle along the wall, the yaw torque holds contact yaw (into `c`).
-  void slide_along(const Measurement& y, const Setpoints& sp, Command& c) const;
+  void slide_along(const Measurement& y, const Setpoints& sp, const Trig& trig, Command& c) const;
 };
 
 }  // namespace wallpush

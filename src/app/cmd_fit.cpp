@@ -18,6 +18,7 @@ struct FitOptions : fit::FitRequest {
 
 int do_fit(FitOptions o) {
   o.plots = !o.no_plots;
+  if (!o.write_vehicle.empty() && !o.out.empty()) refuse_inside_output(o.write_vehicle, "--write-vehicle", o.out, "the fit");
   const fit::FitOutcome r = fit::run_fit(o);
   const fit::FitModel model = fit::fit_model_from_name(o.model);
   for (const auto& w : r.id.warnings) std::cerr << "wallpush: warning: " << w << "\n";

@@ -55,6 +55,7 @@ int do_run(const RunOptions& o) {
   const ContactYawDesign design = resolve_gains(s);
   for (const auto& w : s.warnings) std::cerr << "wallpush: warning: " << w << "\n";
   const std::filesystem::path target = o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
+  if (!o.lab_log.empty()) refuse_inside_output(o.lab_log.front(), "--lab-log", target, "the run");
   OutputDirectory dir(target, "summary.json");
   check_output_space(s, dir.path(), o.max_output);
   CsvSink csv(dir.path() / "timeseries.csv");

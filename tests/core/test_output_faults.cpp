@@ -2,8 +2,9 @@
 // written: an output folder that cannot be created (below a regular file: tests run as root,
 // whom permissions do not stop), an existing file or foreign folder in the way, a full disk
 // (RLIMIT_FSIZE in the child) for the time series and the lab log, a full standard output
-// (/dev/full), and a time series larger than the disk or --max-output. Each exits non-zero with
-// one clear line and leaves no half-written result.
+// (/dev/full), a lab log inside the output folder the run replaces, and a time series larger
+// than the disk or --max-output. Each exits non-zero with one clear line and leaves no
+// half-written result.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -96,6 +97,44 @@ TEST_F(OutputFaults, LabLogOntoADeviceOrBelowAFileIsRefused) {
   EXPECT_EQ(refusal_problem(r, "--lab-log", dir / "out"), "");
   EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
   expect_only({"s.yaml", "file"});
+}
+
+TEST_F(OutputFaults, LabLogInsideTheOutputFolderIsRefusedUpFront) {
+  // The run replaces -o DIR at the end, so a lab log inside it would go with the old folder
+  // (before the check: exit 1 "cannot rename", DIR published without the log).
+  const fs::path out = dir / "out";
+  const std::string line = "key '--lab-log': '" + (out / "log.csv").string() + "' lies inside the output folder '" +
+                           out.string() + "' (-o), which the run replaces";
+  CliResult r = run_cli({"run", scen.string(), "-o", out.string(), "--lab-log", (out / "log.csv").string()});
+  EXPECT_EQ(refusal_problem(r, line, out), "");
+  expect_only({"s.yaml"});
+  // The same through a trailing separator and a mapped log in a subfolder, through "..", and
+  // the folder itself.
+  for (const fs::path& log : {out / "sub" / "log.yaml", out / "sub" / ".." / "log.csv", out})
+    for (const std::string& o : {out.string(), out.string() + "/"}) {
+      r = run_cli({"run", scen.string(), "-o", o, "--lab-log", log.string()});
+      EXPECT_EQ(refusal_problem(r, "key '--lab-log': '" + log.string() + "' ", out), "") << log << " " << o;
+    }
+  expect_only({"s.yaml"});
+  // Over an earlier result: refused before anything is written, the result left as it was.
+  r = run_cli({"run", scen.string(), "-o", out.string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = read_file(out / "summary.json");
+  fs::create_directory_symlink("out", dir / "link");  // the log reaching the folder by a link
+  for (const fs::path& log : {out / "log.csv", dir / "link" / "log.csv"}) {
+    r = run_cli({"run", scen.string(), "-o", out.string(), "--seed", "5", "--lab-log", log.string()});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("lies inside the output folder"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(log)) << log;
+    EXPECT_EQ(read_file(out / "summary.json"), summary);
+  }
+  expect_only({"s.yaml", "out", "link"});
+  // A sibling whose name starts like the folder's is outside it: written, as is the run.
+  r = run_cli({"run", scen.string(), "-o", out.string(), "-q", "--lab-log", (dir / "outx" / "log.csv").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "outx" / "log.csv"));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
 
 TEST_F(OutputFaults, AFullStandardOutputIsAFailure) {

@@ -1,5 +1,6 @@
 // tests/fit/test_fit_cli.cpp: the program end to end: `wallpush run --lab-log`, `wallpush fit`
-// with its outputs and --write-vehicle, and bad logs (exit 2, file and row named, nothing written).
+// with its outputs and --write-vehicle (refused inside the output folder), and bad logs (exit 2,
+// file and row named, nothing written).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -98,6 +99,28 @@ TEST(FitCli, MultiStreamLabLogAndMapping) {
     EXPECT_TRUE(fs::exists(d.path() / f)) << f;
   std::string err;
   EXPECT_EQ(wallpush(d, {"fit", "--map", "lab/log.yaml", "-o", "fit", "-q", "--no-plots"}, &err), 0) << err;
+}
+
+TEST(FitCli, VehicleFileInsideTheOutputFolderIsRefusedUpFront) {
+  // The fit replaces -o DIR at the end, so a vehicle file inside it would go with the old
+  // folder (before the check: exit 1 "cannot rename" after DIR was replaced).
+  TempDir d;
+  const std::string map = WALLPUSH_SCENARIOS "/identification-log/log.yaml";
+  const std::vector<std::string> fit{"fit", "--map", map, "-o", "fit", "-q", "--no-plots"};
+  const std::string line =
+      "wallpush: error: key '--write-vehicle': 'fit/v.yaml' lies inside the output folder 'fit' (-o), which the fit "
+      "replaces when it completes: give a path outside that folder\n";
+  std::string err;
+  EXPECT_EQ(wallpush(d, wallpush::test::concat(fit, {"--write-vehicle", "fit/v.yaml"}), &err), 2);
+  EXPECT_EQ(err, line);
+  EXPECT_FALSE(fs::exists(d.path() / "fit"));
+  ASSERT_EQ(wallpush(d, fit, &err), 0) << err;  // an earlier fit: left as it was
+  const std::string before = wallpush::test::read_file(d.path() / "fit" / "fit.json");
+  EXPECT_EQ(wallpush(d, wallpush::test::concat(fit, {"--write-vehicle", "fit/v.yaml"}), &err), 2);
+  EXPECT_EQ(err, line);
+  EXPECT_FALSE(fs::exists(d.path() / "fit" / "v.yaml"));
+  EXPECT_EQ(wallpush::test::read_file(d.path() / "fit" / "fit.json"), before);
+  EXPECT_TRUE(wallpush::test::entries_starting(d.path(), "fit.").empty());
 }
 
 TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {

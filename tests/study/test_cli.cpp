@@ -117,6 +117,36 @@ TEST_F(SweepCli, ShardsMergedEqualTheUnshardedSweepByteForByte) {
   EXPECT_NE(r.err.find("shard 1 of 3 is missing"), std::string::npos) << r.err;
 }
 
+TEST_F(SweepCli, MergingPartsInsideTheOutputFolderIsRefusedAndKeepsThem) {
+  // merge replaces -o OUT at the end: parts inside an earlier result OUT went with it (before
+  // the check: exit 0, the parts deleted).
+  const fs::path out = dir / "m";
+  auto r = run_cli({"sweep", sweep.string(), "-o", out.string(), "--no-plots", "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> merge = {"merge"};
+  for (int i = 0; i < 2; ++i) {
+    const fs::path p = out / ("part-" + std::to_string(i));
+    r = run_cli({"sweep", sweep.string(), "-o", p.string(), "--shard", std::to_string(i) + "/2", "--no-plots", "-q"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    merge.push_back(p.string());
+  }
+  const std::string json = read_file(out / "sweep.json"), runs = read_file(out / "runs.csv");
+  r = run_cli(concat(merge, {"-o", out.string(), "--no-plots", "-q"}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "wallpush: error: key 'parts': '" + (out / "part-0").string() + "' lies inside the output folder '" +
+                       out.string() + "' (-o), which the merge replaces when it completes: give a path outside that folder\n");
+  for (const char* p : {"part-0/part.json", "part-1/part.json"}) EXPECT_TRUE(fs::exists(out / p)) << p;
+  EXPECT_EQ(read_file(out / "sweep.json"), json);
+  EXPECT_TRUE(wallpush::test::entries_starting(dir, "m.").empty());
+  // Moved out of it, the same parts merge onto it: the unsharded sweep's runs.
+  for (int i = 0; i < 2; ++i) fs::rename(out / ("part-" + std::to_string(i)), dir / ("part-" + std::to_string(i)));
+  r = run_cli({"merge", (dir / "part-0").string(), (dir / "part-1").string(), "-o", out.string(), "--no-plots", "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(std::count(runs.begin(), runs.end(), '\n'), 40);
+  EXPECT_EQ(read_file(out / "runs.csv"), runs);
+  EXPECT_FALSE(fs::exists(out / "part-0"));
+}
+
 TEST_F(SweepCli, AShardKilledMidwayAndResumedLosesAndDoublesNothing) {
   // Slower runs through the scalar loop (--no-lockstep everywhere), one job, so the kill lands
   // between blocks.

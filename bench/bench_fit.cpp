@@ -35,9 +35,11 @@ const std::string& log_file() {
 void BM_Fit600kRows(benchmark::State& st) {
   const std::string& file = log_file();
   std::size_t rows = 0;
+  fit::InertiaFitOptions euler;  // the log is the simulator's at its default integrator (inertia_fit.hpp D1)
+  euler.discretisation = fit::Discretisation::euler;
   for (auto _ : st) {
     const fit::Log log = fit::load_log(file, "");
-    const fit::Identification id = fit::identify(log, VehicleParams{}, fit::default_parameters(VehicleParams{}));
+    const fit::Identification id = fit::identify(log, VehicleParams{}, fit::default_parameters(VehicleParams{}), euler);
     benchmark::DoNotOptimize(id.params[fit::kInertiaRoll].value);
     rows = log.size();
   }

@@ -17,7 +17,7 @@
 # +-5 ms over the seeds, so the brake's timing holds for every seed) and the default sensor
 # model's noise (forces 0.05 N, slip velocity 2 mm/s, no spikes: lab_log_writer.hpp).
 #   wallpush run scenarios/identification-friction-3d.yaml -o out/ident-friction-3d --lab-log out/friction-3d-log.csv
-#   wallpush fit out/friction-3d-log.csv -o out/friction-3d-fit
+#   wallpush fit out/friction-3d-log.csv --discretisation euler -o out/friction-3d-fit
 # fit.json then lists each break-away event's time, ratio and first-slip direction
 # (break_away_events). Measured over 346 seeds: mu_k worst error 0.0064, intervals calibrated;
 # mu_s worst 0.0336, intervals too narrow (66.8 %): fit/README.md, "Friction in the wall plane".

@@ -7,7 +7,7 @@
 # mu_k F_n. The truth the fit must recover is the released pair (0.3, 0.2); tests/fit checks
 # recovery within 0.03 and the 95 % intervals over 20 seeds (disturbance and sensor noise).
 #   wallpush run scenarios/identification-friction.yaml -o out/ident-friction --lab-log out/friction-log.csv
-#   wallpush fit out/friction-log.csv -o out/friction-fit
+#   wallpush fit out/friction-log.csv --discretisation euler -o out/friction-fit
 description: "Friction identification: five brake releases, stick-slip along the wall (spring plant)"
 duration: 31           # s
 time_step: 0.001         # s

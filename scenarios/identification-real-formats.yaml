@@ -10,7 +10,7 @@
 # Make the log and fit it (README: Identification from lab logs):
 #   wallpush run scenarios/identification-rigid.yaml -o out/real-run --lab-log out/real-log/log.yaml scenarios/identification-real-formats.yaml
 #   wallpush log inspect --map out/real-log/log.yaml
-#   wallpush fit --map out/real-log/log.yaml -o out/real-fit --write-vehicle out/real-identified.yaml
+#   wallpush fit --map out/real-log/log.yaml --discretisation euler -o out/real-fit --write-vehicle out/real-identified.yaml
 seed: 15
 estimate_offset: true
 sensor: {format: ati_demo, rate: 1000, clock_offset: -0.35, force_noise: 0.05}   # Hz, s, N

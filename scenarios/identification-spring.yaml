@@ -4,7 +4,7 @@
 # (the rigid model of the report) is checked against this plant's truth in tests/fit; without
 # slip the fit reports mu_static as a lower bound and mu_kinetic as not identifiable.
 #   wallpush run scenarios/identification-spring.yaml -o out/ident-spring --lab-log out/ident-spring-log.csv
-#   wallpush fit out/ident-spring-log.csv -o out/ident-spring-fit
+#   wallpush fit out/ident-spring-log.csv --discretisation euler -o out/ident-spring-fit
 description: "Identification: contact-yaw and force setpoint steps with disturbance (spring plant, no slip)"
 duration: 120           # s
 time_step: 0.001        # s

@@ -6,7 +6,8 @@ The truth is the report's quadrotor with inertias other than the section 3 formu
 (scenarios/identification-rigid.yaml, 1 kHz, 10 dBW disturbance), written by wallpush.run's
 lab_log like `wallpush run --lab-log`. The fit (wallpush.fit, as `wallpush fit`) starts from the
 report's formula inertias, knows only the mass and the contact distance, and fits the report's
-model (eqs. 8, 15, 18). Asserts every fitted inertia within TOLERANCE of the truth and that the
+model (eqs. 8, 15, 18) with discretisation="euler", the simulator's default integrator (the default,
+zoh, is a real vehicle's). Asserts every fitted inertia within TOLERANCE of the truth and that the
 fitted vehicle file runs the scenario as the truth does: stable, its contact yaw within a third of
 the starting vehicle's distance (rms, rad) from the truth's.
 
@@ -40,7 +41,7 @@ def main(out):
     made = wallpush.run(scenario, lab_log=out / "log.csv")
     assert made.summary["stable"], made.summary
 
-    fitted = wallpush.fit(out / "log.csv", write_vehicle=out / "identified.yaml")
+    fitted = wallpush.fit(out / "log.csv", discretisation="euler", write_vehicle=out / "identified.yaml")
     (out / "fit.json").write_text(json.dumps(fitted, indent=2))
     worst = 0.0
     for key, name in PARAMETERS.items():

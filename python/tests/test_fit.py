@@ -28,15 +28,20 @@ def logs(wallpush_exe, tmp_path_factory):
     return d
 
 
-# (the program's options, the same as wallpush.fit's keyword arguments)
+# (the program's options, the same as wallpush.fit's keyword arguments). The logs are the
+# simulator's at its default integrator (euler), so the fits pass euler (inertia_fit.hpp D1);
+# "defaults" passes nothing, to compare the two defaults (zoh, a real vehicle's, on both sides).
 OPTION_CASES = [
     ([], {}),
-    (["--fix", "inertia_contact_pitch=0.378", "--free", "thrust_scale", "--smoothing", "0.04", "--slip-threshold", "0.02"],
-     {"fix": {"inertia_contact_pitch": 0.378}, "free": "thrust_scale", "smoothing": 0.04, "slip_threshold": 0.02}),
+    (["--discretisation", "euler"], {"discretisation": "euler"}),
+    (["--fix", "inertia_contact_pitch=0.378", "--free", "thrust_scale", "--smoothing", "0.04", "--slip-threshold", "0.02",
+      "--discretisation", "euler"],
+     {"fix": {"inertia_contact_pitch": 0.378}, "free": "thrust_scale", "smoothing": 0.04, "slip_threshold": 0.02,
+      "discretisation": "euler"}),
 ]
 
 
-@pytest.mark.parametrize("args, options", OPTION_CASES, ids=["defaults", "fix-free-smoothing"])
+@pytest.mark.parametrize("args, options", OPTION_CASES, ids=["defaults", "euler", "fix-free-smoothing"])
 def test_fit_equals_the_programs_fit_json(wallpush_exe, logs, tmp_path, args, options):
     log = logs / "log.csv"
     out = run_cli(wallpush_exe, "fit", log, "-o", tmp_path / "fit", "--no-plots", "-q", *args)
@@ -44,18 +49,36 @@ def test_fit_equals_the_programs_fit_json(wallpush_exe, logs, tmp_path, args, op
     expected = json.loads((tmp_path / "fit" / "fit.json").read_text())
     got = wallpush.fit(log, **options)
     assert got == expected
+    # fit.json names the filter pair used: zoh when nothing is passed, on both sides.
+    assert got["discretisation"] == options.get("discretisation", "zoh")
     # Not a vacuous comparison: the fit found the rigid plant's inertias (the report's vehicle:
     # contact yaw 0.40611 kg m^2 = I_psi + m r^2) to the 8 % of the program's own test.
     assert got["converged"] and got["parameters"]["inertia_contact_yaw"]["value"] == pytest.approx(0.40611, rel=0.08)
     assert got["parameters"]["inertia_contact_pitch"]["fixed"] == ("fix" in options)
 
 
+def test_the_default_discretisation_is_zoh(logs):
+    # Nothing passed is discretisation="zoh" (the same dict: the default is used, not only
+    # recorded); on this Euler log it is the wrong filter pair, whose roll inertia is below the
+    # euler fit's by the half-sample bias (noise-free -1.28 % of the truth, tests/fit
+    # test_inertia_fit.cpp). Measured on this 20 s log (the one tests/fit/test_fit_cli.cpp
+    # makes): -1.54 %.
+    log = logs / "log.csv"
+    by_default = wallpush.fit(log)
+    assert by_default == wallpush.fit(log, discretisation="zoh")
+    euler = wallpush.fit(log, discretisation="euler")
+    assert (by_default["discretisation"], euler["discretisation"]) == ("zoh", "euler")
+    roll = by_default["parameters"]["inertia_roll"]["value"] / euler["parameters"]["inertia_roll"]["value"] - 1
+    assert -0.025 < roll < -0.005
+
+
 def test_a_mapped_log_and_the_files_equal_the_programs(wallpush_exe, logs, tmp_path):
     mapping = logs / "lab" / "log.yaml"
     out = run_cli(wallpush_exe, "fit", "--map", mapping, "-o", tmp_path / "cli", "--no-plots", "-q",
-                  "--write-vehicle", tmp_path / "cli.yaml")
+                  "--write-vehicle", tmp_path / "cli.yaml", "--discretisation", "euler")
     assert out.returncode == 0, out.stderr
-    got = wallpush.fit(None, map=mapping, out=tmp_path / "py", no_plots=True, write_vehicle=tmp_path / "py.yaml")
+    got = wallpush.fit(None, map=mapping, out=tmp_path / "py", no_plots=True, write_vehicle=tmp_path / "py.yaml",
+                       discretisation="euler")
     assert got == json.loads((tmp_path / "cli" / "fit.json").read_text())
     for name in ("fit.json", "accelerations.csv"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
@@ -123,7 +146,8 @@ def test_options_the_program_does_not_have_or_bad_values_name_the_option(logs, t
     log = logs / "log.csv"
     for call, key in [({"quiet": True}, "--quiet"), ({"verbose": 1}, "--verbose"), ({"smoothing": -0.1}, "--smoothing"),
                       ({"smoothing": "wide"}, "--smoothing"), ({"slip_threshold": 0.0}, "--slip-threshold"),
-                      ({"max_memory": -5}, "--max-memory"), ({"fix": 3}, "--fix")]:
+                      ({"max_memory": -5}, "--max-memory"), ({"fix": 3}, "--fix"),
+                      ({"discretisation": "rk4"}, "--discretisation"), ({"discretisation": 1}, "--discretisation")]:
         with pytest.raises(wallpush.InputError) as e:
             wallpush.fit(log, out=tmp_path / "never", **call)
         assert e.value.key == key, call

@@ -126,7 +126,7 @@ FIT_CHILD = textwrap.dedent("""
     import wallpush
     log, out, vehicle = sys.argv[1:4]
     try:
-        wallpush.fit(log, model="multibody", out=out, write_vehicle=vehicle, no_plots=True)
+        wallpush.fit(log, model="multibody", discretisation="euler", out=out, write_vehicle=vehicle, no_plots=True)
         print("completed", flush=True)
     except KeyboardInterrupt:
         leftovers = [n for n in os.listdir(os.path.dirname(out)) if n.startswith(("fit", "vehicle"))]

@@ -164,7 +164,8 @@ def fit(log, map=None, vehicle=None, **options):
     distance (m) are used and whose inertias start the fit (`--vehicle`; default the report's);
     options: the program's fit options by their long names with `-` as `_`: model ("report" or
     "multibody"), params (a parameter YAML), fix ("name=value", a list of them or a dict
-    {name: value}, SI), free (a name or a list), smoothing (s), discretisation ("euler" or "zoh"), slip_threshold (m/s), max_memory
+    {name: value}, SI), free (a name or a list), smoothing (s), discretisation ("zoh", the default, for a real vehicle or the simulator at
+    integrator: rk4; "euler" for the simulator's default Euler logs), slip_threshold (m/s), max_memory
     (bytes), write_vehicle (a path: the vehicle YAML with the identified values), out (a folder:
     the program's fit.json, CSVs and plots) and no_plots. An unknown option, a bad value or a bad
     log raises InputError naming it (the option as `--long-name`; the log's file, row and column).

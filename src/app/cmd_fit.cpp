@@ -55,9 +55,10 @@ void register_fit(CLI::App& app, Commands& cmds) {
   c->add_option("--write-vehicle", o->write_vehicle, "Write a vehicle YAML with the identified inertias and friction");
   c->add_option("--smoothing", o->smoothing, "Half-width of the acceleration smoothing kernel, s (default 0.05)")->check(CLI::PositiveNumber);
   c->add_option("--discretisation", o->discretisation,
-                 "How the log's angles came from the accelerations: euler (explicit Euler at the log's period, the "
-                 "simulator's default integrator) or zoh (a continuous plant with held accelerations: a real vehicle); "
-                 "default euler")
+                 "How the log's angles came from the accelerations: zoh (a continuous plant with held accelerations: "
+                 "use it for a real vehicle and for the simulator at integrator: rk4) or euler (explicit Euler at the "
+                 "log's period: use it for logs of the simulator at its default integrator: euler); default zoh; "
+                 "fit.json records it")
       ->check(CLI::IsMember({"euler", "zoh"}));
   c->add_option("--slip-threshold", o->slip_threshold, "Slip speed above which the end-effector slides, m/s (default 0.01)")->check(CLI::PositiveNumber);
   c->add_option("--max-memory", o->max_memory,

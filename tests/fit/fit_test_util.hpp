@@ -79,6 +79,16 @@ inline double truth(const Scenario& s, int p) {
   return p == kInertiaRoll ? I.roll : p == kInertiaPitch ? I.pitch : p == kInertiaContactYaw ? I.contact_yaw : I.contact_pitch;
 }
 
+/// The fit options for a log the simulator wrote at its default integrator (euler): the filter
+/// pair of inertia_fit.hpp D1. The default (zoh, D2: a real vehicle's) is off by half a sample
+/// on such a log (roll -1.3 %, test_inertia_fit.cpp TheFilterPairMatchesThePlantsDiscretisation).
+/// On the command line and in Python: --discretisation euler, discretisation="euler".
+inline InertiaFitOptions euler_log_options() {
+  InertiaFitOptions o;
+  o.discretisation = Discretisation::euler;
+  return o;
+}
+
 /// Parameter p's estimate in a fit result.
 inline const ParamEstimate& at(const InertiaFitResult& r, int p) { return r.params[static_cast<std::size_t>(p)]; }
 
@@ -100,7 +110,7 @@ FitParameters start_away(const VehicleParams& v, FitModel model, const std::arra
 /// max_iterations 0) it returns the starting value of each parameter of `which`.
 template <std::size_t N, class Fit>
 void expect_fit_starts_at(const FitParameters& start, const std::array<int, N>& which, Fit&& fit) {
-  InertiaFitOptions none;
+  InertiaFitOptions none = euler_log_options();  // the simulator's logs; the start values do not depend on it
   none.max_iterations = 0;
   const InertiaFitResult r = fit(none);
   for (int i : which) EXPECT_DOUBLE_EQ(at(r, i).value, start[i].initial) << param_name(i);

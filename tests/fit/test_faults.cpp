@@ -70,14 +70,15 @@ TEST_F(FitFaults, VehicleFileThatCannotBeWrittenPublishesNothing) {
   // Before: the fit folder was published first, then the rename of the vehicle file failed
   // (and the vehicle's write itself was never checked).
   d.write("file", "x\n");
-  CliResult r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "-q", "--no-plots", "--write-vehicle",
-                         (d.path() / "file" / "v.yaml").string()});
+  CliResult r = run_cli({"fit", "--map", shipped_map(), "--discretisation", "euler", "-o", out().string(), "-q", "--no-plots",
+                         "--write-vehicle", (d.path() / "file" / "v.yaml").string()});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
   expect_only({"file"});
   // /dev/full is written directly (a device is never replaced by a rename) and fails.
-  r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "-q", "--write-vehicle", "/dev/full"});
+  r = run_cli({"fit", "--map", shipped_map(), "--discretisation", "euler", "-o", out().string(), "-q", "--write-vehicle",
+               "/dev/full"});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(r.err, "wallpush: failed: writing '/dev/full' failed: No space left on device\n");
   struct stat st {};
@@ -85,8 +86,8 @@ TEST_F(FitFaults, VehicleFileThatCannotBeWrittenPublishesNothing) {
   EXPECT_TRUE(S_ISCHR(st.st_mode));
   expect_only({"file"});
   // A good path gets both.
-  r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "-q", "--no-plots", "--write-vehicle",
-               (d.path() / "v.yaml").string()});
+  r = run_cli({"fit", "--map", shipped_map(), "--discretisation", "euler", "-o", out().string(), "-q", "--no-plots",
+               "--write-vehicle", (d.path() / "v.yaml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out() / "fit.json"));
   EXPECT_NE(wallpush::test::read_file(d.path() / "v.yaml").find("inertia:"), std::string::npos);
@@ -94,8 +95,8 @@ TEST_F(FitFaults, VehicleFileThatCannotBeWrittenPublishesNothing) {
 
 TEST_F(FitFaults, FullDiskDuringTheFitPublishesNothing) {
   // accelerations.csv (about 500 kB) passes 100 kB.
-  const CliResult r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "--no-plots", "-q", "--write-vehicle",
-                               (d.path() / "v.yaml").string()},
+  const CliResult r = run_cli({"fit", "--map", shipped_map(), "--discretisation", "euler", "-o", out().string(), "--no-plots",
+                               "-q", "--write-vehicle", (d.path() / "v.yaml").string()},
                               {.max_file_bytes = 100000});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -111,8 +112,9 @@ TEST_F(FitFaults, SigtermMidFitPublishesNothing) {
                 .code,
             0);
   fs::remove_all(d.path() / "run");
-  wallpush::test::Background b = wallpush::test::start_cli({"fit", (d.path() / "log.csv").string(), "-o", out().string(),
-                                                            "--no-plots", "-q", "--write-vehicle", (d.path() / "v.yaml").string()});
+  wallpush::test::Background b =
+      wallpush::test::start_cli({"fit", (d.path() / "log.csv").string(), "--discretisation", "euler", "-o", out().string(),
+                                 "--no-plots", "-q", "--write-vehicle", (d.path() / "v.yaml").string()});
   for (int i = 0; i < 20000 && entries_starting(d.path(), "out.tmp-").empty(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_EQ(::kill(b.pid, SIGTERM), 0);
@@ -175,7 +177,10 @@ TEST_F(FitFaults, StreamsLargerThanTheBudgetAreRefusedBeforeTheyAreRead) {
   const CliResult r = run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "--max-memory", "1M", "-q"});
   EXPECT_EQ(refusal_problem(r, shipped_map() + ": the streams (log_sensor.csv 2.00 MB, log_mocap.csv 2.08 MB, log_fc.csv 616 kB) need about ", out()), "");
   EXPECT_NE(r.err.find("more than the memory budget of 1.00 MB (--max-memory)"), std::string::npos) << r.err;
-  EXPECT_EQ(run_cli({"fit", "--map", shipped_map(), "-o", out().string(), "--max-memory", "1G", "-q", "--no-plots"}).code, 0);
+  EXPECT_EQ(run_cli({"fit", "--map", shipped_map(), "--discretisation", "euler", "-o", out().string(), "--max-memory", "1G",
+                     "-q", "--no-plots"})
+                .code,
+            0);
 }
 
 }  // namespace

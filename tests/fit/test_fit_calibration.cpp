@@ -158,7 +158,7 @@ void report_model_calibration(const std::string& scenario, const std::string& pl
     TempDir d;
     Scenario s;
     const Log log = test::simulate_lab_log(d, scenario, seeded(seed), SensorModel{}, "log.csv", &s);
-    const InertiaFitResult r = fit_inertias(log, s.vehicle, test::start_away(s.vehicle, FitModel::report, kInertiaParams, seed));
+    const InertiaFitResult r = fit_inertias(log, s.vehicle, test::start_away(s.vehicle, FitModel::report, kInertiaParams, seed), test::euler_log_options());
     unconverged += !r.converged;
     for (std::size_t k = 0; k < 4; ++k) {
       const auto& e = at(r, kInertiaParams[k]);
@@ -247,7 +247,7 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
     Scenario s;
     const Log log = test::simulate_lab_log(d, test::identification_scenario(), seeded(seed, test::multibody_identification(0)),
                                            SensorModel{}, "log.csv", &s);
-    const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, test::start_away(s.vehicle, FitModel::multibody, kBody, seed));
+    const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, test::start_away(s.vehicle, FitModel::multibody, kBody, seed), test::euler_log_options());
     unconverged += !r.converged;
     for (std::size_t k = 0; k < 3; ++k) {
       const auto& e = at(r, kBody[k]);
@@ -257,7 +257,7 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
     }
     mb_rejected += r.specification.rejected;
     smallest_mb_p = std::min(smallest_mb_p, r.specification.p_value);
-    const InertiaFitResult rr = fit_inertias(log, s.vehicle, test::start_away(s.vehicle, FitModel::report, kInertiaParams, seed));
+    const InertiaFitResult rr = fit_inertias(log, s.vehicle, test::start_away(s.vehicle, FitModel::report, kInertiaParams, seed), test::euler_log_options());
     report_rejected += rr.specification.rejected;
     largest_report_p = std::max(largest_report_p, rr.specification.p_value);
     for (std::size_t k = 0; k < 4; ++k) bias[k] += (at(rr, kInertiaParams[k]).value / truth(s, kInertiaParams[k]) - 1) / kSeeds;

@@ -2,6 +2,7 @@
 // with its outputs and --write-vehicle, and bad logs (exit 2, file and row named, nothing written).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -61,7 +62,9 @@ TEST(FitCli, LabLogThenFitThenVehicleFile) {
   ASSERT_EQ(wallpush(d, {"run", sc, "--set", "duration=40", "-o", "run", "--no-plots", "-q", "--lab-log", "log.csv"}), 0);
   ASSERT_TRUE(fs::exists(d.path() / "log.csv"));
   std::string err;
-  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "-o", "fit", "--write-vehicle", "identified.yaml", "-q"}, &err), 0) << err;
+  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "--discretisation", "euler", "-o", "fit", "--write-vehicle", "identified.yaml", "-q"}, &err),
+            0)
+      << err;
   std::ifstream f(d.path() / "fit" / "fit.json");
   const nlohmann::json j = nlohmann::json::parse(f);
   for (const char* p : {"inertia_roll", "inertia_pitch", "inertia_contact_yaw", "inertia_contact_pitch", "mu_static",
@@ -77,6 +80,7 @@ TEST(FitCli, LabLogThenFitThenVehicleFile) {
   EXPECT_FALSE(j["parameters"]["inertia_contact_yaw"]["interval_too_narrow"].get<bool>());
   EXPECT_FALSE(j["parameters"]["mu_kinetic"]["identifiable"].get<bool>());
   EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_EQ(j["discretisation"], "euler");
   EXPECT_EQ(j["rank"].get<int>(), 4);
   EXPECT_TRUE(j["residual_rms"].contains("eq8_contact_yaw"));
   const VehicleParams v = load_vehicle_file((d.path() / "identified.yaml").string());
@@ -88,6 +92,34 @@ TEST(FitCli, LabLogThenFitThenVehicleFile) {
       << err;
 }
 
+TEST(FitCli, TheDefaultDiscretisationIsZohAndFitJsonRecordsIt) {
+  // No --discretisation is --discretisation zoh (the same fit.json byte for byte: the default is
+  // used, not only written), and fit.json names the one used. On this log of the simulator's
+  // default Euler integrator zoh is the wrong filter pair: its roll inertia is below the euler
+  // fit's by the half-sample bias of inertia_fit.hpp (noise-free -1.28 % of the truth,
+  // test_inertia_fit.cpp). Measured on this 20 s log: roll zoh / euler - 1 = -1.54 %.
+  TempDir d;
+  ASSERT_EQ(wallpush(d, {"run", test::identification_scenario(), "--set", "duration=20", "-o", "run", "--no-plots", "-q",
+                         "--lab-log", "log.csv"}),
+            0);
+  std::string err;
+  const auto fit = [&](const std::string& out, const std::vector<std::string>& extra) {
+    EXPECT_EQ(wallpush(d, wallpush::test::concat({"fit", "log.csv", "-o", out, "-q", "--no-plots"}, extra), &err), 0) << err;
+    return wallpush::test::read_file(d.path() / out / "fit.json");
+  };
+  const std::string by_default = fit("default", {}), zoh = fit("zoh", {"--discretisation", "zoh"}),
+                    euler = fit("euler", {"--discretisation", "euler"});
+  EXPECT_EQ(by_default, zoh);
+  const nlohmann::json jd = nlohmann::json::parse(by_default), je = nlohmann::json::parse(euler);
+  EXPECT_EQ(jd["discretisation"], "zoh");
+  EXPECT_EQ(je["discretisation"], "euler");
+  const double roll = jd["parameters"]["inertia_roll"]["value"].get<double>() /
+                          je["parameters"]["inertia_roll"]["value"].get<double>() - 1;
+  std::printf("20 s Euler log: roll inertia zoh / euler - 1 = %+.3f %%\n", 100 * roll);
+  EXPECT_LT(roll, -0.005);
+  EXPECT_GT(roll, -0.025);
+}
+
 TEST(FitCli, MultiStreamLabLogAndMapping) {
   TempDir d;
   d.write("sensors.yaml", "seed: 3\nsensor: {rate: 1000, clock_offset: 0.004}\nmocap: {rate: 200}\nfc: {rate: 100}\n");
@@ -97,7 +129,8 @@ TEST(FitCli, MultiStreamLabLogAndMapping) {
   for (const char* f : {"lab/log.yaml", "lab/log_sensor.csv", "lab/log_mocap.csv", "lab/log_fc.csv"})
     EXPECT_TRUE(fs::exists(d.path() / f)) << f;
   std::string err;
-  EXPECT_EQ(wallpush(d, {"fit", "--map", "lab/log.yaml", "-o", "fit", "-q", "--no-plots"}, &err), 0) << err;
+  EXPECT_EQ(wallpush(d, {"fit", "--map", "lab/log.yaml", "--discretisation", "euler", "-o", "fit", "-q", "--no-plots"}, &err), 0)
+      << err;
 }
 
 TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {
@@ -110,7 +143,7 @@ TEST(FitCli, FrictionFromTheSpringPlantsBrakeRelease) {
                            "--no-plots", "--lab-log", "log.csv"},
                           &err);
   ASSERT_EQ(rc, 0) << err;
-  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "-o", "fit", "-q", "--no-plots"}, &err), 0) << err;
+  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "--discretisation", "euler", "-o", "fit", "-q", "--no-plots"}, &err), 0) << err;
   std::ifstream f(d.path() / "fit" / "fit.json");
   const nlohmann::json j = nlohmann::json::parse(f);
   const auto& p = j["parameters"];

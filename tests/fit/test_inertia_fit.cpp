@@ -30,31 +30,30 @@ TEST(InertiaFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), {}, SensorModel{}, "log.csv", &s);
   const FitParameters start = away(s);
   test::expect_fit_starts_at(start, kInertiaParams, [&](const InertiaFitOptions& o) { return fit_inertias(log, s.vehicle, start, o); });
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, start);
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, start, test::euler_log_options());
   EXPECT_TRUE(r.converged) << r.solver_message;
   test::expect_recovered("recovery", r, s, kInertiaParams, 0.05);
   EXPECT_EQ(r.diagnostics.rank, 4);
   EXPECT_TRUE(r.diagnostics.flat_directions.empty());
 }
 
-/// The relative errors of the four inertias (kInertiaParams order) fitted with `d` to a log
-/// of the identification scenario with no sensor noise and a negligible disturbance (-60 dBW):
+/// The relative errors of the four inertias (kInertiaParams order) fitted with options `o` to a
+/// log of the identification scenario with no sensor noise and a negligible disturbance (-60 dBW):
 /// what is left is deterministic, the filter pair's discretisation error (inertia_fit.hpp D0-D2).
-std::array<double, 4> noise_free_errors(const std::string& integrator, Discretisation d) {
+std::array<double, 4> noise_free_errors(const std::string& integrator, const InertiaFitOptions& o) {
   TempDir dir(integrator);
   Scenario s;
   SensorModel quiet;
   quiet.angle_noise = quiet.rate_noise = quiet.force_noise = quiet.position_noise = quiet.slip_velocity_noise = 0;
   const Log log = test::simulate_lab_log(dir, test::identification_scenario(),
                                          {"integrator=" + integrator, "disturbance.power_dbw=-60"}, quiet, "log.csv", &s);
-  InertiaFitOptions o;
-  o.discretisation = d;
   const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s), o);
   EXPECT_TRUE(r.converged) << r.solver_message;
+  EXPECT_EQ(r.discretisation, o.discretisation);  // what fit.json records
   std::array<double, 4> e{};
   for (std::size_t k = 0; k < 4; ++k) e[k] = at(r, kInertiaParams[k]).value / truth(s, kInertiaParams[k]) - 1;
   std::printf("noise-free %-5s log, %-5s filter: roll %+.4f %%, pitch %+.4f %%, contact yaw %+.4f %%, contact pitch %+.4f %%\n",
-              integrator.c_str(), d == Discretisation::euler ? "euler" : "zoh", 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
+              integrator.c_str(), discretisation_name(o.discretisation), 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
   return e;
 }
 
@@ -64,14 +63,18 @@ TEST(InertiaFit, TheFilterPairMatchesThePlantsDiscretisation) {
   // -1.28, -0.34, -0.17, -1.18 %); zoh filter on the rk4 log 0.00, 0.00, +0.15, -0.03 % (the
   // euler filter +1.33, +0.34, +0.32, +1.17 %). The wrong filter's error is a quarter to half of
   // the realistic log's std (roll 2.9 %, contact pitch 4.7 %), a bias of every seed.
-  const auto euler = noise_free_errors("euler", Discretisation::euler);
-  const auto euler_zoh = noise_free_errors("euler", Discretisation::zoh);
+  // The default (nothing passed) is zoh, a real vehicle's: on the simulator's default Euler log
+  // it gives that bias, downwards; the euler rows pass test::euler_log_options().
+  const InertiaFitOptions by_default;
+  ASSERT_EQ(by_default.discretisation, Discretisation::zoh);
+  const auto euler = noise_free_errors("euler", test::euler_log_options());
+  const auto euler_default = noise_free_errors("euler", by_default);
   for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(std::abs(euler[k]), 2e-4) << param_name(kInertiaParams[k]);
-  EXPECT_LT(euler_zoh[0], -0.01);  // roll
-  EXPECT_LT(euler_zoh[3], -0.01);  // contact pitch
-  const auto rk4_zoh = noise_free_errors("rk4", Discretisation::zoh);
-  const auto rk4_euler = noise_free_errors("rk4", Discretisation::euler);
-  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(std::abs(rk4_zoh[k]), 3e-3) << param_name(kInertiaParams[k]);
+  EXPECT_LT(euler_default[0], -0.01);  // roll
+  EXPECT_LT(euler_default[3], -0.01);  // contact pitch
+  const auto rk4_default = noise_free_errors("rk4", by_default);
+  const auto rk4_euler = noise_free_errors("rk4", test::euler_log_options());
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(std::abs(rk4_default[k]), 3e-3) << param_name(kInertiaParams[k]);
   EXPECT_GT(rk4_euler[0], 0.01);
   EXPECT_GT(rk4_euler[3], 0.01);
 }
@@ -83,8 +86,8 @@ TEST(InertiaFit, PlainEquationErrorIsBiasedInClosedLoopTheInstrumentedFitIsNot) 
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"disturbance.power_dbw=20", "seed=3"},
                                          SensorModel{}, "log.csv", &s);
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s));
-  const std::array<double, 4> ee = fit_equation_error(log, s.vehicle);
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s), test::euler_log_options());
+  const std::array<double, 4> ee = fit_equation_error(log, s.vehicle, test::euler_log_options());
   for (std::size_t k = 0; k < 4; ++k) {
     const int p = kInertiaParams[k];
     std::printf("bias %-22s equation error %+.1f %%, instrumented %+.1f %% (%.2f std)\n", std::string(param_name(p)).c_str(),
@@ -106,7 +109,7 @@ TEST(InertiaFit, NoYawExcitationFlagsTheContactYawInertia) {
   const Log log = test::simulate_lab_log(
       d, test::identification_scenario(),
       {"setpoints.contact_yaw=0", "disturbance.axes=[contact_pitch, pitch]", "duration=30"}, SensorModel{}, "log.csv", &s);
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s));
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s), test::euler_log_options());
   EXPECT_FALSE(at(r, kInertiaContactYaw).identifiable);
   EXPECT_FALSE(at(r, kInertiaContactYaw).note.empty());
   EXPECT_TRUE(at(r, kInertiaContactPitch).identifiable) << at(r, kInertiaContactPitch).note;
@@ -123,7 +126,7 @@ TEST(InertiaFit, AScaleFactorThatTradesOffAgainstAnInertiaIsFlagged) {
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"duration=30"}, SensorModel{}, "log.csv", &s);
   FitParameters p = away(s);
   p[kTorqueRollScale].fixed = false;
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, p);
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, p, test::euler_log_options());
   for (int i : {kInertiaRoll, kTorqueRollScale}) {
     EXPECT_FALSE(at(r, i).identifiable) << param_name(i);
     EXPECT_NE(at(r, i).note.find("trades off against"), std::string::npos) << at(r, i).note;
@@ -135,7 +138,7 @@ TEST(InertiaFit, AScaleFactorThatTradesOffAgainstAnInertiaIsFlagged) {
   EXPECT_TRUE(at(r, kInertiaPitch).identifiable) << at(r, kInertiaPitch).note;
   EXPECT_TRUE(at(r, kInertiaContactPitch).identifiable) << at(r, kInertiaContactPitch).note;
   // Fixing the scale again makes the roll inertia identifiable.
-  const InertiaFitResult fixed = fit_inertias(log, s.vehicle, away(s));
+  const InertiaFitResult fixed = fit_inertias(log, s.vehicle, away(s), test::euler_log_options());
   EXPECT_TRUE(at(fixed, kInertiaRoll).identifiable) << at(fixed, kInertiaRoll).note;
 }
 
@@ -149,7 +152,8 @@ TEST(InertiaFit, ForceOutliersMoveTheEstimatesLessThanTheirStd) {
   const Log b = test::simulate_lab_log(d, test::identification_scenario(), {"duration=60"}, spiky, "b.csv", &s);
   FitParameters p = away(s);
   p[kThrustScale].fixed = false;
-  const InertiaFitResult ra = fit_inertias(a, s.vehicle, p), rb = fit_inertias(b, s.vehicle, p);
+  const InertiaFitOptions euler = test::euler_log_options();
+  const InertiaFitResult ra = fit_inertias(a, s.vehicle, p, euler), rb = fit_inertias(b, s.vehicle, p, euler);
   for (int i : {kInertiaRoll, kInertiaPitch, kInertiaContactYaw, kInertiaContactPitch, kThrustScale}) {
     std::printf("outliers %-22s clean %.5f spiky %.5f std %.5f\n", std::string(param_name(i)).c_str(), at(ra, i).value,
                 at(rb, i).value, at(ra, i).std);
@@ -170,8 +174,8 @@ TEST(InertiaFit, ThreeStreamsWithKnownClockOffsetsFitTheSameValues) {
   m.fc.rate = 100;
   const Log three = test::simulate_lab_log(d, test::identification_scenario(), {}, m, "three.yaml", &s);
   EXPECT_EQ(three.segments.size(), 1u);
-  const InertiaFitResult a = fit_inertias(one, s.vehicle, away(s));
-  const InertiaFitResult b = fit_inertias(three, s.vehicle, away(s));
+  const InertiaFitResult a = fit_inertias(one, s.vehicle, away(s), test::euler_log_options());
+  const InertiaFitResult b = fit_inertias(three, s.vehicle, away(s), test::euler_log_options());
   for (int i : kInertiaParams) {
     std::printf("streams %-22s one file %.5f three streams %.5f (std %.5f)\n", std::string(param_name(i)).c_str(),
                 at(a, i).value, at(b, i).value, at(b, i).std);

@@ -117,7 +117,7 @@ TEST(MultibodyFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   const FitParameters start = away(s);
   test::expect_fit_starts_at(start, kBodyInertias,
                              [&](const InertiaFitOptions& o) { return fit_multibody_inertias(log, s.vehicle, start, o); });
-  const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, start);
+  const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, start, test::euler_log_options());
   EXPECT_TRUE(r.converged) << r.solver_message;
   EXPECT_EQ(r.model, FitModel::multibody);
   for (int i : kBodyInertias) {
@@ -148,7 +148,7 @@ TEST(MultibodyFit, TheEstimateDoesNotDependOnTheStartingInertias) {
   for (double factor : {1.0, 0.5, 2.0}) {
     FitParameters p = default_parameters(s.vehicle, FitModel::multibody);
     for (int i : kBodyInertias) p[i].initial *= factor;
-    const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, p);
+    const InertiaFitResult r = fit_multibody_inertias(log, s.vehicle, p, test::euler_log_options());
     EXPECT_TRUE(r.converged) << r.solver_message;
     for (std::size_t k = 0; k < 3; ++k) {
       if (factor == 1.0) first[k] = at(r, kBodyInertias[k]).value;
@@ -165,7 +165,7 @@ TEST(MultibodyFit, ReportsModelOnTheExactPlantIsFlaggedInFitJson) {
   Scenario s;
   const Log log = test::simulate_lab_log(d, test::identification_scenario(), test::multibody_identification(10),
                                          SensorModel{}, "log.csv", &s);
-  const Identification id = identify(log, s.vehicle, report_away(s));
+  const Identification id = identify(log, s.vehicle, report_away(s), test::euler_log_options());
   for (int p : test::kInertiaParams) {
     const auto& e = id.params[static_cast<std::size_t>(p)];
     std::printf("report's model on the exact plant (10 dBW) %-22s %+.1f %% (%.1f std)\n", std::string(param_name(p)).c_str(),
@@ -182,7 +182,7 @@ TEST(MultibodyFit, ReportsModelOnTheExactPlantIsFlaggedInFitJson) {
   bool warned = false;
   for (const auto& w : id.warnings) warned |= w.find("overidentification test rejects it") != std::string::npos;
   EXPECT_TRUE(warned);
-  const Identification exact = identify(log, s.vehicle, away(s));
+  const Identification exact = identify(log, s.vehicle, away(s), test::euler_log_options());
   const nlohmann::json je = fit_json(exact, log);
   EXPECT_EQ(je["model"], "multibody");
   EXPECT_FALSE(je["model_rejected"].get<bool>()) << je["specification_test"].dump();
@@ -202,8 +202,8 @@ TEST(MultibodyFit, RigidPlantLogsAcceptTheReportsModelAndRejectTheExactOne) {
     Scenario s;
     const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"seed=" + std::to_string(seed)},
                                            SensorModel{}, "log.csv", &s);
-    const SpecificationTest r = fit_inertias(log, s.vehicle, report_away(s, seed)).specification;
-    const SpecificationTest m = fit_multibody_inertias(log, s.vehicle, away(s, seed)).specification;
+    const SpecificationTest r = fit_inertias(log, s.vehicle, report_away(s, seed), test::euler_log_options()).specification;
+    const SpecificationTest m = fit_multibody_inertias(log, s.vehicle, away(s, seed), test::euler_log_options()).specification;
     report_rejected += r.rejected;
     mb_rejected += m.rejected;
     smallest_report_p = std::min(smallest_report_p, r.p_value);
@@ -228,11 +228,15 @@ TEST(MultibodyFitCli, ModelOptionFitJsonAndVehicleFile) {
   for (const auto& s : test::multibody_identification(0)) run.insert(run.begin() + 2, {"--set", s});
   ASSERT_EQ(wallpush(d, run), 0);
   std::string err;
-  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "--model", "multibody", "-o", "fit", "--write-vehicle", "v.yaml", "-q", "--no-plots"}, &err), 0)
+  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "--model", "multibody", "--discretisation", "euler", "-o", "fit", "--write-vehicle",
+                         "v.yaml", "-q", "--no-plots"},
+                     &err),
+            0)
       << err;
   std::ifstream f(d.path() / "fit" / "fit.json");
   const nlohmann::json j = nlohmann::json::parse(f);
   EXPECT_EQ(j["model"], "multibody");
+  EXPECT_EQ(j["discretisation"], "euler");
   for (const char* p : {"inertia_roll", "inertia_pitch", "inertia_yaw", "mu_static", "thrust_scale"})
     EXPECT_TRUE(j["parameters"].contains(p)) << p;
   EXPECT_FALSE(j["parameters"].contains("inertia_contact_pitch"));
@@ -254,7 +258,7 @@ TEST(MultibodyFitCli, ModelOptionFitJsonAndVehicleFile) {
             0)
       << err;
   // The default is the report's model.
-  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "-o", "fit2", "-q", "--no-plots"}, &err), 0) << err;
+  ASSERT_EQ(wallpush(d, {"fit", "log.csv", "--discretisation", "euler", "-o", "fit2", "-q", "--no-plots"}, &err), 0) << err;
   std::ifstream f2(d.path() / "fit2" / "fit.json");
   EXPECT_EQ(nlohmann::json::parse(f2)["model"], "report");
 }

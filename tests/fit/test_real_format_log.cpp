@@ -79,7 +79,7 @@ TEST(RealFormatLog, FitRecoversTheInertiasWithin5PercentThroughTheMapping) {
   const Scenario& s = l.scenario;
   const FitParameters start = test::start_away(s.vehicle, FitModel::report, kInertiaParams);
   test::expect_fit_starts_at(start, kInertiaParams, [&](const InertiaFitOptions& o) { return fit_inertias(l.log, s.vehicle, start, o); });
-  const InertiaFitResult r = fit_inertias(l.log, s.vehicle, start);
+  const InertiaFitResult r = fit_inertias(l.log, s.vehicle, start, test::euler_log_options());
   EXPECT_TRUE(r.converged) << r.solver_message;
   test::expect_recovered("real formats", r, s, kInertiaParams, 0.05);
 }

@@ -28,7 +28,7 @@ TEST(SpringFit, InertiasWithin5PercentAndNoSlipFrictionBounds) {
   ASSERT_EQ(s.plant, "spring2d");
   const FitParameters start = test::start_away(s.vehicle, FitModel::report, kInertiaParams);
   test::expect_fit_starts_at(start, kInertiaParams, [&](const InertiaFitOptions& o) { return fit_inertias(log, s.vehicle, start, o); });
-  const InertiaFitResult r = fit_inertias(log, s.vehicle, start);
+  const InertiaFitResult r = fit_inertias(log, s.vehicle, start, test::euler_log_options());
   EXPECT_TRUE(r.converged) << r.solver_message;
   test::expect_recovered("spring recovery", r, s, kInertiaParams, 0.05);
   // mu_s 0.9 never reached: a lower bound below it, mu_k unknown.

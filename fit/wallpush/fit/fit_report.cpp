@@ -92,6 +92,7 @@ nlohmann::json fit_json(const Identification& id, const Log& log) {
   j["flat_directions"] = id.inertia.diagnostics.flat_directions;
   j["correlated_pairs"] = id.inertia.diagnostics.correlated_pairs;
   j["model"] = std::string(fit_model_name(id.inertia.model));
+  j["discretisation"] = discretisation_name(id.inertia.discretisation);  // inertia_fit.hpp D1, D2
   const SpecificationTest& t = id.inertia.specification;
   j["specification_test"] = {{"test", "Hansen J (overidentifying restrictions)"},
                              {"computed", t.computed},

@@ -2,7 +2,8 @@
 // fit.json, accelerations.csv / friction.csv with their PNG plots, and the vehicle YAML with
 // the identified values (and a friction block) so identify -> simulate is one step.
 //
-// fit.json: { model: report | multibody, parameters: {name: {value, std, ci95: [lo, hi],
+// fit.json: { model: report | multibody, discretisation: euler | zoh (the filter pair's,
+//             inertia_fit.hpp D1, D2), parameters: {name: {value, std, ci95: [lo, hi],
 //             identifiable, note, fixed, lower_bound, unit, interval_too_narrow}} (the model's
 //             parameters; interval_too_narrow: interval_too_narrow() below),
 //             residual_rms: {equation: value (rad/s^2, N)}, samples, segments, converged,

@@ -26,7 +26,7 @@ struct FitRequest {
   std::vector<std::string> fix;   ///< --fix name=value
   std::vector<std::string> free;  ///< --free name
   double smoothing = 0.05;        ///< --smoothing: acceleration smoothing half-width, s (> 0)
-  std::string discretisation = "euler";  ///< --discretisation: euler or zoh (inertia_fit.hpp D1, D2)
+  std::string discretisation = "zoh";  ///< --discretisation: zoh (a real vehicle) or euler (inertia_fit.hpp D1, D2)
   double slip_threshold = 0.01;   ///< --slip-threshold: sliding above this slip speed, m/s (> 0)
   std::uint64_t max_memory = 0;   ///< --max-memory, bytes; 0 = half of the machine's memory
   std::string out;                ///< output folder (fit.json, CSVs, plots); empty: nothing written

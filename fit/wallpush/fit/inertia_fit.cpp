@@ -322,6 +322,7 @@ SpecificationTest report_specification(std::vector<Moment> moments, std::vector<
 InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                               const InertiaFitOptions& opt) {
   InertiaFitResult out;
+  out.discretisation = opt.discretisation;
   const Series s(log, vehicle);
   std::array<double, 8> x{};
   for (std::size_t j = 0; j < kBlocks.size(); ++j) x[j] = params[kBlocks[j]].initial;

@@ -12,7 +12,8 @@
 // derivatives of rigid_accelerations with unit inertias give g_a = G_a0 + sum_j s_j G_aj exactly).
 //
 // Discretisation (how the logged angles y_i came from the accelerations a_i = y''(t_i), h the
-// log's period; InertiaFitOptions::discretisation):
+// log's period; InertiaFitOptions::discretisation, default zoh: a real vehicle's; a log of the
+// simulator at its default integrator: euler must say euler):
 //   (D0) d2_i = (y_{i+1} - 2 y_i + y_{i-1}) / h^2
 //   (D1) euler: d2_i = a_{i-1}                  (explicit Euler, x+ = x + h f(x): the simulator's
 //                                                plants at integrator: euler, logged every step)
@@ -103,12 +104,17 @@ struct FitDiagnostics {
 /// How the log's samples came from the plant's accelerations (D1, D2 above).
 enum class Discretisation {
   euler,  ///< explicit Euler at the log's period (the simulator's default integrator)
-  zoh     ///< a continuous plant, accelerations held over each sample (a real vehicle)
+  zoh     ///< a continuous plant, accelerations held over each sample (a real vehicle; rk4 logs)
 };
+
+/// d's name on the command line and in fit.json: "euler" or "zoh".
+constexpr const char* discretisation_name(Discretisation d) { return d == Discretisation::euler ? "euler" : "zoh"; }
 
 /// Options of the inertia fit.
 struct InertiaFitOptions {
-  Discretisation discretisation = Discretisation::euler;  ///< D1 or D2, the filter's hold weights
+  /// D1 or D2, the filter's hold weights: zoh for a real vehicle or the simulator at integrator:
+  /// rk4, euler for the simulator's default Euler logs (the wrong one biases roll by 1.3 %).
+  Discretisation discretisation = Discretisation::zoh;
   double smoothing = 0.05;         ///< s, half-width m of the smoothing kernel
   double block = 1.0;              ///< s, block length of the moment covariance S
   int decimation = 10;             ///< use every n-th sample for the moments
@@ -122,6 +128,7 @@ struct InertiaFitOptions {
 /// Everything the inertia fit returns.
 struct InertiaFitResult {
   FitModel model = FitModel::report;                ///< the model fitted
+  Discretisation discretisation = Discretisation::zoh;  ///< the filter pair's (D1, D2) the fit used
   std::array<ParamEstimate, kParamCount> params{};  ///< inertias and scales filled
   std::map<std::string, double> residual_rms;       ///< per equation, in rad (angles) or N
   bool converged = false;

@@ -275,6 +275,7 @@ InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& veh
                                         const InertiaFitOptions& opt) {
   InertiaFitResult out;
   out.model = FitModel::multibody;
+  out.discretisation = opt.discretisation;
   std::array<double, 3> x{};
   for (std::size_t j = 0; j < 3; ++j) x[j] = params[kInertias[j]].initial;
   const std::array<double, 4> scales{params[kThrustScale].initial, params[kTorqueRollScale].initial,

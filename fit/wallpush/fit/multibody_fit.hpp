@@ -17,7 +17,7 @@
 //   (K3) e_i(I) = M(q^_i, I) a_i - (w_- f_{i-1} + w_+ f_i),   f_i = f(q^_i, q^'_i, u_i, I)   (N m)
 //   (K4) E(k) = sum_j c_j e_{k+j}(I)   per coordinate: the residual, linear in I.
 // (w_-, w_+) the hold weights of the log's discretisation (inertia_fit.hpp D1, D2: (1, 0) for
-// explicit Euler, the default; (1/2, 1/2) for a continuous plant). With M constant, (K4) is
+// explicit Euler; (1/2, 1/2) for a continuous plant, the default). With M constant, (K4) is
 // I D2[q] - F[f] of inertia_fit.hpp (D2[q] = F[q''] exactly). The approximation (K3) makes: the slowly varying
 // configuration factors M and f are evaluated at the smoothed q^, q^' instead of q, q': off by
 // about sigma_w^2 q'' / 2 in angle (sigma_w = 18 ms, the kernel's standard deviation at its 50 ms

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "wallpush/fit/fit_request.hpp"
+#include "wallpush/output_files.hpp"
 
 namespace wallpush::app {
 

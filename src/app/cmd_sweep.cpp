@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "wallpush/output_files.hpp"
 #include "wallpush/study/merge.hpp"
 #include "wallpush/study/sweep.hpp"
 

@@ -1,4 +1,5 @@
-// wallpush/output_files.cpp: OutputDirectory, OutputFile and the atomic writers (see output_files.hpp).
+// wallpush/output_files.cpp: OutputDirectory, OutputFile, the atomic writers and
+// refuse_inside_output (see output_files.hpp).
 #include "wallpush/output_files.hpp"
 
 #include <unistd.h>
@@ -111,9 +112,41 @@ void OutputFile::commit() {
   std::error_code ec;
   fs::rename(tmp_, target_, ec);
   if (ec) {
+    const std::string why = ec.message();  // the rename's reason, before remove() resets ec
     fs::remove(tmp_, ec);
-    throw std::runtime_error("cannot rename '" + tmp_.string() + "' to '" + target_.string() + "': " + ec.message());
+    throw std::runtime_error("cannot rename '" + tmp_.string() + "' to '" + target_.string() + "': " + why);
   }
+}
+
+namespace {
+/// `p` absolute and lexically normal, without a trailing separator; with `resolve`, the
+/// symbolic links of its folder resolved (not of its last name: a rename acts on the name).
+fs::path normal_path(const fs::path& p, bool resolve) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec).lexically_normal();
+  if (ec) a = p.lexically_normal();
+  if (!a.has_filename() && a.has_relative_path()) a = a.parent_path();  // "D/" is "D"
+  if (!resolve) return a;
+  const fs::path folder = fs::weakly_canonical(a.parent_path(), ec);
+  return ec ? a : folder / a.filename();
+}
+
+/// "is" when `path` is `folder`, "lies inside" when it lies below it, else "" (both
+/// normal_path()s).
+std::string within(const fs::path& path, const fs::path& folder) {
+  const fs::path rel = path.lexically_relative(folder);
+  if (rel.empty() || *rel.begin() == "..") return "";
+  return rel == "." ? "is" : "lies inside";
+}
+}  // namespace
+
+void refuse_inside_output(const fs::path& path, const std::string& key, const fs::path& out, const std::string& what) {
+  std::string how = within(normal_path(path, false), normal_path(out, false));
+  if (how.empty()) how = within(normal_path(path, true), normal_path(out, true));
+  if (how.empty()) return;
+  throw InputError("", 0, key,
+                   "'" + path.string() + "' " + how + " the output folder '" + out.string() + "' (-o), which " + what +
+                       " replaces when it completes: give a path outside that folder");
 }
 
 void write_file_atomic(const fs::path& file, const std::string& text) {

@@ -1,5 +1,6 @@
 // wallpush/output_files.hpp: publishing outputs atomically: folders and files written under
-// a temporary name and renamed when complete, so a result is never seen half-written.
+// a temporary name and renamed when complete, so a result is never seen half-written; and the
+// check that no other path of a command lies inside the folder it replaces.
 #pragma once
 
 #include <cstdio>
@@ -63,6 +64,17 @@ class OutputFile {
   /// Throws write_failure(tmp_) after closing and removing the temporary file.
   void fail();
 };
+
+/// Refuses, before anything is written, a path given by option `key` (an output file such as
+/// --lab-log or --write-vehicle, or an input folder such as merge's parts) that is or lies inside
+/// the output folder `out` (-o): the command writes `out` under a temporary name
+/// (OutputDirectory) and replaces it when done, so whatever is in the old folder goes. Compared
+/// as written (a symbolic link on the way that the replacement renames away) and with the links
+/// of the folders resolved (the path reaching `out` by another link). Throws InputError (no file,
+/// line 0, `key`) naming the path and why; `what` says which command replaces the folder ("the
+/// run"). Used by the program and the Python package alike.
+void refuse_inside_output(const std::filesystem::path& path, const std::string& key, const std::filesystem::path& out,
+                          const std::string& what);
 
 /// Writes `text` to `file` through an OutputFile (temporary name, then rename).
 void write_file_atomic(const std::filesystem::path& file, const std::string& text);

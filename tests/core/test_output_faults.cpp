@@ -4,11 +4,14 @@
 // (RLIMIT_FSIZE in the child) for the time series and the lab log, a full standard output
 // (/dev/full), a lab log inside the output folder the run replaces, and a time series larger
 // than the disk or --max-output. Each exits non-zero with one clear line and leaves no
-// half-written result.
+// half-written result. Also the core's pieces directly: refuse_inside_output (the check the
+// program and the Python package share) and OutputFile::commit's message when its rename fails.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
 #include "cli_util.hpp"
+#include "wallpush/error.hpp"
+#include "wallpush/output_files.hpp"
 
 using namespace wallpush::test;
 namespace fs = std::filesystem;
@@ -135,6 +138,73 @@ TEST_F(OutputFaults, LabLogInsideTheOutputFolderIsRefusedUpFront) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "outx" / "log.csv"));
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+/// The problem refuse_inside_output reports for `path` against `out`, "" when it lets it pass;
+/// the key and the empty file and line are checked on the way.
+std::string inside_problem(const fs::path& path, const fs::path& out) {
+  try {
+    wallpush::refuse_inside_output(path, "--write-vehicle", out, "the fit");
+  } catch (const wallpush::InputError& e) {
+    EXPECT_EQ(e.key(), "--write-vehicle");
+    EXPECT_EQ(e.file(), "");
+    EXPECT_EQ(e.line(), 0);
+    return e.problem();
+  }
+  return "";
+}
+
+TEST_F(OutputFaults, RefuseInsideOutputComparesAsWrittenAndThroughLinks) {
+  const fs::path out = dir / "fit";
+  const std::string file = (out / "v.yaml").string();
+  EXPECT_EQ(inside_problem(file, out), std::string("'").append(file) + "' lies inside the output folder '" + out.string() +
+                                           "' (-o), which the fit replaces when it completes: give a path outside that folder");
+  EXPECT_NE(inside_problem(out, out).find("' is the output folder '"), std::string::npos);
+  for (const fs::path& p : {out / "a" / "b.yaml", out / "a" / ".." / "v.yaml", out / "." / "v.yaml"})
+    EXPECT_NE(inside_problem(p, out), "") << p;
+  EXPECT_NE(inside_problem(out / "v.yaml", out.string() + "/"), "");   // a trailing separator
+  EXPECT_NE(inside_problem(out / "v.yaml", dir / "x" / ".." / "fit"), "");
+  // Outside: a sibling whose name starts like the folder's, the folder's parent, a path that
+  // leaves it by "..".
+  for (const fs::path& p : {dir / "fitx" / "v.yaml", dir / "fit.yaml", dir, out / ".." / "v.yaml"})
+    EXPECT_EQ(inside_problem(p, out), "") << p;
+  // Through links: the path reaching the folder by a link to it is refused. Named by a link,
+  // the output folder is the link (the replacement renames the link, not what it points to):
+  // a path through the link is refused, one in the folder it points to is not.
+  fs::create_directories(out);
+  fs::create_directory_symlink("fit", dir / "link");
+  EXPECT_NE(inside_problem(dir / "link" / "v.yaml", out), "");
+  EXPECT_NE(inside_problem(dir / "link" / "v.yaml", dir / "link"), "");
+  EXPECT_EQ(inside_problem(out / "v.yaml", dir / "link"), "");
+  // Relative to the current folder, as the program is given them.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  EXPECT_NE(inside_problem("fit/v.yaml", out), "");
+  EXPECT_NE(inside_problem(out / "v.yaml", "fit"), "");
+  EXPECT_EQ(inside_problem("v.yaml", "fit"), "");
+  fs::current_path(cwd);
+}
+
+TEST_F(OutputFaults, AFailedCommitNamesTheRenamesReason) {
+  // A file committed onto an existing folder: rename(2) fails with EISDIR. The message once
+  // read "...: Success" (the removal of the temporary file reset the error code first).
+  const fs::path target = dir / "folder";
+  fs::create_directories(target);
+  write_file(target / "kept.txt", "precious\n");
+  wallpush::OutputFile f(target);
+  f.write("text\n");
+  try {
+    f.commit();
+    ADD_FAILURE() << "commit onto a folder succeeded";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.substr(0, 8), "cannot r") << what;
+    EXPECT_NE(what.find("' to '" + target.string() + "': Is a directory"), std::string::npos) << what;
+    EXPECT_EQ(what.find("Success"), std::string::npos) << what;
+  }
+  EXPECT_EQ(read_file(target / "kept.txt"), "precious\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(target), fs::directory_iterator()), 1);
+  expect_only({"s.yaml", "folder"});  // the temporary file removed
 }
 
 TEST_F(OutputFaults, AFullStandardOutputIsAFailure) {

@@ -156,7 +156,8 @@ def design(vehicle=None, force_range=(2, 15), Q=None, R=None, model="report"):
 
 def fit(log, map=None, vehicle=None, **options):
     """Identifies a vehicle from a lab log, as `wallpush fit` does (the same library call), and
-    returns fit.json's content as a dict (parameters with value, std, ci95, unit (kg m^2, 1, ...),
+    returns fit.json's content as a dict (parameters with value, std, ci95 (value -+ t_{0.975, dof} std),
+    dof (the std's effective degrees of freedom), unit (kg m^2, 1, ...),
     residual_rms, samples, segments, converged, rank, specification_test, warnings, ...).
 
     log: the canonical lab-log CSV (`wallpush fit LOG`), or None with map: a mapping YAML naming

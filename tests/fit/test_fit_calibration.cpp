@@ -90,26 +90,34 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
 /// The parameters whose 95 % intervals this experiment found too narrow, held to 90 %: at least
 /// kHits90 = 298 hits (P(pass) = 0.991 at 90 %, 0.31 at 85 %), so they cannot get worse
 /// unnoticed; the fit flags them in fit.json (`interval_too_narrow`, fit_report.hpp, checked
-/// below) and fit/README.md says so.
-/// Found and fixed: the estimates were biased low (rigid plant, 346 seeds: contact pitch -0.24 sd,
-/// pitch -0.17, contact yaw -0.16, roll -0.43) by the filter pair's discretisation: it took the
-/// log for a continuous plant with held accelerations while the plants integrate explicit Euler,
-/// off by half a sample (inertia_fit.hpp D0-D2; without noise the bias was -1.28 % roll, -1.18 %
-/// contact pitch; test_inertia_fit.cpp TheFilterPairMatchesThePlantsDiscretisation). With the
-/// Euler filter (346 rigid seeds): roll 332 (96.0 %), pitch 327, contact yaw 327 (94.5 %), mean
-/// errors -0.08 to +0.03 sd, error sd 0.95-1.02 x the reported std.
-/// Left: rigid contact pitch 317 / 346 (91.6 %): its bias is gone (-0.03 sd) but its error sd is
-/// 1.10 x the reported std (the spread; 1, 2 and 4 s blocks gave the same std within 1-3 %, so
-/// not serial correlation S misses). The exact model on the multibody plant, 346 seeds with the Euler
-/// filter: roll 314 (90.8 %), pitch 311 (89.9 %), yaw 306 (88.4 %); mean errors -0.27, +0.18,
-/// -0.04 sd, error sd 1.08, 1.19, 1.22 x the reported std (the larger of Ceres' and the block
-/// bootstrap's): the discretisation was not its cause; its spread is. The spring plant with the Euler
-/// filter: roll 335 (96.8 %), contact yaw 327 (94.5 %), contact pitch 320 (92.5 %: passes 319,
-/// narrowly; its error sd 1.07 x the reported std, so likely the rigid plant's spread too), pitch
-/// 314 (90.8 %: bias +0.00 sd, error sd 1.08 x the reported std).
-const std::array<std::string, 5> kKnownTooNarrow{"rigid inertia_contact_pitch", "spring inertia_pitch",
-                                                 "multibody inertia_roll", "multibody inertia_pitch",
-                                                 "multibody inertia_yaw"};
+/// below: listed ones flagged, the others not) and fit/README.md says so.
+/// Found and fixed, in turn:
+/// 1. A bias low (rigid plant, 346 seeds: contact pitch -0.24 sd, pitch -0.17, contact yaw -0.16,
+///    roll -0.43) from the filter pair's discretisation: it took the log for a continuous plant
+///    with held accelerations while the plants integrate explicit Euler, off by half a sample
+///    (inertia_fit.hpp D0-D2; test_inertia_fit.cpp TheFilterPairMatchesThePlantsDiscretisation).
+///    With the Euler filter the mean errors were -0.08 to +0.03 sd; rigid roll 332, pitch 327,
+///    contact yaw 327, but contact pitch 317 (spread 1.10 x the reported std); the spring plant's
+///    pitch 314, contact pitch 320.
+/// 2. The spread. Not serial correlation S misses (0.25, 1 and 5 s blocks gave the same std within
+///    3 %), not the weight matrix (the report's fit is just identified), not sensor noise (without
+///    it the spread was the same; without the disturbance it was gone). Over 1038 noise-free seeds
+///    -+ 1.96 std held contact pitch 92.9 %, pitch 93.5 %: the excitation comes in bursts (setpoint
+///    steps), so a parameter's information sits in 25 to 45 of the 120 blocks, its variance
+///    estimate has that few degrees of freedom and the blocks that carry it have leverage. The
+///    intervals are now Student's t with the effective degrees of freedom and the std at least the
+///    block jackknife's (gmm.hpp T1-T3, J1-J2). These 346 seeds: rigid roll 335, pitch 330, contact
+///    yaw 331, contact pitch 321 (92.8 %); spring roll 337, pitch 320 (92.5 %), contact yaw 333,
+///    contact pitch 321 (92.8 %): all pass, the lowest three narrowly (their errors still spread
+///    1.04-1.08 x the mean reported std).
+/// Left: the exact model on the multibody plant (32 moments for 3 inertias, 120 blocks): roll 318,
+/// pitch 311, yaw 306 with the t intervals too (their degrees of freedom are near G - 1 and the
+/// block bootstrap's std exceeds the jackknife's; mean errors -0.27, +0.18, -0.04 sd, spread 1.08,
+/// 1.19, 1.22 x the reported std): the many-moments problem of the two-step GMM. Fewer moments
+/// were tried: 16 (the lagged generalised forces only) gave 323, 316, 326 but stds 1.5 and 1.3
+/// times larger (roll, yaw); 4 (each coordinate's own) leaves roll and yaw unidentified (std 150
+/// and 300 %).
+const std::array<std::string, 3> kKnownTooNarrow{"multibody inertia_roll", "multibody inertia_pitch", "multibody inertia_yaw"};
 
 /// Prints and checks one parameter's coverage (95 %, or 90 % when `narrow`: one of kKnownTooNarrow).
 void expect_calibrated(const std::string& what, int hits, bool narrow = false) {
@@ -124,12 +132,10 @@ std::vector<std::string> seeded(int seed, std::vector<std::string> extra = {}) {
   return extra;
 }
 
-/// Whether an experiment's parameter is one of kKnownTooNarrow; if so, the fit must flag it.
+/// Whether an experiment's parameter is one of kKnownTooNarrow; the fit flags it exactly then.
 bool known_too_narrow(const std::string& what, FitModel model, int p) {
   const bool narrow = std::find(kKnownTooNarrow.begin(), kKnownTooNarrow.end(), what) != kKnownTooNarrow.end();
-  if (narrow) {
-    EXPECT_TRUE(interval_too_narrow(model, p)) << what << ": fit.json must flag it";
-  }
+  EXPECT_EQ(interval_too_narrow(model, p), narrow) << what << ": fit.json must flag it exactly when it is listed";
   return narrow;
 }
 

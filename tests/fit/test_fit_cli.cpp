@@ -9,6 +9,7 @@
 
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
+#include "wallpush/fit/gmm.hpp"
 
 namespace wallpush::fit {
 namespace {
@@ -74,11 +75,19 @@ TEST(FitCli, LabLogThenFitThenVehicleFile) {
     EXPECT_TRUE(j["parameters"][p].contains("ci95"));
   }
   EXPECT_TRUE(j["parameters"]["mu_static"]["lower_bound"].get<bool>());  // the rigid plant never slips
-  // The intervals the calibration experiment found too narrow are flagged (fit_report.hpp), the others not.
-  EXPECT_TRUE(j["parameters"]["inertia_contact_pitch"]["interval_too_narrow"].get<bool>());
-  EXPECT_TRUE(j["parameters"]["inertia_pitch"]["interval_too_narrow"].get<bool>());
-  EXPECT_FALSE(j["parameters"]["inertia_roll"]["interval_too_narrow"].get<bool>());
-  EXPECT_FALSE(j["parameters"]["inertia_contact_yaw"]["interval_too_narrow"].get<bool>());
+  // The report model's intervals pass the calibration experiment: none is flagged (fit_report.hpp).
+  // Each is Student's t with its std's effective degrees of freedom (gmm.hpp T2-T3): at most the
+  // 40 blocks less one, and wider than -+ 1.96 std.
+  for (const char* p : {"inertia_roll", "inertia_pitch", "inertia_contact_yaw", "inertia_contact_pitch"}) {
+    const auto& e = j["parameters"][p];
+    EXPECT_FALSE(e["interval_too_narrow"].get<bool>()) << p;
+    const double dof = e["dof"].get<double>(), sd = e["std"].get<double>();
+    EXPECT_GE(dof, 1.0) << p;
+    EXPECT_LE(dof, 39.0) << p;
+    const double half = 0.5 * (e["ci95"][1].get<double>() - e["ci95"][0].get<double>());
+    EXPECT_NEAR(half / sd, t_quantile_975(dof), 1e-9) << p;
+    EXPECT_GT(half / sd, 1.97) << p;
+  }
   EXPECT_FALSE(j["parameters"]["mu_kinetic"]["identifiable"].get<bool>());
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_EQ(j["discretisation"], "euler");

@@ -53,7 +53,7 @@ Identification identify(const Log& log, const VehicleParams& vehicle, const FitP
 }
 
 bool interval_too_narrow(FitModel model, int p) {
-  if (model == FitModel::report) return p == kInertiaContactPitch || p == kInertiaPitch;
+  if (model == FitModel::report) return false;  // rigid and spring plants: all four pass (test_fit_calibration.cpp)
   return p == kInertiaRoll || p == kInertiaPitch || p == kInertiaYaw;
 }
 
@@ -68,6 +68,7 @@ nlohmann::json fit_json(const Identification& id, const Log& log) {
     j["parameters"][std::string(param_name(p))] = {
         {"value", number(e.value)},         {"std", number(e.fixed ? 0.0 : e.std)},
         {"ci95", {number(e.lo), number(e.hi)}}, {"identifiable", e.identifiable || e.fixed},
+        {"dof", number(e.dof)},  // the std's effective degrees of freedom (gmm.hpp T2), 0: ci95 is -+ 1.96 std
         {"fixed", e.fixed},                 {"lower_bound", e.lower_bound},
         {"unit", std::string(param_unit(p))}, {"note", e.note},
         {"interval_too_narrow", e.estimated && interval_too_narrow(id.inertia.model, p)}};

@@ -4,8 +4,10 @@
 //
 // fit.json: { model: report | multibody, discretisation: euler | zoh (the filter pair's,
 //             inertia_fit.hpp D1, D2), parameters: {name: {value, std, ci95: [lo, hi],
-//             identifiable, note, fixed, lower_bound, unit, interval_too_narrow}} (the model's
-//             parameters; interval_too_narrow: interval_too_narrow() below),
+//             dof, identifiable, note, fixed, lower_bound, unit, interval_too_narrow}} (the
+//             model's parameters; ci95: value -+ t_{0.975, dof} std, dof the std's effective
+//             degrees of freedom, gmm.hpp T1-T3, 0 when ci95 is -+ 1.96 std; interval_too_narrow:
+//             interval_too_narrow() below),
 //             residual_rms: {equation: value (rad/s^2, N)}, samples, segments, converged,
 //             rank, flat_directions, correlated_pairs, specification_test: {statistic, df,
 //             p_value, alpha, rejected, ...} (Hansen's J, gmm.hpp), model_rejected,
@@ -36,10 +38,10 @@ Identification identify(const Log& log, const VehicleParams& vehicle, const FitP
 /// Whether `model`'s 95 % interval of parameter p is known to be too narrow: over the 346 seeds
 /// of tests/fit/test_fit_calibration.cpp it contained the truth less often than a calibrated
 /// interval does with probability 0.99 (319 / 346) on one of the plants. The report's model:
-/// inertia_contact_pitch (rigid plant 91.6 %, with the Euler filter of inertia_fit.hpp D1) and
-/// inertia_pitch (spring plant 90.8 %); the exact model: inertia_roll, inertia_pitch,
-/// inertia_yaw (90.8, 89.9, 88.4 % on the multibody plant). fit.json says so per parameter
-/// (`interval_too_narrow`) and in a warning.
+/// none since the t intervals with the block jackknife (gmm.hpp T1-T3, J1-J2; its contact pitch
+/// and the spring plant's pitch were 91.6 and 90.8 % at -+ 1.96 std). The exact model:
+/// inertia_roll, inertia_pitch, inertia_yaw (on the multibody plant). fit.json says so per
+/// parameter (`interval_too_narrow`) and in a warning.
 bool interval_too_narrow(FitModel model, int p);
 
 /// fit.json's content.

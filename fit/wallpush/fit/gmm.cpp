@@ -182,7 +182,7 @@ bool is_scale(int p) { return p >= kThrustScale && p <= kTorqueYawScale; }
 
 void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, const std::vector<int>& free_params,
                      const InertiaFitOptions& opt, const std::function<std::string(int)>& excited_by, std::size_t blocks,
-                     InertiaFitResult* out, const std::vector<double>& std_floor) {
+                     InertiaFitResult* out, const std::vector<double>& std_floor, const std::vector<double>& dof) {
   const int nf = static_cast<int>(fb.size());
   out->diagnostics.free_parameters = nf;
   if (nf == 0) return;
@@ -251,8 +251,10 @@ void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, co
     ParamEstimate& e = out->params[static_cast<std::size_t>(pa)];
     e.std = std::sqrt(std::max(0.0, V(a, a)));
     if (!std_floor.empty()) e.std = std::max(e.std, std_floor[static_cast<std::size_t>(a)]);
-    e.lo = e.value - 1.96 * e.std;
-    e.hi = e.value + 1.96 * e.std;
+    if (!dof.empty()) e.dof = dof[static_cast<std::size_t>(a)];
+    const double half = e.dof > 0 ? t_quantile_975(e.dof) : 1.96;
+    e.lo = e.value - half * e.std;
+    e.hi = e.value + half * e.std;
     for (int b = 0; b < nf; ++b) {
       if (b == a || V(a, a) <= 0 || V(b, b) <= 0) continue;
       const double rho = V(a, b) / std::sqrt(V(a, a) * V(b, b));
@@ -358,6 +360,64 @@ std::vector<double> block_bootstrap_std(const std::vector<BlockMoments>& blocks,
     out[j] = std::sqrt(ss / static_cast<double>(estimates.size() - 1));
   }
   return out;
+}
+
+std::vector<double> effective_dof(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
+                                  const std::vector<int>& free) {
+  if (blocks.size() < 3 || free.empty()) return {};
+  Eigen::MatrixXd values, A;
+  Eigen::VectorXd c;
+  moment_sums(blocks, theta, &values, &A, &c);
+  const auto nb = values.rows();
+  const Eigen::MatrixXd centred = values.rowwise() - values.colwise().mean();
+  const Eigen::MatrixXd U = moment_whitening(values);  // U^T U = S^-1
+  Eigen::MatrixXd D(A.rows(), static_cast<Eigen::Index>(free.size()));
+  for (std::size_t j = 0; j < free.size(); ++j) D.col(static_cast<Eigen::Index>(j)) = A.col(free[j]);
+  // H = (D^T S^-1 D)^-1 D^T S^-1 = (UD)^+ U, by least squares on the whitened system.
+  const Eigen::MatrixXd UD = U * D;
+  const Eigen::MatrixXd H = UD.completeOrthogonalDecomposition().solve(U);
+  const Eigen::MatrixXd scores = centred * H.transpose();  // (T1): row b is s_b^T
+  std::vector<double> nu(free.size(), static_cast<double>(nb - 1));
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    const Eigen::VectorXd s2 = scores.col(static_cast<Eigen::Index>(j)).array().square();
+    const double sum2 = s2.sum(), sum4 = s2.squaredNorm();
+    if (sum4 > 0) nu[j] = std::clamp(3 * sum2 * sum2 / sum4, 1.0, static_cast<double>(nb - 1));  // (T2)
+  }
+  return nu;
+}
+
+std::vector<double> block_jackknife_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
+                                        const std::vector<int>& free) {
+  std::vector<double> out(free.size(), 0.0);
+  if (blocks.size() < 3 || free.empty()) return out;
+  Eigen::MatrixXd values, A;
+  Eigen::VectorXd c;
+  moment_sums(blocks, theta, &values, &A, &c);
+  const Eigen::MatrixXd U = moment_whitening(values);  // the full log's weight, held for every draw
+  const auto nb = static_cast<double>(blocks.size());
+  std::vector<Eigen::VectorXd> estimates;  // (J1): theta_(b), block b left out
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free.size()));
+  for (const BlockMoments& b : blocks) {
+    estimates.push_back(linear_gmm(A - b.A, c - b.c, U, theta, free).theta);
+    mean += estimates.back() / nb;
+  }
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    double ss = 0;
+    for (const auto& e : estimates) ss += (e[static_cast<Eigen::Index>(j)] - mean[static_cast<Eigen::Index>(j)]) *
+                                          (e[static_cast<Eigen::Index>(j)] - mean[static_cast<Eigen::Index>(j)]);
+    out[j] = std::sqrt((nb - 1) / nb * ss);  // (J2)
+  }
+  return out;
+}
+
+double t_quantile_975(double nu) {
+  // P(|t_nu| > x) = P(F(1, nu) > x^2) = 0.05, by bisection on [1.959, 12.71] (nu = 1 gives 12.706).
+  double lo = 1.959, hi = 12.71;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f_distribution_tail(1, nu, mid * mid) > 0.05 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 SpecificationTest overidentification_test(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,

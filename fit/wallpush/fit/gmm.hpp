@@ -22,6 +22,28 @@
 // from the drawn blocks, the GMM estimate of each draw; the standard deviation over the draws.
 // The two-step GMM covariance (D^T S^-1 D)^-1 is optimistic with many moments (Windmeijer 2005):
 // for the multibody fit's 32 moments the bootstrap's is 1.2 to 1.4 times larger.
+//
+// Intervals: Student's t with the variance's effective degrees of freedom (both models). The
+// block covariance estimates each free parameter's variance from the blocks' contributions to its
+// estimate, with H = (D^T S^-1 D)^-1 D^T S^-1 (D = d mbar / d theta, free columns) and m~_b the
+// centred block moments at the estimate:
+//   (T1) s_b = H m~_b,   V_jj = G/(G-1) sum_b s_bj^2       (= (D^T S^-1 D)^-1_jj, the GMM variance)
+// The excitation of a closed-loop identification log comes in bursts (setpoint steps), so a
+// parameter's information sits in few blocks and V_jj is itself noisy: with Gaussian s_b of
+// variances sigma_b^2 it is sigma^2 chi^2_nu / nu with Satterthwaite's
+//   (T2) nu_j = (sum_b sigma_bj^2)^2 / sum_b sigma_bj^4   (Bell and McCaffrey 2002, Imbens and
+//        Kolesar 2016), estimated by nu_j = 3 (sum_b s_bj^2)^2 / sum_b s_bj^4 (E s^4 = 3 sigma^4),
+//        in [1, G - 1]; heavier-tailed contributions give fewer degrees of freedom, as they should.
+//   (T3) the 95 % interval: value -+ t_{0.975, nu_j} std.
+// The same bursts give the blocks that carry the information leverage over the estimate, so
+// their residuals at the estimate are smaller than their errors and (T1) is biased low, by about
+// 1/nu in variance. The block jackknife (Quenouille, Tukey; the CR3 cluster variance) undoes it
+// to first order, and the reported std is at least its:
+//   (J1) theta_(b) = the GMM estimate without block b (the full log's weight S^-1 held),
+//   (J2) std_j = sqrt((G-1)/G sum_b (theta_(b)j - mean_b theta_(b)j)^2).
+// On the rigid identification log nu is 25 to 45 of the 120 blocks (the instruments' energy per
+// block, seed 1); -+ 1.96 std there contained the truth 92.9 % (contact pitch) to 96.2 % (roll)
+// of the time over 1038 noise-free seeds (tests/fit/test_fit_calibration.cpp, kKnownTooNarrow).
 #pragma once
 
 #include <ceres/ceres.h>
@@ -98,10 +120,11 @@ Eigen::MatrixXd moment_whitening(const Eigen::MatrixXd& block_values);
 /// the Ceres blocks of the free parameters `free_params` (Param ids); `excited_by(p)`: what
 /// excites parameter p, for the note ("the roll axis"); `blocks`: the fit's block count;
 /// `std_floor` (optional, one per free parameter): a standard deviation the reported one is at
-/// least (the multibody fit's block bootstrap).
+/// least (the multibody fit's block bootstrap); `dof` (optional, one per free parameter): the
+/// effective degrees of freedom of (T2), the intervals then (T3), else value -+ 1.96 std.
 void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& free_blocks, const std::vector<int>& free_params,
                      const InertiaFitOptions& opt, const std::function<std::string(int)>& excited_by, std::size_t blocks,
-                     InertiaFitResult* out, const std::vector<double>& std_floor = {});
+                     InertiaFitResult* out, const std::vector<double>& std_floor = {}, const std::vector<double>& dof = {});
 
 /// Linear moments of one block: m_b(theta) = A theta - c (theta: every parameter of the fit).
 struct BlockMoments {
@@ -119,6 +142,19 @@ SpecificationTest overidentification_test(const std::vector<BlockMoments>& block
 /// draws from a fixed-seed generator (the same figures on every run).
 std::vector<double> block_bootstrap_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
                                         const std::vector<int>& free, int replicates = 200);
+
+/// (T1)-(T2): each free parameter's effective degrees of freedom (free: indices in theta), G - 1
+/// when every block contributes alike; empty with fewer than 3 blocks.
+std::vector<double> effective_dof(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
+                                  const std::vector<int>& free);
+
+/// The block jackknife's standard deviations of the free parameters (J1-J2 above).
+std::vector<double> block_jackknife_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
+                                        const std::vector<int>& free);
+
+/// (T3): t_{0.975, nu}, the half-width of a 95 % interval in standard deviations for a variance
+/// of nu degrees of freedom (nu >= 1; 1.959964 as nu grows).
+double t_quantile_975(double nu);
 
 /// P(F(d1, d2) > x), the F distribution's upper tail (regularised incomplete beta).
 double f_distribution_tail(double d1, double d2, double x);

@@ -283,6 +283,25 @@ std::vector<double> rhs_instrument(const Filtered& f, std::size_t a, const std::
   return z0;
 }
 
+/// Each block's moments, Moment's value I_a A - B0 - sum_j s_j B_j, as A_b theta - c_b (theta:
+/// the eight parameters in kBlocks order).
+std::vector<BlockMoments> as_block_moments(const std::vector<std::vector<Moment>>& per_block) {
+  std::vector<BlockMoments> blocks(per_block.size());
+  for (std::size_t b = 0; b < per_block.size(); ++b) {
+    const auto q = static_cast<Eigen::Index>(per_block[b].size());
+    blocks[b].A = Eigen::MatrixXd::Zero(q, 8);
+    blocks[b].c.resize(q);
+    for (Eigen::Index i = 0; i < q; ++i) {
+      const Moment& m = per_block[b][static_cast<std::size_t>(i)];
+      const auto inertia = std::find(kBlocks.begin(), kBlocks.end(), kAxisInertia[m.axis]) - kBlocks.begin();
+      blocks[b].A(i, inertia) = m.A;
+      for (Eigen::Index j = 0; j < 4; ++j) blocks[b].A(i, 4 + j) = -m.B[static_cast<std::size_t>(j)];
+      blocks[b].c[i] = m.B0;
+    }
+  }
+  return blocks;
+}
+
 /// The J test (gmm.hpp) of the report's model: the fit's moments plus, per axis in them, the
 /// lagged angles F[y_b](k - L) of all four axes; Moment's value I_a A - B0 - sum_j s_j B_j as
 /// A_b theta - c_b.
@@ -298,21 +317,8 @@ SpecificationTest report_specification(std::vector<Moment> moments, std::vector<
       moments.push_back({moments[i].axis});
     }
   }
-  const auto per_block = block_statistics(&moments, zs, f);
-  std::vector<BlockMoments> blocks(per_block.size());
-  const auto q = static_cast<Eigen::Index>(moments.size());
-  for (std::size_t b = 0; b < per_block.size(); ++b) {
-    blocks[b].A = Eigen::MatrixXd::Zero(q, 8);
-    blocks[b].c.resize(q);
-    for (Eigen::Index i = 0; i < q; ++i) {
-      const Moment& m = per_block[b][static_cast<std::size_t>(i)];
-      const auto inertia = std::find(kBlocks.begin(), kBlocks.end(), kAxisInertia[m.axis]) - kBlocks.begin();
-      blocks[b].A(i, inertia) = m.A;
-      for (Eigen::Index j = 0; j < 4; ++j) blocks[b].A(i, 4 + j) = -m.B[static_cast<std::size_t>(j)];
-      blocks[b].c[i] = m.B0;
-    }
-  }
-  return overidentification_test(blocks, Eigen::Map<const Eigen::VectorXd>(x.data(), 8), free_idx, alpha,
+  return overidentification_test(as_block_moments(block_statistics(&moments, zs, f)),
+                                 Eigen::Map<const Eigen::VectorXd>(x.data(), 8), free_idx, alpha,
                                  "the fit's instruments plus, per axis, the lagged angles of all four axes "
                                  "F[y_b](k - L)");
 }
@@ -477,7 +483,16 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
       if (kAxisInertia[k] == p) return std::string("the ") + kAxisNames[k] + " axis";
     return std::string("its command");
   };
-  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, f.blocks, &out);
+  // The intervals' degrees of freedom (gmm.hpp T1-T3) from the GMM moments; with the force
+  // equation in the fit (thrust_scale free) the moments are not all of the estimate: -+ 1.96 std.
+  std::vector<double> dof, jackknife;
+  if (q > 0 && !use_force && !free_idx.empty()) {
+    const std::vector<BlockMoments> blocks = as_block_moments(per_block);
+    const Eigen::Map<const Eigen::VectorXd> theta(x.data(), 8);
+    dof = effective_dof(blocks, theta, free_idx);
+    jackknife = block_jackknife_std(blocks, theta, free_idx);
+  }
+  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, f.blocks, &out, jackknife, dof);
   if (q > 0) out.specification = report_specification(bare_moments, zs, f, x, free_idx, opt.test_level, f.lagged_angles);
   return out;
 }

@@ -70,6 +70,7 @@ struct ParamEstimate {
   double value = 0;          ///< estimate (or the fixed value), SI
   double std = 0;            ///< standard deviation (0 when fixed or unknown)
   double lo = 0, hi = 0;     ///< 95 % interval
+  double dof = 0;            ///< effective degrees of freedom of std (gmm.hpp T2; 0: the interval is -+ 1.96 std)
   bool fixed = false;        ///< not fitted
   bool estimated = false;    ///< the fit produced it
   bool identifiable = true;  ///< the log determines it

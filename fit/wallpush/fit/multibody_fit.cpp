@@ -5,6 +5,7 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -438,8 +439,11 @@ InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& veh
                        : p == kInertiaPitch ? "the servo_angle coordinate"
                                             : "the contact_yaw and arm_roll coordinates");
   };
-  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, pts.blocks, &out,
-                  block_bootstrap_std(blocks, theta(), free_idx));
+  std::vector<double> floor = block_bootstrap_std(blocks, theta(), free_idx);
+  const std::vector<double> jackknife = block_jackknife_std(blocks, theta(), free_idx);
+  for (std::size_t j = 0; j < floor.size(); ++j) floor[j] = std::max(floor[j], jackknife[j]);
+  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, pts.blocks, &out, floor,
+                  effective_dof(blocks, theta(), free_idx));
   if (!fb.empty())
     out.specification = overidentification_test(blocks, theta(), free_idx, opt.test_level,
                                                 "the fit's own: " + set.description);

@@ -34,7 +34,6 @@
 #include "wallpush/fit/lab_log_writer.hpp"
 #include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
-#include "wallpush/output_files.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/scenario.hpp"
@@ -704,11 +703,9 @@ py::object fit_py(py::object log, py::object map, py::object vehicle, py::dict o
                 "slip_threshold, max_memory, write_vehicle, out, no_plots)");
   }
   r.plots = !no_plots;
-  // As `wallpush fit`: a vehicle file inside `out` would go with the old folder when the fit replaces it.
-  if (!r.write_vehicle.empty() && !r.out.empty()) refuse_inside_output(r.write_vehicle, "--write-vehicle", r.out, "the fit");
   fit::FitOutcome o;
   try {
-    SigintGuard guard;  // SIGINT ends the Ceres solves and the bootstrap (fit/solver_interrupt.hpp)
+    SigintGuard guard;  // SIGINT ends the Ceres solves and the jackknife (fit/solver_interrupt.hpp)
     py::gil_scoped_release release;
     o = fit::run_fit(r);
   } catch (const Interrupted&) {  // nothing written: `out` and `write_vehicle` appear whole or not at all
@@ -824,7 +821,6 @@ py::dict sweep_py(py::handle spec, int jobs, const std::string& out, bool tempor
 /// merge: `wallpush merge` (study::merge_parts) of the shard folders `parts` into `out`; as the
 /// program, a part inside `out` (which the merge replaces) is refused before anything is written.
 py::dict merge_py(const std::vector<std::string>& parts, const std::string& out, bool plots, py::handle max_memory) {
-  for (const auto& p : parts) refuse_inside_output(p, "parts", out, "the merge");
   const std::vector<std::filesystem::path> folders(parts.begin(), parts.end());
   const study::SweepLimits limits = memory_limits(max_memory);
   return report_dict(interruptible([&] { return study::merge_parts(folders, out, plots, limits); }));

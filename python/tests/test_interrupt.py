@@ -120,7 +120,7 @@ def test_sigint_stops_a_long_sweep_leaving_no_results(tmp_path, path):
 
 
 # A child that fits the multibody model to a long multibody log (a long Ceres solve and a
-# bootstrap) into `out`, writing a vehicle file, and reports how it ended and what exists.
+# block jackknife) into `out`, writing a vehicle file, and reports how it ended and what exists.
 FIT_CHILD = textwrap.dedent("""
     import os, sys
     import wallpush
@@ -136,10 +136,10 @@ FIT_CHILD = textwrap.dedent("""
 
 def test_sigint_stops_a_long_fit_leaving_no_files(tmp_path):
     # 200 s of the multibody plant at 1 kHz (65 MB): the multibody fit reads it in about 1.5 s,
-    # then spends about 3 s in identification (Ceres on Kane's equations, the bootstrap) before
+    # then spends about 3 s in identification (Ceres on Kane's equations, the jackknife) before
     # it writes anything. Its temporary folder appears when the reading is done: the signal,
     # sent then, reaches the identification (the request stays set until the call returns: the
-    # solver's callback or the bootstrap sees it). Were the fit not stopped, it would run to its
+    # solver's callback or the jackknife sees it). Were the fit not stopped, it would run to its
     # end and publish `fit` and `vehicle.yaml` before Python's KeyboardInterrupt: the test fails.
     log = tmp_path / "log.csv"
     wallpush.run(SCENARIOS / "identification-rigid.yaml", lab_log=log,

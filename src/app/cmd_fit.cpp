@@ -7,7 +7,6 @@
 
 #include "commands.hpp"
 #include "wallpush/fit/fit_request.hpp"
-#include "wallpush/output_files.hpp"
 
 namespace wallpush::app {
 
@@ -19,7 +18,6 @@ struct FitOptions : fit::FitRequest {
 
 int do_fit(FitOptions o) {
   o.plots = !o.no_plots;
-  if (!o.write_vehicle.empty() && !o.out.empty()) refuse_inside_output(o.write_vehicle, "--write-vehicle", o.out, "the fit");
   const fit::FitOutcome r = fit::run_fit(o);
   const fit::FitModel model = fit::fit_model_from_name(o.model);
   for (const auto& w : r.id.warnings) std::cerr << "wallpush: warning: " << w << "\n";

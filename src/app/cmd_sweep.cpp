@@ -9,7 +9,6 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "wallpush/output_files.hpp"
 #include "wallpush/study/merge.hpp"
 #include "wallpush/study/sweep.hpp"
 
@@ -112,8 +111,6 @@ int do_sweep(const SweepCli& o) {
 }
 
 int do_merge(const MergeCli& o) {
-  // A part inside the output folder would go with the old folder when the merge replaces it.
-  for (const auto& p : o.parts) refuse_inside_output(p, "parts", o.out, "the merge");
   std::vector<std::filesystem::path> parts(o.parts.begin(), o.parts.end());
   const auto r = study::merge_parts(parts, o.out, !o.no_plots, study::sweep_limits(o.max_memory));
   if (!o.quiet) print_report("merge", r, o.out);

@@ -72,7 +72,8 @@ class OutputFile {
 /// as written (a symbolic link on the way that the replacement renames away) and with the links
 /// of the folders resolved (the path reaching `out` by another link). Throws InputError (no file,
 /// line 0, `key`) naming the path and why; `what` says which command replaces the folder ("the
-/// run"). Used by the program and the Python package alike.
+/// run"). Called by fit::run_fit, study::merge_parts and the program's run command, so the
+/// program and the Python package refuse alike.
 void refuse_inside_output(const std::filesystem::path& path, const std::string& key, const std::filesystem::path& out,
                           const std::string& what);
 

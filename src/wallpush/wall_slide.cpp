@@ -71,6 +71,7 @@ WallSlideController::WallSlideController(std::unique_ptr<Controller> inner, doub
 Command WallSlideController::update(double t, const Measurement& y, const Setpoints& sp) {
   const bool vertical = !std::isnan(weight_);
   const double s_theta = std::sin(y.contact_pitch), c_theta = std::cos(y.contact_pitch);
+  const Trig trig{s_theta, c_theta, tilt_of(y)};
   const double tip_z = y.z - r_ * s_theta, tip_z_rate = y.vz - r_ * c_theta * y.contact_pitch_rate;  // W3
   const double theta_hold = vertical ? -std::atan(tip_weight_ / std::max(sp.force, 0.1)) : 0.0;       // W7's first term
   const bool stepping = vertical && g_.step_gain > 0;
@@ -85,10 +86,9 @@ Command WallSlideController::update(double t, const Measurement& y, const Setpoi
     held.altitude = tip_z + r_ * std::sin(theta_hold + step);  // W9: ride at the angle that carries the tip
     if (!released) return inner_->update(t, y, held);
     Command c = inner_->update(t, y, held);
-    slide_along(y, sp, {s_theta, c_theta, tilt_of(y)}, c);
+    slide_along(y, sp, trig, c);
     return c;
   }
-  const Trig trig{s_theta, c_theta, tilt_of(y)};
   Command c = inner_->update(t, y, sp);
   slide_along(y, sp, trig, c);
   if (vertical) {

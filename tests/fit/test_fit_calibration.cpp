@@ -17,8 +17,7 @@
 //   figures cannot go stale). Each parameter is checked on its own; the four of one experiment
 //   all pass with probability >= 1 - 4 x 0.0091 = 0.963 when calibrated. The seeds are fixed, so
 //   a run's outcome is reproducible (no flaky retries): the probabilities are over the seed set.
-//   The parameters of kKnownTooNarrow are held to 90 % instead, and the fit flags them in
-//   fit.json (interval_too_narrow); what was found and fixed, and what is left: kKnownTooNarrow.
+//   What the experiments found and fixed on the way: the comment above expect_calibrated.
 // Run time (Release, this 2-core host, measured as user CPU per seed): rigid 0.36 s, spring
 // inertias 0.75 s, spring friction 0.19 s, multibody (two fits) 0.76 s, synthetic 0.01 s: about
 // 12 CPU minutes for the label, the experiments are separate ctest tests (ctest -j2 runs them side
@@ -33,7 +32,6 @@
 
 #include "fit_test_util.hpp"
 #include "stick_slip_log.hpp"
-#include "wallpush/fit/fit_report.hpp"
 #include "wallpush/fit/friction_fit.hpp"
 #include "wallpush/fit/inertia_fit.hpp"
 #include "wallpush/fit/multibody_fit.hpp"
@@ -48,8 +46,6 @@ using test::truth;
 
 /// Seeds per experiment and the hits a parameter needs (power in the file header).
 constexpr int kSeeds = 346, kHits = 319;
-/// The hits a parameter of kKnownTooNarrow needs: 90 % coverage passes with probability 0.991.
-constexpr int kHits90 = 298;
 
 /// P(X >= c) for X ~ Binomial(n, p), 0 < p < 1, summed from the log-pmf
 ///   log P(X = k) = lgamma(n+1) - lgamma(k+1) - lgamma(n-k+1) + k log p + (n-k) log(1-p).   (B1)
@@ -80,18 +76,11 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
   // c is the loosest threshold with P(pass | 0.95) >= 0.99, and kSeeds the fewest seeds whose
   // threshold fails 0.90 with probability >= 0.9.
   EXPECT_EQ(threshold(kSeeds), kHits);
-  EXPECT_EQ(threshold(kSeeds, 0.90), kHits90);
-  EXPECT_NEAR(binomial_at_least(kHits90, kSeeds, 0.90), 0.991485, 1e-6);
-  EXPECT_NEAR(binomial_at_least(kHits90, kSeeds, 0.85), 0.308981, 1e-6);
   EXPECT_GE(1 - binomial_at_least(threshold(kSeeds), kSeeds, 0.90), 0.9);
   for (int n = 20; n < kSeeds; ++n) EXPECT_LT(1 - binomial_at_least(threshold(n), n, 0.90), 0.9) << n;
 }
 
-/// The parameters whose 95 % intervals this experiment found too narrow, held to 90 %: at least
-/// kHits90 = 298 hits (P(pass) = 0.991 at 90 %, 0.31 at 85 %), so they cannot get worse
-/// unnoticed; the fit flags them in fit.json (`interval_too_narrow`, fit_report.hpp, checked
-/// below: listed ones flagged, the others not) and fit/README.md says so.
-/// Found and fixed, in turn:
+/// What these experiments found and fixed, in turn (every interval now passes the 95 % rule):
 /// 1. A bias low (rigid plant, 346 seeds: contact pitch -0.24 sd, pitch -0.17, contact yaw -0.16,
 ///    roll -0.43) from the filter pair's discretisation: it took the log for a continuous plant
 ///    with held accelerations while the plants integrate explicit Euler, off by half a sample
@@ -110,33 +99,28 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
 ///    yaw 331, contact pitch 321 (92.8 %); spring roll 337, pitch 320 (92.5 %), contact yaw 333,
 ///    contact pitch 321 (92.8 %): all pass, the lowest three narrowly (their errors still spread
 ///    1.04-1.08 x the mean reported std).
-/// Left: the exact model on the multibody plant (32 moments for 3 inertias, 120 blocks): roll 318,
-/// pitch 311, yaw 306 with the t intervals too (their degrees of freedom are near G - 1 and the
-/// block bootstrap's std exceeds the jackknife's; mean errors -0.27, +0.18, -0.04 sd, spread 1.08,
-/// 1.19, 1.22 x the reported std): the many-moments problem of the two-step GMM. Fewer moments
-/// were tried: 16 (the lagged generalised forces only) gave 323, 316, 326 but stds 1.5 and 1.3
-/// times larger (roll, yaw); 4 (each coordinate's own) leaves roll and yaw unidentified (std 150
-/// and 300 %).
-const std::array<std::string, 3> kKnownTooNarrow{"multibody inertia_roll", "multibody inertia_pitch", "multibody inertia_yaw"};
-
-/// Prints and checks one parameter's coverage (95 %, or 90 % when `narrow`: one of kKnownTooNarrow).
-void expect_calibrated(const std::string& what, int hits, bool narrow = false) {
-  std::printf("calibration %-40s %3d / %d intervals contain the truth (%.1f %%)%s\n", what.c_str(), hits, kSeeds,
-              100.0 * hits / kSeeds, narrow ? ", known too narrow: held to 90 %" : "");
-  EXPECT_GE(hits, narrow ? kHits90 : kHits) << what;
+/// 3. The exact model on the multibody plant (32 moments for 3 inertias, 120 blocks): roll 318,
+///    pitch 311, yaw 306 with the t intervals (mean errors -0.27, +0.18, -0.04 sd, spread 1.08,
+///    1.19, 1.22 x the reported std, then the largest of Ceres', a block bootstrap's that held the
+///    first step and a jackknife's that held the weight): the many-moments problem of the
+///    two-step GMM, whose weight S^-1 from 120 blocks of 32 moments is noisy and moves the
+///    estimate. Fewer moments (16: 323, 316, 326 with stds 1.5 and 1.3 times larger; 4: roll and
+///    yaw unidentified) and a weight shrunk to S's diagonal (-+ t std of the sandwich: 335, 329,
+///    323, with errors 1.23, 1.06, 1.19 times larger) were worse. The jackknife that re-runs the
+///    two steps without each block (gmm.hpp J1) gives 340, 338, 335 (98.3, 97.7, 96.8 %): its std
+///    is 1.27, 1.16, 1.11 times the errors' spread (the jackknife variance is biased upwards,
+///    Efron and Stein 1981); the block bootstrap is gone.
+/// Prints and checks one parameter's coverage (95 %).
+void expect_calibrated(const std::string& what, int hits) {
+  std::printf("calibration %-40s %3d / %d intervals contain the truth (%.1f %%)\n", what.c_str(), hits, kSeeds,
+              100.0 * hits / kSeeds);
+  EXPECT_GE(hits, kHits) << what;
 }
 
 /// A seed's overrides, then `extra`.
 std::vector<std::string> seeded(int seed, std::vector<std::string> extra = {}) {
   extra.push_back("seed=" + std::to_string(seed));
   return extra;
-}
-
-/// Whether an experiment's parameter is one of kKnownTooNarrow; the fit flags it exactly then.
-bool known_too_narrow(const std::string& what, FitModel model, int p) {
-  const bool narrow = std::find(kKnownTooNarrow.begin(), kKnownTooNarrow.end(), what) != kKnownTooNarrow.end();
-  EXPECT_EQ(interval_too_narrow(model, p), narrow) << what << ": fit.json must flag it exactly when it is listed";
-  return narrow;
 }
 
 /// One parameter's errors over the seeds: the bias and the dispersion against the reported std.
@@ -175,7 +159,7 @@ void report_model_calibration(const std::string& scenario, const std::string& pl
   EXPECT_EQ(unconverged, 0);
   for (std::size_t k = 0; k < 4; ++k) {
     const std::string what = plant + " " + std::string(param_name(kInertiaParams[k]));
-    expect_calibrated(what, hits[k], known_too_narrow(what, FitModel::report, kInertiaParams[k]));
+    expect_calibrated(what, hits[k]);
     errors[k].print();
   }
 }
@@ -236,7 +220,8 @@ TEST(Calibration, SyntheticStickSlipFriction) {
 
 TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   // The exact model's identification experiment (fit_test_util.hpp, quiet lab, realistic sensor
-  // noise) on the multibody plant: the exact model's coverage and its J test's size (at 1 %: at
+  // noise) on the multibody plant: the exact model's coverage (measured 340, 338, 335 / 346, its
+  // std 1.27, 1.16, 1.11 times the errors' spread) and its J test's size (at 1 %: at
   // most 8 rejections in 346, P = 0.9911 when the size is 1 %); the same logs fitted with the
   // report's model: the J test's power (at least 338 rejections: P = 0.991 when the power is 99 %,
   // 0.009 when it is 95 %; measured 346 / 346, largest p 0.0082) and the report's bias per
@@ -271,7 +256,7 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   EXPECT_EQ(unconverged, 0);
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string what = "multibody " + std::string(param_name(kBody[k]));
-    expect_calibrated(what, hits[k], known_too_narrow(what, FitModel::multibody, kBody[k]));
+    expect_calibrated(what, hits[k]);
     mb_errors[k].print();
   }
   std::printf("J test at 1 %%: exact model rejected on %d / %d of its own logs (smallest p %.2g), report's model on %d / %d "
@@ -284,7 +269,7 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   // The report's model absorbs what it misses into its inertias (346 seeds measured with the Euler
   // filter: roll +15.0 %, contact yaw +94.2 %, contact pitch +92.9 %; pitch +0.2 %, within its
   // noise; rejected 346 / 346, largest p 0.0082; the exact model's mean errors -0.36, +0.31,
-  // -0.10 % against mean std 1.22, 1.49, 2.12 %; J smallest p 0.014).
+  // -0.10 % against mean std 1.67, 2.06, 2.86 %; J smallest p 0.014).
   EXPECT_GT(bias[0], 0.10);  // inertia_roll
   EXPECT_GT(bias[2], 0.50);  // inertia_contact_yaw
   EXPECT_GT(bias[3], 0.30);  // inertia_contact_pitch

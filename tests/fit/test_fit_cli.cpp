@@ -75,12 +75,10 @@ TEST(FitCli, LabLogThenFitThenVehicleFile) {
     EXPECT_TRUE(j["parameters"][p].contains("ci95"));
   }
   EXPECT_TRUE(j["parameters"]["mu_static"]["lower_bound"].get<bool>());  // the rigid plant never slips
-  // The report model's intervals pass the calibration experiment: none is flagged (fit_report.hpp).
-  // Each is Student's t with its std's effective degrees of freedom (gmm.hpp T2-T3): at most the
+  // Each interval is Student's t with its std's effective degrees of freedom (gmm.hpp T2-T3): at most the
   // 40 blocks less one, and wider than -+ 1.96 std.
   for (const char* p : {"inertia_roll", "inertia_pitch", "inertia_contact_yaw", "inertia_contact_pitch"}) {
     const auto& e = j["parameters"][p];
-    EXPECT_FALSE(e["interval_too_narrow"].get<bool>()) << p;
     const double dof = e["dof"].get<double>(), sd = e["std"].get<double>();
     EXPECT_GE(dof, 1.0) << p;
     EXPECT_LE(dof, 39.0) << p;

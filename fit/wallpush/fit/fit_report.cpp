@@ -35,12 +35,6 @@ Identification identify(const Log& log, const VehicleParams& vehicle, const FitP
   for (int p : model_parameters(params.model))
     if (!id.params[static_cast<std::size_t>(p)].identifiable && !id.params[static_cast<std::size_t>(p)].fixed)
       id.warnings.push_back(std::string(param_name(p)) + ": " + id.params[static_cast<std::size_t>(p)].note);
-  for (int p : model_parameters(params.model)) {
-    const ParamEstimate& e = id.params[static_cast<std::size_t>(p)];
-    if (e.estimated && interval_too_narrow(params.model, p))
-      id.warnings.push_back(std::string(param_name(p)) + ": its 95 % interval is known to be too narrow (it contained the "
-                            "truth about 90 % of the time on simulated logs, tests/fit/test_fit_calibration.cpp)");
-  }
   const SpecificationTest& t = id.inertia.specification;
   if (t.rejected)
     id.warnings.push_back("the " + std::string(fit_model_name(params.model)) +
@@ -50,11 +44,6 @@ Identification identify(const Log& log, const VehicleParams& vehicle, const FitP
                           "); its inertias are biased" +
                           (params.model == FitModel::report ? " (try --model multibody)" : ""));
   return id;
-}
-
-bool interval_too_narrow(FitModel model, int p) {
-  if (model == FitModel::report) return false;  // rigid and spring plants: all four pass (test_fit_calibration.cpp)
-  return p == kInertiaRoll || p == kInertiaPitch || p == kInertiaYaw;
 }
 
 namespace {
@@ -70,8 +59,7 @@ nlohmann::json fit_json(const Identification& id, const Log& log) {
         {"ci95", {number(e.lo), number(e.hi)}}, {"identifiable", e.identifiable || e.fixed},
         {"dof", number(e.dof)},  // the std's effective degrees of freedom (gmm.hpp T2), 0: ci95 is -+ 1.96 std
         {"fixed", e.fixed},                 {"lower_bound", e.lower_bound},
-        {"unit", std::string(param_unit(p))}, {"note", e.note},
-        {"interval_too_narrow", e.estimated && interval_too_narrow(id.inertia.model, p)}};
+        {"unit", std::string(param_unit(p))}, {"note", e.note}};
   }
   for (const auto& [k, v] : id.inertia.residual_rms) j["residual_rms"][k] = v;  // rad/s^2 (angles), N (force)
   if (id.friction.sliding_samples > 0) j["residual_rms"]["friction_lateral"] = id.friction.residual_rms;  // N

@@ -4,10 +4,9 @@
 //
 // fit.json: { model: report | multibody, discretisation: euler | zoh (the filter pair's,
 //             inertia_fit.hpp D1, D2), parameters: {name: {value, std, ci95: [lo, hi],
-//             dof, identifiable, note, fixed, lower_bound, unit, interval_too_narrow}} (the
-//             model's parameters; ci95: value -+ t_{0.975, dof} std, dof the std's effective
-//             degrees of freedom, gmm.hpp T1-T3, 0 when ci95 is -+ 1.96 std; interval_too_narrow:
-//             interval_too_narrow() below),
+//             dof, identifiable, note, fixed, lower_bound, unit}} (the model's parameters;
+//             ci95: value -+ t_{0.975, dof} std, dof the std's effective degrees of freedom,
+//             gmm.hpp T1-T3, 0 when ci95 is -+ 1.96 std),
 //             residual_rms: {equation: value (rad/s^2, N)}, samples, segments, converged,
 //             rank, flat_directions, correlated_pairs, specification_test: {statistic, df,
 //             p_value, alpha, rejected, ...} (Hansen's J, gmm.hpp), model_rejected,
@@ -34,15 +33,6 @@ struct Identification {
 /// Runs both fits: the inertias of params.model's model, and the friction.
 Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& inertia_options = {}, const FrictionFitOptions& friction_options = {});
-
-/// Whether `model`'s 95 % interval of parameter p is known to be too narrow: over the 346 seeds
-/// of tests/fit/test_fit_calibration.cpp it contained the truth less often than a calibrated
-/// interval does with probability 0.99 (319 / 346) on one of the plants. The report's model:
-/// none since the t intervals with the block jackknife (gmm.hpp T1-T3, J1-J2; its contact pitch
-/// and the spring plant's pitch were 91.6 and 90.8 % at -+ 1.96 std). The exact model:
-/// inertia_roll, inertia_pitch, inertia_yaw (on the multibody plant). fit.json says so per
-/// parameter (`interval_too_narrow`) and in a warning.
-bool interval_too_narrow(FitModel model, int p);
 
 /// fit.json's content.
 nlohmann::json fit_json(const Identification& id, const Log& log);

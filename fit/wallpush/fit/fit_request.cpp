@@ -9,11 +9,14 @@
 #include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
 #include "wallpush/output.hpp"
+#include "wallpush/output_files.hpp"
 #include "wallpush/scenario.hpp"
 
 namespace wallpush::fit {
 
 FitOutcome run_fit(const FitRequest& r) {
+  // A vehicle file inside `out` would go with the old folder when the fit replaces it.
+  if (!r.write_vehicle.empty() && !r.out.empty()) refuse_inside_output(r.write_vehicle, "--write-vehicle", r.out, "the fit");
   const FitModel model = fit_model_from_name(r.model);
   if (r.log.empty() == r.map.empty())
     throw InputError("", 0, "LOG", "give either a canonical log file or --map MAP.yaml (not both)");
@@ -41,7 +44,7 @@ FitOutcome run_fit(const FitRequest& r) {
   std::unique_ptr<OutputDirectory> dir;
   if (!r.out.empty()) dir = std::make_unique<OutputDirectory>(r.out, "fit.json");
   o.id = identify(o.log, o.vehicle, params, io, fo);
-  // SIGINT/SIGTERM end the solves and the bootstrap early (solver_interrupt.hpp): the result is
+  // SIGINT/SIGTERM end the solves and the jackknife early (solver_interrupt.hpp): the result is
   // not a fit, and the output folder (a temporary one until commit) goes with the exception.
   if (interrupt_requested()) throw Interrupted();
   if (dir) write_fit_outputs(dir->path(), o.id, o.log, o.vehicle, io, r.plots);

@@ -43,8 +43,9 @@ struct FitOutcome {
 };
 
 /// Runs the fit of `r`: throws InputError (file, line or row, key; a bad option names it, e.g.
-/// "--smoothing") for bad input before anything is written; the folder `out` and the vehicle
-/// file appear whole or not at all, the folder before the vehicle file.
+/// "--smoothing") for bad input before anything is written, a vehicle file inside `out` among it
+/// (refuse_inside_output); the folder `out` and the vehicle file appear whole or not at all, the
+/// folder before the vehicle file.
 FitOutcome run_fit(const FitRequest& r);
 
 }  // namespace wallpush::fit

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <cstdint>
 #include <sstream>
 #include <tuple>
 #include <unsupported/Eigen/SpecialFunctions>
@@ -311,74 +310,42 @@ LinearGmm linear_gmm(const Eigen::MatrixXd& A, const Eigen::VectorXd& c, const E
   return g;
 }
 
-/// The block values m_b(theta) (rows) and the sums of A_b and c_b.
-void moment_sums(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta, Eigen::MatrixXd* values,
-                 Eigen::MatrixXd* A, Eigen::VectorXd* c) {
-  const Eigen::Index q = blocks.front().A.rows();
-  values->resize(static_cast<Eigen::Index>(blocks.size()), q);
-  *A = Eigen::MatrixXd::Zero(q, theta.size());
-  *c = Eigen::VectorXd::Zero(q);
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    values->row(static_cast<Eigen::Index>(b)) = (blocks[b].A * theta - blocks[b].c).transpose();
-    *A += blocks[b].A;
-    *c += blocks[b].c;
-  }
+/// theta with its free entries replaced by the estimate `free_values`.
+Eigen::VectorXd with_free(Eigen::VectorXd theta, const std::vector<int>& free, const Eigen::VectorXd& free_values) {
+  for (std::size_t j = 0; j < free.size(); ++j) theta[free[j]] = free_values[static_cast<Eigen::Index>(j)];
+  return theta;
 }
 }  // namespace
 
-std::vector<double> block_bootstrap_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
-                                        const std::vector<int>& free, int replicates) {
-  std::vector<double> out(free.size(), 0.0);
-  if (blocks.size() < 3 || free.empty()) return out;
-  Eigen::MatrixXd values, A;
-  Eigen::VectorXd c;
-  moment_sums(blocks, theta, &values, &A, &c);
-  const Eigen::VectorXd mbar = A * theta - c;
-  const auto nb = static_cast<Eigen::Index>(blocks.size());
-  std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // a fixed LCG: the same draws on every run
-  const auto draw = [&] {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<Eigen::Index>((state >> 33) % static_cast<std::uint64_t>(nb));
-  };
-  std::vector<Eigen::VectorXd> estimates;
-  for (int r = 0; r < replicates; ++r) {
-    if (interrupt_requested()) return out;  // run_fit throws Interrupted: nothing of this is kept
-    Eigen::MatrixXd As = Eigen::MatrixXd::Zero(A.rows(), A.cols()), vs(nb, A.rows());
-    Eigen::VectorXd cs = mbar;  // recentred: the drawn moments at theta_hat sum to zero on average
-    for (Eigen::Index k = 0; k < nb; ++k) {
-      const auto b = static_cast<std::size_t>(draw());
-      As += blocks[b].A;
-      cs += blocks[b].c;
-      vs.row(k) = values.row(static_cast<Eigen::Index>(b));
-    }
-    estimates.push_back(linear_gmm(As, cs, moment_whitening(vs), theta, free).theta);
+BlockInference::BlockInference(std::vector<BlockMoments> blocks, Eigen::VectorXd theta_hat, std::vector<int> free)
+    : blocks_(std::move(blocks)), theta_(std::move(theta_hat)), free_(std::move(free)) {
+  if (blocks_.empty()) return;
+  const Eigen::Index q = blocks_.front().A.rows();
+  values_.resize(static_cast<Eigen::Index>(blocks_.size()), q);
+  A_ = Eigen::MatrixXd::Zero(q, theta_.size());
+  c_ = Eigen::VectorXd::Zero(q);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    values_.row(static_cast<Eigen::Index>(b)) = (blocks_[b].A * theta_ - blocks_[b].c).transpose();
+    A_ += blocks_[b].A;
+    c_ += blocks_[b].c;
   }
-  for (std::size_t j = 0; j < free.size(); ++j) {
-    double mean = 0, ss = 0;
-    for (const auto& e : estimates) mean += e[static_cast<Eigen::Index>(j)] / static_cast<double>(estimates.size());
-    for (const auto& e : estimates) ss += (e[static_cast<Eigen::Index>(j)] - mean) * (e[static_cast<Eigen::Index>(j)] - mean);
-    out[j] = std::sqrt(ss / static_cast<double>(estimates.size() - 1));
-  }
-  return out;
+  if (blocks_.size() >= 3) U_ = moment_whitening(values_);
 }
 
-std::vector<double> effective_dof(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
-                                  const std::vector<int>& free) {
-  if (blocks.size() < 3 || free.empty()) return {};
-  Eigen::MatrixXd values, A;
-  Eigen::VectorXd c;
-  moment_sums(blocks, theta, &values, &A, &c);
-  const auto nb = values.rows();
-  const Eigen::MatrixXd centred = values.rowwise() - values.colwise().mean();
-  const Eigen::MatrixXd U = moment_whitening(values);  // U^T U = S^-1
-  Eigen::MatrixXd D(A.rows(), static_cast<Eigen::Index>(free.size()));
-  for (std::size_t j = 0; j < free.size(); ++j) D.col(static_cast<Eigen::Index>(j)) = A.col(free[j]);
+bool BlockInference::usable() const { return blocks_.size() >= 3 && !free_.empty(); }
+
+std::vector<double> BlockInference::effective_dof() const {
+  if (!usable()) return {};
+  const auto nb = values_.rows();
+  const Eigen::MatrixXd centred = values_.rowwise() - values_.colwise().mean();
+  Eigen::MatrixXd D(A_.rows(), static_cast<Eigen::Index>(free_.size()));
+  for (std::size_t j = 0; j < free_.size(); ++j) D.col(static_cast<Eigen::Index>(j)) = A_.col(free_[j]);
   // H = (D^T S^-1 D)^-1 D^T S^-1 = (UD)^+ U, by least squares on the whitened system.
-  const Eigen::MatrixXd UD = U * D;
-  const Eigen::MatrixXd H = UD.completeOrthogonalDecomposition().solve(U);
+  const Eigen::MatrixXd UD = U_ * D;
+  const Eigen::MatrixXd H = UD.completeOrthogonalDecomposition().solve(U_);
   const Eigen::MatrixXd scores = centred * H.transpose();  // (T1): row b is s_b^T
-  std::vector<double> nu(free.size(), static_cast<double>(nb - 1));
-  for (std::size_t j = 0; j < free.size(); ++j) {
+  std::vector<double> nu(free_.size(), static_cast<double>(nb - 1));
+  for (std::size_t j = 0; j < free_.size(); ++j) {
     const Eigen::VectorXd s2 = scores.col(static_cast<Eigen::Index>(j)).array().square();
     const double sum2 = s2.sum(), sum4 = s2.squaredNorm();
     if (sum4 > 0) nu[j] = std::clamp(3 * sum2 * sum2 / sum4, 1.0, static_cast<double>(nb - 1));  // (T2)
@@ -386,28 +353,61 @@ std::vector<double> effective_dof(const std::vector<BlockMoments>& blocks, const
   return nu;
 }
 
-std::vector<double> block_jackknife_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
-                                        const std::vector<int>& free) {
-  std::vector<double> out(free.size(), 0.0);
-  if (blocks.size() < 3 || free.empty()) return out;
-  Eigen::MatrixXd values, A;
-  Eigen::VectorXd c;
-  moment_sums(blocks, theta, &values, &A, &c);
-  const Eigen::MatrixXd U = moment_whitening(values);  // the full log's weight, held for every draw
-  const auto nb = static_cast<double>(blocks.size());
+Eigen::VectorXd BlockInference::leave_out_estimate(std::size_t left_out) const {
+  const Eigen::MatrixXd A = A_ - blocks_[left_out].A;
+  const Eigen::VectorXd c = c_ - blocks_[left_out].c;
+  // (J1) exactly identified: the weight does not move the estimate; the full log's is used.
+  if (A_.rows() == static_cast<Eigen::Index>(free_.size())) return linear_gmm(A, c, U_, theta_, free_).theta;
+  // (J1) over-identified: the fit's two steps on the remaining blocks, started at the estimate.
+  const auto remaining = [&](const Eigen::VectorXd& at) {
+    Eigen::MatrixXd v(values_.rows() - 1, values_.cols());
+    Eigen::Index r = 0;
+    for (std::size_t b = 0; b < blocks_.size(); ++b)
+      if (b != left_out) v.row(r++) = (blocks_[b].A * at - blocks_[b].c).transpose();
+    return v;
+  };
+  const Eigen::VectorXd step1 = linear_gmm(A, c, moment_whitening(remaining(theta_)), theta_, free_).theta;
+  return linear_gmm(A, c, moment_whitening(remaining(with_free(theta_, free_, step1))), theta_, free_).theta;
+}
+
+std::vector<double> BlockInference::jackknife_std() const {
+  std::vector<double> out(free_.size(), 0.0);
+  if (!usable()) return out;
+  const auto nb = static_cast<double>(blocks_.size());
   std::vector<Eigen::VectorXd> estimates;  // (J1): theta_(b), block b left out
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free.size()));
-  for (const BlockMoments& b : blocks) {
-    estimates.push_back(linear_gmm(A - b.A, c - b.c, U, theta, free).theta);
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(free_.size()));
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    if (interrupt_requested()) return out;  // run_fit throws Interrupted: nothing of this is kept
+    estimates.push_back(leave_out_estimate(b));
     mean += estimates.back() / nb;
   }
-  for (std::size_t j = 0; j < free.size(); ++j) {
+  for (std::size_t j = 0; j < free_.size(); ++j) {
     double ss = 0;
     for (const auto& e : estimates) ss += (e[static_cast<Eigen::Index>(j)] - mean[static_cast<Eigen::Index>(j)]) *
                                           (e[static_cast<Eigen::Index>(j)] - mean[static_cast<Eigen::Index>(j)]);
     out[j] = std::sqrt((nb - 1) / nb * ss);  // (J2)
   }
   return out;
+}
+
+SpecificationTest BlockInference::overidentification_test(double alpha, const std::string& instruments) const {
+  SpecificationTest t;
+  t.alpha = alpha;
+  t.instruments = instruments;
+  t.blocks = static_cast<int>(blocks_.size());
+  if (blocks_.size() < 3) return t;
+  // The fixed parameters move to the constant side; J = min over the free ones (least squares).
+  const LinearGmm g = linear_gmm(A_, c_, U_, theta_, free_);
+  t.moments = static_cast<int>(A_.rows());
+  t.parameters = static_cast<int>(g.rank);
+  t.df = t.moments - t.parameters;
+  if (t.df <= 0 || t.blocks < t.df + 5) return t;
+  t.computed = true;
+  t.statistic = g.objective;
+  const double G = t.blocks, df = t.df;
+  t.p_value = f_distribution_tail(df, G - df, t.statistic * (G - df) / (df * (G - 1)));
+  t.rejected = t.p_value < alpha;
+  return t;
 }
 
 double t_quantile_975(double nu) {
@@ -418,30 +418,6 @@ double t_quantile_975(double nu) {
     (f_distribution_tail(1, nu, mid * mid) > 0.05 ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
-}
-
-SpecificationTest overidentification_test(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta,
-                                          const std::vector<int>& free, double alpha, const std::string& instruments) {
-  SpecificationTest t;
-  t.alpha = alpha;
-  t.instruments = instruments;
-  t.blocks = static_cast<int>(blocks.size());
-  if (blocks.size() < 3) return t;
-  Eigen::MatrixXd values, A;
-  Eigen::VectorXd c;
-  moment_sums(blocks, theta, &values, &A, &c);
-  // The fixed parameters move to the constant side; J = min over the free ones (least squares).
-  const LinearGmm g = linear_gmm(A, c, moment_whitening(values), theta, free);
-  t.moments = static_cast<int>(A.rows());
-  t.parameters = static_cast<int>(g.rank);
-  t.df = t.moments - t.parameters;
-  if (t.df <= 0 || t.blocks < t.df + 5) return t;
-  t.computed = true;
-  t.statistic = g.objective;
-  const double G = t.blocks, df = t.df;
-  t.p_value = f_distribution_tail(df, G - df, t.statistic * (G - df) / (df * (G - 1)));
-  t.rejected = t.p_value < alpha;
-  return t;
 }
 
 }  // namespace wallpush::fit

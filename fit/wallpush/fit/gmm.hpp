@@ -17,12 +17,6 @@
 // contain makes the instruments disagree: J grows with the log's length. `rejected` when
 // p < alpha. Not computed when G < df + 5.
 //
-// Block bootstrap (the multibody fit's intervals): G blocks drawn with replacement, the moments
-// recentred at the estimate (mbar*(theta) - mbar(theta^), Hall and Horowitz 1996), S re-estimated
-// from the drawn blocks, the GMM estimate of each draw; the standard deviation over the draws.
-// The two-step GMM covariance (D^T S^-1 D)^-1 is optimistic with many moments (Windmeijer 2005):
-// for the multibody fit's 32 moments the bootstrap's is 1.2 to 1.4 times larger.
-//
 // Intervals: Student's t with the variance's effective degrees of freedom (both models). The
 // block covariance estimates each free parameter's variance from the blocks' contributions to its
 // estimate, with H = (D^T S^-1 D)^-1 D^T S^-1 (D = d mbar / d theta, free columns) and m~_b the
@@ -39,11 +33,22 @@
 // their residuals at the estimate are smaller than their errors and (T1) is biased low, by about
 // 1/nu in variance. The block jackknife (Quenouille, Tukey; the CR3 cluster variance) undoes it
 // to first order, and the reported std is at least its:
-//   (J1) theta_(b) = the GMM estimate without block b (the full log's weight S^-1 held),
+//   (J1) theta_(b) = the fit's estimate without block b: exactly identified (the report's model),
+//        the GMM estimate of the remaining blocks (the weight cannot move it); over-identified
+//        (the exact model's 32 moments), the fit's two steps on the remaining blocks started at
+//        the estimate: step 1 with S of the remaining blocks at theta^, step 2 with S at step 1's,
 //   (J2) std_j = sqrt((G-1)/G sum_b (theta_(b)j - mean_b theta_(b)j)^2).
+// Re-estimating S in (J1) is what the two-step covariance (D^T S^-1 D)^-1 misses with many
+// moments: S^-1 from G blocks of q moments is noisy (its inverse-Wishart mean is (G-1)/(G-q-2)
+// times Sigma^-1: 1.38 for 32 moments in 120 blocks) and that noise moves the estimate
+// (Windmeijer 2005). On the multibody plant's 346 seeds the exact model's errors spread 1.44
+// (roll) to 1.64 (pitch) times (T1)'s std and 1.08 to 1.22 times a block bootstrap's that held
+// the first step (the former std floor); the re-estimating jackknife's std is 1.11 to 1.27 times
+// the spread (the jackknife variance is biased upwards, Efron and Stein 1981): the intervals
+// contain the truth 96.8 to 98.3 % of the time (tests/fit/test_fit_calibration.cpp).
 // On the rigid identification log nu is 25 to 45 of the 120 blocks (the instruments' energy per
 // block, seed 1); -+ 1.96 std there contained the truth 92.9 % (contact pitch) to 96.2 % (roll)
-// of the time over 1038 noise-free seeds (tests/fit/test_fit_calibration.cpp, kKnownTooNarrow).
+// of the time over 1038 noise-free seeds.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -132,25 +137,32 @@ struct BlockMoments {
   Eigen::VectorXd c;
 };
 
-/// The J test of the formula block above: the moments of every block, the fit's estimate
-/// theta_hat (all parameters), the indices of the free ones in theta, the level alpha and a
-/// description of the instruments for fit.json.
-SpecificationTest overidentification_test(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
-                                          const std::vector<int>& free, double alpha, const std::string& instruments);
+/// The block inference of a GMM fit whose moments are linear in theta (both fits' are): the
+/// blocks' moments at the estimate theta_hat (all parameters), their sums and the whitening of
+/// their covariance computed once, and from them the jackknife (J1-J2), the effective degrees
+/// of freedom (T1-T2) and the J test of the formula block above. `free`: the indices of the
+/// free parameters in theta.
+class BlockInference {
+ public:
+  BlockInference(std::vector<BlockMoments> blocks, Eigen::VectorXd theta_hat, std::vector<int> free);
+  /// (J1)-(J2): the free parameters' jackknife standard deviations (zeros with fewer than 3
+  /// blocks, or when the interrupt request is set: run_fit then throws Interrupted).
+  std::vector<double> jackknife_std() const;
+  /// (T1)-(T2): each free parameter's effective degrees of freedom, G - 1 when every block
+  /// contributes alike; empty with fewer than 3 blocks.
+  std::vector<double> effective_dof() const;
+  /// The J test at level alpha; `instruments` describes the instruments for fit.json.
+  SpecificationTest overidentification_test(double alpha, const std::string& instruments) const;
 
-/// The standard deviations of the free parameters by the block bootstrap above, `replicates`
-/// draws from a fixed-seed generator (the same figures on every run).
-std::vector<double> block_bootstrap_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
-                                        const std::vector<int>& free, int replicates = 200);
-
-/// (T1)-(T2): each free parameter's effective degrees of freedom (free: indices in theta), G - 1
-/// when every block contributes alike; empty with fewer than 3 blocks.
-std::vector<double> effective_dof(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
-                                  const std::vector<int>& free);
-
-/// The block jackknife's standard deviations of the free parameters (J1-J2 above).
-std::vector<double> block_jackknife_std(const std::vector<BlockMoments>& blocks, const Eigen::VectorXd& theta_hat,
-                                        const std::vector<int>& free);
+ private:
+  bool usable() const;
+  Eigen::VectorXd leave_out_estimate(std::size_t left_out) const;  ///< (J1), the free parameters
+  std::vector<BlockMoments> blocks_;
+  Eigen::VectorXd theta_;
+  std::vector<int> free_;
+  Eigen::MatrixXd values_, A_, U_;  ///< m_b(theta_hat) (rows), sum_b A_b, U^T U = S^-1
+  Eigen::VectorXd c_;               ///< sum_b c_b
+};
 
 /// (T3): t_{0.975, nu}, the half-width of a 95 % interval in standard deviations for a variance
 /// of nu degrees of freedom (nu >= 1; 1.959964 as nu grows).

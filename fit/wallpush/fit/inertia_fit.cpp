@@ -317,10 +317,10 @@ SpecificationTest report_specification(std::vector<Moment> moments, std::vector<
       moments.push_back({moments[i].axis});
     }
   }
-  return overidentification_test(as_block_moments(block_statistics(&moments, zs, f)),
-                                 Eigen::Map<const Eigen::VectorXd>(x.data(), 8), free_idx, alpha,
-                                 "the fit's instruments plus, per axis, the lagged angles of all four axes "
-                                 "F[y_b](k - L)");
+  const BlockInference inference(as_block_moments(block_statistics(&moments, zs, f)),
+                                 Eigen::Map<const Eigen::VectorXd>(x.data(), 8), free_idx);
+  return inference.overidentification_test(
+      alpha, "the fit's instruments plus, per axis, the lagged angles of all four axes F[y_b](k - L)");
 }
 
 }  // namespace
@@ -487,10 +487,9 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
   // equation in the fit (thrust_scale free) the moments are not all of the estimate: -+ 1.96 std.
   std::vector<double> dof, jackknife;
   if (q > 0 && !use_force && !free_idx.empty()) {
-    const std::vector<BlockMoments> blocks = as_block_moments(per_block);
-    const Eigen::Map<const Eigen::VectorXd> theta(x.data(), 8);
-    dof = effective_dof(blocks, theta, free_idx);
-    jackknife = block_jackknife_std(blocks, theta, free_idx);
+    const BlockInference inference(as_block_moments(per_block), Eigen::Map<const Eigen::VectorXd>(x.data(), 8), free_idx);
+    dof = inference.effective_dof();
+    jackknife = inference.jackknife_std();
   }
   gmm_diagnostics(&problem, fb, free_params, opt, excited_by, f.blocks, &out, jackknife, dof);
   if (q > 0) out.specification = report_specification(bare_moments, zs, f, x, free_idx, opt.test_level, f.lagged_angles);

@@ -439,14 +439,12 @@ InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& veh
                        : p == kInertiaPitch ? "the servo_angle coordinate"
                                             : "the contact_yaw and arm_roll coordinates");
   };
-  std::vector<double> floor = block_bootstrap_std(blocks, theta(), free_idx);
-  const std::vector<double> jackknife = block_jackknife_std(blocks, theta(), free_idx);
-  for (std::size_t j = 0; j < floor.size(); ++j) floor[j] = std::max(floor[j], jackknife[j]);
-  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, pts.blocks, &out, floor,
-                  effective_dof(blocks, theta(), free_idx));
-  if (!fb.empty())
-    out.specification = overidentification_test(blocks, theta(), free_idx, opt.test_level,
-                                                "the fit's own: " + set.description);
+  // The std at least the jackknife's that re-estimates the weight (gmm.hpp J1-J2): with 32
+  // moments the two-step covariance is optimistic.
+  const BlockInference inference(std::move(blocks), theta(), free_idx);
+  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, pts.blocks, &out, inference.jackknife_std(),
+                  inference.effective_dof());
+  if (!fb.empty()) out.specification = inference.overidentification_test(opt.test_level, "the fit's own: " + set.description);
   return out;
 }
 

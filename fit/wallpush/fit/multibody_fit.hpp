@@ -40,9 +40,10 @@
 // estimate until it moves by less than 1e-5 (relative), so the result does not depend on the
 // starting inertias. With fewer than 64 blocks (S needs about twice as many blocks as moments)
 // the fit drops the lagged coordinates (16 moments), below 32 blocks it keeps each coordinate's
-// own F[f~_c](k - L) (4 moments; below 8 blocks nothing is fitted), and says so. The standard deviation reported is the larger of
-// Ceres' and the block bootstrap's (gmm.hpp): with 32 moments the two-step covariance is
-// optimistic. Command scales are held at their fixed values (u = s u_log).
+// own F[f~_c](k - L) (4 moments; below 8 blocks nothing is fitted), and says so. The standard
+// deviation reported is the larger of Ceres' and the block jackknife's that re-runs the two
+// steps without each block (gmm.hpp J1-J2): with 32 moments the two-step covariance is
+// optimistic (the weight's noise moves the estimate). Command scales are held at their fixed values (u = s u_log).
 // Model adequacy (gmm.hpp): Hansen's J of (K6): 32 moments, 3 inertias, 29 degrees of freedom.
 #pragma once
 

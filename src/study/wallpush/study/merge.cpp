@@ -10,6 +10,7 @@
 
 #include "wallpush/error.hpp"
 #include "wallpush/output.hpp"
+#include "wallpush/output_files.hpp"
 #include "wallpush/study/block_store.hpp"
 #include "wallpush/study/sweep_writers.hpp"
 
@@ -21,6 +22,8 @@ using detail::BlockStore;
 
 SweepReport merge_parts(const std::vector<fs::path>& parts, const fs::path& out, bool plots, const SweepLimits& limits) {
   if (parts.empty()) throw InputError("", 0, "DIR", "give the shard folders to merge");
+  // A part inside the output folder would go with the old folder when the merge replaces it.
+  for (const auto& p : parts) refuse_inside_output(p, "parts", out, "the merge");
   std::vector<json> pj;
   for (const auto& d : parts) {
     const fs::path f = d / "part.json";

@@ -2,8 +2,9 @@
 # tests/fuzz/seed_corpora.py: writes the fuzz seeds (corpus/<target>/seed-*) and the sample stream
 # files the mapping target reads (fixtures/), from the shipped scenarios and the layouts the tests
 # write (tests/fit/test_log_input.cpp: ATI, Motive, ulog2csv; tests/study: sweeps). Run once by
-# hand from the repository root; the campaigns grow the corpora and -merge=1 minimises them (see
-# README.md). Deterministic: the same files every time.
+# hand from the repository root (again whenever scenarios/ changes: it replaces the seed-* files
+# and keeps the rest of each corpus); the campaigns grow the corpora and -merge=1 minimises them
+# (see README.md). Deterministic: the same files every time.
 import math
 import os
 import shutil
@@ -145,8 +146,14 @@ def ulog_binary(samples, appended=False, cut=0):
 
 
 def main():
-    for d in ("corpus", "fixtures"):
-        shutil.rmtree(os.path.join(FUZZ, d), ignore_errors=True)
+    # The seeds are rewritten (a seed whose source is gone goes too); the corpora's other files,
+    # what the campaigns found and -merge=1 kept, stay. The fixtures are all written here.
+    corpus = os.path.join(FUZZ, "corpus")
+    for target in sorted(os.listdir(corpus)) if os.path.isdir(corpus) else []:
+        for name in sorted(os.listdir(os.path.join(corpus, target))):
+            if name.startswith("seed-"):
+                os.remove(os.path.join(corpus, target, name))
+    shutil.rmtree(os.path.join(FUZZ, "fixtures"), ignore_errors=True)
 
     # Scenarios and sweeps as shipped (a sweep file has `axes:`).
     for name in sorted(os.listdir(SCEN)):

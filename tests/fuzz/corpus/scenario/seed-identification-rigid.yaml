@@ -4,7 +4,7 @@
 # disturbance of 10 dBW per sample (sigma 3.2 rad/s^2 at 1 ms; the report's 20 dBW is sigma 10),
 # logged at 1 kHz. Make its lab log and fit it (README: Identification):
 #   wallpush run scenarios/identification-rigid.yaml -o out/ident --lab-log out/ident-log.csv
-#   wallpush fit out/ident-log.csv -o out/ident-fit --write-vehicle out/identified.yaml
+#   wallpush fit out/ident-log.csv --discretisation euler -o out/ident-fit --write-vehicle out/identified.yaml
 description: "Identification: contact-yaw and force setpoint steps with disturbance (rigid plant)"
 duration: 120           # s
 time_step: 0.001        # s

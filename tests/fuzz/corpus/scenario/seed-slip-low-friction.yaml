@@ -1,11 +1,13 @@
-# spring-force-ramp.yaml with low friction (mu_s 0.22, mu_k 0.18): where and when does the
+# spring-force-ramp.yaml with low friction (mu_s 0.21, mu_k 0.17): where and when does the
 # end-effector slip? Section 8 assumes "the friction is sufficiently high". Under the report's
 # disturbance the contact needs |lateral/normal| up to about 0.23 (spring-force-ramp's
-# force_ratio column), largest at the low forces of the start. Result (seed 1): one slip of
-# about 2 cm at t = 7.6 s (3 N on the ramp), then stable; the summary counts slip events, the longest slide
-# and the time sliding, ee_position.png shades the slipping intervals. With mu_s <= 0.2 the
-# slide runs away (the contact-yaw controller turns the vehicle by pushing against friction) and
-# the run diverges in contact yaw: try --set friction.static=0.2 --set friction.kinetic=0.15.
+# force_ratio column), largest at the low forces of the start, so slip here is a rare event of
+# the disturbance: seeds 1 to 10 slip in 4 runs (seeds 2, 7, 8, 9), two of them recover after
+# a few cm (7, 9), seed 2 diverges in contact yaw and seed 8 slides for 32 s. Result (seed 9):
+# one slip of 1.4 cm at t = 4.12 s (2 N, before the ramp), stuck again at 4.46 s, then stable;
+# the summary counts slip events, the longest slide and the time sliding, ee_position.png shades
+# the slipping intervals. For the probability of slip against force and friction, see the sweep
+# slip-limit-force-friction.yaml.
 description: "Force ramp 2 -> 15 N on the spring plant, low friction: slip onset"
 duration: 40.0           # s
 time_step: 0.001         # s
@@ -22,8 +24,8 @@ spring:
   stiffness: 1.0e5       # N/m
   damping: 60            # N s/m
 friction:
-  static: 0.22
-  kinetic: 0.18
-seed: 1
+  static: 0.21
+  kinetic: 0.17
+seed: 9
 output:
   rate: 100              # Hz

@@ -2,7 +2,7 @@
 # release it (low friction) and press lightly (1.5 N), slide 0.3 m along the wall, engage it,
 # push at 7.27 N again and hold. The brake is the friction schedule (the end-effector's
 # coefficients in time), planned like the force and lateral setpoints; the wall-slide
-# controller (sim2d wall_slide_controller.hpp) reads the same mu_s schedule: brake on, the
+# controller (src/wallpush/wall_slide.hpp) reads the same mu_s schedule: brake on, the
 # contact controller unchanged; released, roll pushes the vehicle along the wall while the yaw
 # torque holds contact yaw (the sliding tip no longer lets roll turn the vehicle). The force is
 # lowered while sliding because the sliding arm's yaw torque r N grows with it and the rotors'
@@ -26,7 +26,7 @@ friction:                # the brake: on (0.8/0.6), off from 2 s to 7 s (0.08/0.
   static: [[0, 0.8], [2, 0.8], [2, 0.08], [7, 0.08], [7, 0.8]]
   kinetic: [[0, 0.6], [2, 0.6], [2, 0.05], [7, 0.05], [7, 0.6]]
   stick_velocity: 0.001  # m/s
-wall_slide:              # slide mode while mu_s < release_below (sim2d wall_slide_controller.hpp)
+wall_slide:              # slide mode while mu_s < release_below (src/wallpush/wall_slide.hpp)
   release_below: 0.3
   kp: 1.5                # roll setpoint per m of tip error, rad/m
   kd: 1.0                # rad s/m

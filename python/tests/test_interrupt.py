@@ -135,8 +135,8 @@ FIT_CHILD = textwrap.dedent("""
 
 
 def test_sigint_stops_a_long_fit_leaving_no_files(tmp_path):
-    # 200 s of the multibody plant at 1 kHz (65 MB): the multibody fit reads it in about 1.5 s,
-    # then spends about 3 s in identification (Ceres on Kane's equations, the jackknife) before
+    # 200 s of the multibody plant at 1 kHz (65 MB): the multibody fit reads it in about 0.3 s,
+    # then spends about 0.9 s in identification (Ceres on Kane's equations, the jackknife) before
     # it writes anything. Its temporary folder appears when the reading is done: the signal,
     # sent then, reaches the identification (the request stays set until the call returns: the
     # solver's callback or the jackknife sees it). Were the fit not stopped, it would run to its

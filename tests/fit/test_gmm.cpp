@@ -147,7 +147,8 @@ TEST(Gmm, OverIdentifiedJackknifeReEstimatesTheWeight) {
   // (J1) with two moments for one parameter: each theta_(b) is the two steps on the other blocks,
   // started at the estimate. The moments' noise differs between the two and between the blocks
   // (every 7th block three times noisier in the first), so the weight matters: a jackknife
-  // holding the full log's weight (the former J1) differs by more than 2 %.
+  // holding the full log's weight (the former J1) differs by 2.1 %, one with a single step
+  // (S at the estimate only) by 1.1 %. A second parameter, fixed, goes to the constant side.
   std::mt19937_64 gen(5);
   std::uniform_real_distribution<double> u(0.5, 2.0);
   std::normal_distribution<double> n(0, 1);
@@ -163,17 +164,29 @@ TEST(Gmm, OverIdentifiedJackknifeReEstimatesTheWeight) {
   }
   const double theta = two_step(raw, all, two_step(raw, all, 1.0));
   const std::array<double, 3> full = weight(raw, all, theta);
-  std::vector<double> loo, held;
+  std::vector<double> loo, held, one_step;
   for (std::size_t k = 0; k < raw.size(); ++k) {
     std::vector<std::size_t> rest;
     for (std::size_t i : all)
       if (i != k) rest.push_back(i);
     loo.push_back(two_step(raw, rest, theta));
     held.push_back(estimate(raw, rest, full));
+    one_step.push_back(estimate(raw, rest, weight(raw, rest, theta)));
   }
   const double jk = BlockInference(b, Eigen::VectorXd::Constant(1, theta), {0}).jackknife_std()[0];
   EXPECT_NEAR(jk / jackknife(loo), 1.0, 1e-9);
-  EXPECT_GT(std::abs(jk / jackknife(held) - 1.0), 0.02);
+  EXPECT_GT(std::abs(jk / jackknife(held) - 1.0), 0.015);
+  EXPECT_GT(std::abs(jk / jackknife(one_step) - 1.0), 0.008);
+  // The same blocks with a fixed second parameter theta_2 = 0.3 whose columns d_b are added to
+  // A and d_b theta_2 to c: its moments are the first's, the jackknife the same.
+  std::vector<BlockMoments> b2 = b;
+  for (std::size_t i = 0; i < b2.size(); ++i) {
+    const Eigen::Vector2d d(u(gen), -u(gen));
+    b2[i].A.conservativeResize(2, 2);
+    b2[i].A.col(1) = d;
+    b2[i].c += 0.3 * d;
+  }
+  EXPECT_NEAR(BlockInference(b2, Eigen::Vector2d(theta, 0.3), {0}).jackknife_std()[0] / jk, 1.0, 1e-9);
 }
 
 }  // namespace

@@ -330,6 +330,11 @@ BlockInference::BlockInference(std::vector<BlockMoments> blocks, Eigen::VectorXd
     c_ += blocks_[b].c;
   }
   if (blocks_.size() >= 3) U_ = moment_whitening(values_);
+  // Exactly identified: as many moments as free parameters, all of them determined.
+  if (free_.empty() || q != static_cast<Eigen::Index>(free_.size())) return;
+  Eigen::MatrixXd Af(q, q);
+  for (std::size_t j = 0; j < free_.size(); ++j) Af.col(static_cast<Eigen::Index>(j)) = A_.col(free_[j]);
+  exact_ = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(Af).rank() == q;
 }
 
 bool BlockInference::usable() const { return blocks_.size() >= 3 && !free_.empty(); }
@@ -356,8 +361,9 @@ std::vector<double> BlockInference::effective_dof() const {
 Eigen::VectorXd BlockInference::leave_out_estimate(std::size_t left_out) const {
   const Eigen::MatrixXd A = A_ - blocks_[left_out].A;
   const Eigen::VectorXd c = c_ - blocks_[left_out].c;
-  // (J1) exactly identified: the weight does not move the estimate; the full log's is used.
-  if (A_.rows() == static_cast<Eigen::Index>(free_.size())) return linear_gmm(A, c, U_, theta_, free_).theta;
+  // (J1) exactly identified, the weight does not move the estimate; with no more blocks left
+  // than moments, S of the remaining blocks is singular: the full log's weight in both cases.
+  if (exact_ || values_.rows() - 1 <= values_.cols()) return linear_gmm(A, c, U_, theta_, free_).theta;
   // (J1) over-identified: the fit's two steps on the remaining blocks, started at the estimate.
   const auto remaining = [&](const Eigen::VectorXd& at) {
     Eigen::MatrixXd v(values_.rows() - 1, values_.cols());

@@ -33,19 +33,25 @@
 // their residuals at the estimate are smaller than their errors and (T1) is biased low, by about
 // 1/nu in variance. The block jackknife (Quenouille, Tukey; the CR3 cluster variance) undoes it
 // to first order, and the reported std is at least its:
-//   (J1) theta_(b) = the fit's estimate without block b: exactly identified (the report's model),
-//        the GMM estimate of the remaining blocks (the weight cannot move it); over-identified
-//        (the exact model's 32 moments), the fit's two steps on the remaining blocks started at
-//        the estimate: step 1 with S of the remaining blocks at theta^, step 2 with S at step 1's,
+//   (J1) theta_(b) = the fit's estimate without block b: exactly identified (as many moments as
+//        free parameters, all determined: the report's model with its command scales fixed, the
+//        default, or only torque_yaw_scale free), the GMM estimate of the remaining blocks with
+//        the full log's weight (no weight can move it); over-identified (the exact model's 32
+//        moments; the report's with a free torque_roll or torque_pitch scale, which enters two
+//        axes), the fit's two steps on the remaining blocks started at the estimate: step 1 with
+//        S of the remaining blocks at theta^, step 2 with S at step 1's (the full log's weight
+//        when no more blocks than moments remain: their S is singular),
 //   (J2) std_j = sqrt((G-1)/G sum_b (theta_(b)j - mean_b theta_(b)j)^2).
 // Re-estimating S in (J1) is what the two-step covariance (D^T S^-1 D)^-1 misses with many
-// moments: S^-1 from G blocks of q moments is noisy (its inverse-Wishart mean is (G-1)/(G-q-2)
-// times Sigma^-1: 1.38 for 32 moments in 120 blocks) and that noise moves the estimate
-// (Windmeijer 2005). On the multibody plant's 346 seeds the exact model's errors spread 1.44
-// (roll) to 1.64 (pitch) times (T1)'s std and 1.08 to 1.22 times a block bootstrap's that held
-// the first step (the former std floor); the re-estimating jackknife's std is 1.11 to 1.27 times
-// the spread (the jackknife variance is biased upwards, Efron and Stein 1981): the intervals
-// contain the truth 96.8 to 98.3 % of the time (tests/fit/test_fit_calibration.cpp).
+// moments: S^-1 from G blocks of q moments is noisy (a measure of it: its inverse-Wishart mean
+// is (G-1)/(G-q-2) times Sigma^-1, 1.38 for 32 moments in 120 blocks), and the dispersion of
+// the weight's shape moves the estimate (Windmeijer 2005). On the multibody plant's 346 seeds
+// the exact model's errors spread 1.44 (roll) to 1.64 (pitch) times (T1)'s std and 1.08 to
+// 1.22 times the former floor (the larger of a block bootstrap's that held the first step and a
+// jackknife's that held the weight); the re-estimating jackknife's std is 1.11 to 1.27 times the
+// spread (the jackknife variance is biased upwards, Efron and Stein 1981): the intervals are
+// conservative, containing the truth 96.8 to 98.3 % of the time
+// (tests/fit/test_fit_calibration.cpp).
 // On the rigid identification log nu is 25 to 45 of the 120 blocks (the instruments' energy per
 // block, seed 1); -+ 1.96 std there contained the truth 92.9 % (contact pitch) to 96.2 % (roll)
 // of the time over 1038 noise-free seeds.
@@ -125,7 +131,7 @@ Eigen::MatrixXd moment_whitening(const Eigen::MatrixXd& block_values);
 /// the Ceres blocks of the free parameters `free_params` (Param ids); `excited_by(p)`: what
 /// excites parameter p, for the note ("the roll axis"); `blocks`: the fit's block count;
 /// `std_floor` (optional, one per free parameter): a standard deviation the reported one is at
-/// least (the multibody fit's block bootstrap); `dof` (optional, one per free parameter): the
+/// least (both fits' block jackknife, J1-J2); `dof` (optional, one per free parameter): the
 /// effective degrees of freedom of (T2), the intervals then (T3), else value -+ 1.96 std.
 void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& free_blocks, const std::vector<int>& free_params,
                      const InertiaFitOptions& opt, const std::function<std::string(int)>& excited_by, std::size_t blocks,
@@ -162,6 +168,7 @@ class BlockInference {
   std::vector<int> free_;
   Eigen::MatrixXd values_, A_, U_;  ///< m_b(theta_hat) (rows), sum_b A_b, U^T U = S^-1
   Eigen::VectorXd c_;               ///< sum_b c_b
+  bool exact_ = false;              ///< exactly identified: q = free parameters = rank of their columns
 };
 
 /// (T3): t_{0.975, nu}, the half-width of a 95 % interval in standard deviations for a variance

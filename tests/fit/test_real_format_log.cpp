@@ -282,5 +282,32 @@ TEST(RealFormatLog, LayoutKeysAreStrictAndNeedAMappedLog) {
   EXPECT_EQ(test::expect_input_error([&] { LabLogSink(d.file("log.yaml"), m, 1, nullptr); }).key(), "--lab-log");
 }
 
+// A fuzz finding (tests/fuzz/regressions/sensor_model/): clock_offset -1e300 on a real layout
+// made the first tick, ceil(-clock_offset * rate), an out-of-range double-to-int64 cast (UB), and
+// the writer looped for ever at one time; a rate of 1e300 overflowed the cast of the "raise
+// output.rate" message. Rates are at most 100 kHz and clock offsets at most 1e6 s either way
+// (lab_log_writer.hpp), named by key and line; the bounds themselves are accepted.
+TEST(RealFormatLog, HugeRatesAndClockOffsetsAreRefusedByKey) {
+  TempDir d;
+  const auto bad = [&](const std::string& yaml) {
+    const std::string f = d.write("m.yaml", yaml);
+    return test::expect_input_error([&] { load_sensor_model(f); });
+  };
+  const InputError offset = bad("sensor: {format: ati_demo,\n         clock_offset: -1e300}\n");
+  EXPECT_EQ(offset.key(), "sensor.clock_offset");
+  EXPECT_EQ(offset.line(), 2);
+  EXPECT_EQ(offset.problem(), "must be in [-1000000, 1000000], got -1e300");
+  EXPECT_EQ(bad("fc: {clock_offset: 1000000.1}\n").key(), "fc.clock_offset");
+  const InputError rate = bad("mocap: {rate: 1e12}\n");
+  EXPECT_EQ(rate.key(), "mocap.rate");
+  EXPECT_EQ(rate.problem(), "must be at most 100000 Hz (100 kHz)");
+  EXPECT_EQ(bad("sensor: {rate: 100000.01}\n").key(), "sensor.rate");
+  const SensorModel edge = load_sensor_model(
+      d.write("m.yaml", "sensor: {rate: 100000, clock_offset: -1e6}\nfc: {format: ulog2csv, clock_offset: -1e6}\n"));
+  EXPECT_EQ(edge.sensor.rate, 1e5);
+  EXPECT_EQ(edge.sensor.clock_offset, -1e6);
+  EXPECT_EQ(edge.fc.clock_offset, -1e6);
+}
+
 }  // namespace
 }  // namespace wallpush::fit

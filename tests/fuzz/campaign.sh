@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tests/fuzz/campaign.sh: the long fuzz campaigns, by hand (never in CI). Runs each named target
-# (default: all eight) of the `fuzz` preset for SECONDS s (default 600) on one core, PARALLEL
+# (default: all eleven) of the `fuzz` preset for SECONDS s (default 600) on one core, PARALLEL
 # targets at a time (default 1), from a copy of its corpus and regressions, so that the repo's
 # corpus is not touched. Prints one line per target: executions, exec/s, edge coverage (cov),
 # features (ft), corpus size, peak RSS and findings (crash-, leak-, timeout-, oom- files).
@@ -19,7 +19,7 @@ while getopts "t:p:o:" opt; do
 done
 shift $((OPTIND - 1))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario vehicle sweep mapping canonical_log ati motive ulog2csv ulog)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario vehicle sweep sensor_model params mapping canonical_log ati motive ulog2csv ulog)
 for t in "${targets[@]}"; do
   [ -x "$root/build-fuzz/tests/fuzz/fuzz_$t" ] || {
     echo "campaign.sh: $root/build-fuzz/tests/fuzz/fuzz_$t missing: build the fuzz preset first" >&2; exit 2; }

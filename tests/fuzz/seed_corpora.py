@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 # tests/fuzz/seed_corpora.py: writes the fuzz seeds (corpus/<target>/seed-*) and the sample stream
-# files the mapping target reads (fixtures/), from the shipped scenarios and the layouts the tests
-# write (tests/fit/test_log_input.cpp: ATI, Motive, ulog2csv; tests/study: sweeps). Run once by
+# files the mapping target reads (fixtures/), from the shipped scenarios, sweeps and sensor models
+# and the layouts the tests write (tests/fit/test_log_input.cpp: ATI, Motive, ulog2csv;
+# tests/study: sweeps; tests/fit/test_real_format_log.cpp: sensor-model layouts), and hand-made
+# sensor-model and parameter files. Run once by
 # hand from the repository root (again whenever scenarios/ changes: it replaces the seed-* files
 # and keeps the rest of each corpus); the campaigns grow the corpora and -merge=1 minimises them
 # (see README.md). Deterministic: the same files every time.
 import math
 import os
+import re
 import shutil
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -155,13 +158,19 @@ def main():
                 os.remove(os.path.join(corpus, target, name))
     shutil.rmtree(os.path.join(FUZZ, "fixtures"), ignore_errors=True)
 
-    # Scenarios and sweeps as shipped (a sweep file has `axes:`).
+    # Scenarios, sweeps and sensor models as shipped (a sweep file has `axes:`; a sensor model,
+    # the second value of --lab-log, has top-level sensor, mocap, fc or estimate_offset keys and
+    # no plant or controller).
     for name in sorted(os.listdir(SCEN)):
         if not name.endswith(".yaml"):
             continue
         with open(os.path.join(SCEN, name)) as f:
             text = f.read()
-        seed("sweep" if "\naxes:" in text else "scenario", name, text)
+        top = set(re.findall(r"^([A-Za-z_]+):", text, re.M))
+        if top & {"sensor", "mocap", "fc", "estimate_offset"} and not top & {"plant", "controller"}:
+            seed("sensor_model", name, text)
+        else:
+            seed("sweep" if "axes" in top else "scenario", name, text)
     seed("scenario", "vehicle-file.yaml", "duration: 0.5\nvehicle: report-quadrotor.yaml\n")
     seed("scenario", "inline-vehicle.yaml",
          "duration: 0.5\nvehicle: {mass: 1.6, arm_length: 0.3, inertia: {roll: 0.03, contact_yaw: 0.5},"
@@ -198,6 +207,37 @@ def main():
          "scenario: base.yaml\ndesign: {latin_hypercube: 16}\nseeds: 2\naxes:\n"
          "  - {key: setpoints.force, from: 1, to: 30, steps: 2, scale: log}\n"
          "  - {key: setpoints.contact_yaw, values: [-0.1, 0.1]}\nclassify: {saturation_fraction: 0.1}\n")
+    # Sensor models: each layout's keys, dropouts, a canonical model with every key, outliers.
+    seed("sensor_model", "canonical-all-keys.yaml",
+         "seed: 3\nestimate_offset: true\n"
+         "sensor: {format: canonical, rate: 1000, clock_offset: 0.004, force_noise: 0.05, outlier_fraction: 0.01,"
+         " outlier_size: 20}\n"
+         "mocap: {rate: 250, clock_offset: -0.002, angle_noise: 0.002, rate_noise: 0.01, position_noise: 5e-4,"
+         " slip_velocity_noise: 0.002}\nfc: {rate: 50, clock_offset: 0, command_noise: 0.01}\n")
+    seed("sensor_model", "ati.yaml", "sensor: {format: ati_demo, rate: 500, clock_offset: -0.2, force_noise: 0.1,"
+         " outlier_fraction: 0.05, outlier_size: 5}\n")
+    seed("sensor_model", "motive.yaml",
+         "mocap: {format: motive, rate: 100, clock_offset: 0, angle_noise: 0.001, position_noise: 1e-4,"
+         " rigid_body: drone, contact_point: [0.5, 1.0, -0.2], contact_distance: 0.45}\n")
+    seed("sensor_model", "ulog2csv-dropouts.yaml",
+         "seed: 9\nfc:\n  format: ulog2csv\n  rate: 500\n  clock_offset: -10\n  command_noise: 0.001\n"
+         "  thrust_scale: 30\n  torque_scale: [0.8, 0.8, 0.4]\n  jitter: 0.5\n  late_fraction: 0.1\n"
+         "  dropouts: {every: 0.3, min: 0.1, max: 0.15}\n")
+    seed("sensor_model", "all-layouts.yaml",
+         "sensor: {format: ati_demo, rate: 1000, clock_offset: 0}\nmocap: {format: motive, rate: 200}\n"
+         "fc: {format: ulog2csv, rate: 100, dropouts: {every: 0}}\n")
+    # Parameter files (--params): both models' keys, free and fixed.
+    seed("params", "report.yaml",
+         "inertia_roll: {initial: 0.03}\ninertia_pitch: {initial: 0.03}\ninertia_contact_yaw: {initial: 0.4}\n"
+         "inertia_contact_pitch: {fixed: 0.378}\nmu_static: {initial: 0.8}\nmu_kinetic: {fixed: 0.6}\n"
+         "thrust_scale: {initial: 30}\ntorque_roll_scale: {fixed: 1}\ntorque_pitch_scale: {initial: 1}\n"
+         "torque_yaw_scale: {fixed: 0.5}\n")
+    seed("params", "multibody.yaml",
+         "inertia_roll: {initial: 0.028}\ninertia_pitch: {fixed: 0.028}\ninertia_yaw: {initial: 0.056}\n"
+         "mu_static: {initial: 0.9}\nmu_kinetic: {initial: 0.5}\nthrust_scale: {fixed: 40}\n"
+         "torque_roll_scale: {fixed: 1}\ntorque_pitch_scale: {fixed: 1}\ntorque_yaw_scale: {fixed: 0.5}\n")
+    seed("params", "flow.yaml", "inertia_roll:\n  initial: 0.03\nmu_static:\n  fixed: 0.8\n")
+    seed("params", "empty-map.yaml", "{}  # every key optional\n")
     seed("mapping", "identification-log.yaml", open(os.path.join(SCEN, "identification-log", "log.yaml")).read()
          .replace("rate: 500", "rate: 500\nmin_segment: 0.1"))
     seed("mapping", "estimate.yaml",

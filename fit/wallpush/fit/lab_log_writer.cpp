@@ -23,6 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Hz and s: the bounds of the header (a stream's clock tick, clock_offset * rate, stays far inside
+/// an int64 and its times keep sub-microsecond steps).
+constexpr double kMaxStreamRate = 1e5, kMaxClockOffset = 1e6;
 
 /// Which multi-file stream a canonical column belongs to.
 const char* stream_of(const std::string& n) {
@@ -41,7 +44,8 @@ void read_stream_model(const MapReader& r, const std::string& key, StreamModel* 
   }
   const MapReader m = r.map(key);
   s->rate = m.positive("rate", s->rate);
-  s->clock_offset = m.number("clock_offset", s->clock_offset, -kInf, kInf);
+  if (s->rate > kMaxStreamRate) m.fail("rate", "must be at most 100000 Hz (100 kHz)");
+  s->clock_offset = m.number("clock_offset", s->clock_offset, -kMaxClockOffset, kMaxClockOffset);
   l->format = m.choice("format", l->format, {"canonical", layout});
   for (const auto& [k, v] : noises) *v = m.number(k, *v, 0, kInf);
   if (l->format != "canonical") layout_keys(m);  // else the layout's keys are unknown keys

@@ -10,8 +10,11 @@
 //   fc:     {rate: 100, clock_offset: 0, command_noise: 0}
 //   estimate_offset: false   # write `clock_offset: estimate` for the sensor stream in the mapping
 // Units: Hz, s, N (forces, thrust), N m (torques), rad, rad/s, m, m/s; noise is the standard
-// deviation of white Gaussian noise per sample. Outliers: a fraction of sensor samples get a
-// spike of +-outlier_size N on force_normal and force_lateral.
+// deviation of white Gaussian noise per sample. Bounds: every rate in (0, 100000] Hz (100 kHz)
+// and every clock_offset in [-1e6, 1e6] s (11.6 days), so a stream's clock tick
+// (clock_offset * rate <= 1e11) fits an integer and its times keep steps far below a period; a
+// rate above the run's rows (output.rate) is refused by the writer. Outliers: a fraction of
+// sensor samples get a spike of +-outlier_size N on force_normal and force_lateral.
 //
 // Real instrument layouts (lab_log_layouts.hpp; FILE.yaml only), chosen per stream by `format`
 // (default `canonical`, the CSV below), with the layout's own keys:

@@ -1,0 +1,9 @@
+inertia_roll: {initial: 0.028}
+inertia_pitch: {fixed: 0.028}
+inertia_yaw: {initial: 0.056}
+mu_static: {initial: 0.9}
+mu_kinetic: {initial: 0.5}
+thrust_scale: {fixed: 40}
+torque_roll_scale: {fixed: 1}
+torque_pitch_scale: {fixed: 1}
+torque_yaw_scale: {fixed: 0.5}

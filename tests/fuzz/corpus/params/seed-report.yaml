@@ -1,0 +1,10 @@
+inertia_roll: {initial: 0.03}
+inertia_pitch: {initial: 0.03}
+inertia_contact_yaw: {initial: 0.4}
+inertia_contact_pitch: {fixed: 0.378}
+mu_static: {initial: 0.8}
+mu_kinetic: {fixed: 0.6}
+thrust_scale: {initial: 30}
+torque_roll_scale: {fixed: 1}
+torque_pitch_scale: {initial: 1}
+torque_yaw_scale: {fixed: 0.5}

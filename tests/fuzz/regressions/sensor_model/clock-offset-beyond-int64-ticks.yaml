@@ -1,0 +1,1 @@
+sensor: {format: ati_demo, clock_offset: -1e300}

@@ -1,0 +1,1 @@
+fc: {format: ulog2csv, rate: 1e300}

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "fit_test_util.hpp"
@@ -307,6 +308,27 @@ TEST(RealFormatLog, HugeRatesAndClockOffsetsAreRefusedByKey) {
   EXPECT_EQ(edge.sensor.rate, 1e5);
   EXPECT_EQ(edge.sensor.clock_offset, -1e6);
   EXPECT_EQ(edge.fc.clock_offset, -1e6);
+  // A model built in C++ meets the same bounds when the sink is made (before: the huge values
+  // above ran straight into the int64 cast), on the canonical log too.
+  const auto sink_problem = [&](SensorModel m, const char* file) {
+    return test::expect_input_error([&] { LabLogSink(d.file(file), m, 1, nullptr); }).problem();
+  };
+  SensorModel m;
+  m.sensor.clock_offset = -1e300;
+  EXPECT_EQ(sink_problem(m, "log.csv"), "sensor.clock_offset must be in [-1000000, 1000000] s, got -1e+300");
+  m = SensorModel{};
+  m.mocap.rate = 1e12;
+  EXPECT_EQ(sink_problem(m, "log.csv"), "mocap.rate must be in (0, 100000] Hz, got 1e+12");
+  m = SensorModel{};
+  m.fc.rate = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(sink_problem(m, "log.yaml"), "fc.rate must be in (0, 100000] Hz, got nan");
+  m = SensorModel{};
+  m.fc.rate = 0;
+  EXPECT_EQ(sink_problem(m, "log.yaml"), "fc.rate must be in (0, 100000] Hz, got 0");
+  m = SensorModel{};
+  m.sensor.rate = 1e5;
+  m.fc.clock_offset = -1e6;
+  EXPECT_NO_THROW(LabLogSink(d.file("edge.csv"), m, 1, nullptr));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "wallpush/fit/log.hpp"
 #include "wallpush/fit/yaml_vector.hpp"
 #include "wallpush/output_files.hpp"
+#include "wallpush/scenario.hpp"
 #include "wallpush/yaml_reader.hpp"
 
 namespace wallpush::fit {
@@ -158,6 +159,12 @@ void LabLogSink::init(const fs::path& file, const SensorModel& model, std::uint6
   const std::tuple<const char*, const StreamModel*, const StreamLayout*> streams[] = {
       {"sensor", &model_.sensor, &model_.sensor_layout}, {"mocap", &model_.mocap, &model_.mocap_layout}, {"fc", &model_.fc, &model_.fc_layout}};
   for (const auto& [name, m, l] : streams) {
+    // The loader's bounds (read_stream_model) again, for a model built in C++.
+    if (!(m->rate > 0 && m->rate <= kMaxStreamRate))
+      throw InputError("", 0, "--lab-log", std::string(name) + ".rate must be in (0, 100000] Hz, got " + wallpush::format_number(m->rate));
+    if (!(std::abs(m->clock_offset) <= kMaxClockOffset))
+      throw InputError("", 0, "--lab-log", std::string(name) + ".clock_offset must be in [-1000000, 1000000] s, got " +
+                                             wallpush::format_number(m->clock_offset));
     if (l->format == "canonical") continue;
     if (!multi_)
       throw InputError("", 0, "--lab-log", std::string(name) + " format " + l->format + " is a real instrument layout: give FILE.yaml (a mapped multi-file log)");

@@ -66,8 +66,8 @@ struct DropoutModel {
 
 /// One instrument stream of the sensor model.
 struct StreamModel {
-  double rate = 1000;         ///< Hz
-  double clock_offset = 0.0;  ///< s: the stream's clock reads true time - clock_offset
+  double rate = 1000;         ///< Hz, in (0, 100000]
+  double clock_offset = 0.0;  ///< s, in [-1e6, 1e6]: the stream's clock reads true time - clock_offset
 };
 
 /// How a stream is written: its layout and (ulog2csv) its logger's timing.

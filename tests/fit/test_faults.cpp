@@ -13,6 +13,8 @@
 
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
+#include "wallpush/fit/streams.hpp"
+#include "wallpush/interrupt.hpp"
 
 namespace wallpush::fit {
 namespace {
@@ -122,6 +124,17 @@ TEST_F(FitFaults, SigtermMidFitPublishesNothing) {
   EXPECT_EQ(r.code, 128 + 15) << r.err;
   EXPECT_EQ(r.err, "wallpush: interrupted: nothing half-written was left behind\n");
   expect_only({"log.csv"});
+}
+
+TEST_F(FitFaults, AnInterruptRequestEndsTheReadingOfALog) {
+  // Ctrl-C while a long log is read (the program's handler and Python's SigintGuard set the
+  // request): the reader stops at its next 64 KiB with Interrupted instead of reading on; a
+  // request made before the call is seen before the first.
+  const std::string f = d.write("log.csv", canonical_head());
+  interrupt_requested() = true;
+  EXPECT_THROW(load_log(f, ""), Interrupted);
+  interrupt_requested() = false;
+  EXPECT_EQ(load_log(f, "").size(), 400u);
 }
 
 TEST_F(FitFaults, TenGigabyteLogIsRefusedBeforeItIsRead) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "wallpush/error.hpp"
+#include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
 
 namespace wallpush::fit {
@@ -87,6 +88,7 @@ void read_csv_records(const std::string& path,
   std::size_t got = 0;
   bool open_line = false;  // the last line read so far has content and no line end yet
   while (!rb.stop && (got = std::fread(chunk.get(), 1, kChunk, f.get())) > 0) {
+    if (interrupt_requested().load(std::memory_order_relaxed)) throw Interrupted();  // nothing is kept
     const char* s = chunk.get();
     const char* end = s + got;
     while (s < end && !rb.stop) {

@@ -15,6 +15,8 @@ namespace wallpush::fit {
 /// Throws InputError when the file cannot be opened or is not valid CSV, when a record is longer
 /// than kMaxCsvRecordBytes (limits.hpp), or when the last line has content but no line break
 /// (a truncated file: its last row is refused rather than read with a cut-off number).
+/// Throws Interrupted (wallpush/interrupt.hpp) at the next 64 KiB once an interrupt is requested,
+/// so Ctrl-C does not wait for a long log to be read.
 void read_csv_records(const std::string& path,
                       const std::function<bool(std::span<const std::string_view> cells, int line)>& on_record);
 

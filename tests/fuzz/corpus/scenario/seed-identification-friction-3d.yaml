@@ -19,8 +19,8 @@
 #   wallpush run scenarios/identification-friction-3d.yaml -o out/ident-friction-3d --lab-log out/friction-3d-log.csv
 #   wallpush fit out/friction-3d-log.csv --discretisation euler -o out/friction-3d-fit
 # fit.json then lists each break-away event's time, ratio and first-slip direction
-# (break_away_events). Measured over 346 seeds: mu_k worst error 0.0064, intervals calibrated;
-# mu_s worst 0.0336, intervals too narrow (66.8 %): fit/README.md, "Friction in the wall plane".
+# (break_away_events). Measured over 346 seeds: mu_k worst error 0.0064, mu_s 0.0117, both
+# intervals calibrated (99.4 and 93.1 %): fit/README.md, "Friction in the wall plane".
 duration: 29   # s
 time_step: 0.001   # s
 plant: spring3d

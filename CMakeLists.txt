@@ -1,7 +1,9 @@
 # wallpush: simulator and identification toolkit for multirotor aerial manipulators pushing
-# against walls. Modules: src/ (core library + program), sim2d/ (Box2D spring plant),
-# fit/ (Ceres identification), python/ (the Python package), tests/, bench/. Dependencies run
-# one way, towards src/.
+# against walls. Modules, bottom layer first (ARCHITECTURE.md): src/ (the core), the plants
+# sim2d/, multibody/, spring3d/, logs/ (lab-log readers), sensors/ (the simulator's sensor model),
+# fit/ (Ceres identification), study/ (sweeps), modules/ (the registered module list), then
+# app/ (the program) and python/ (the Python package) on top; tests/, bench/. Each module links
+# only modules of the layers below it (tests/layers checks every #include).
 cmake_minimum_required(VERSION 3.25)
 project(wallpush VERSION 0.1.0 LANGUAGES CXX)
 
@@ -40,15 +42,18 @@ find_package(CLI11 REQUIRED)
 # (compiled for a wider instruction set with FMA) compute the same bits (fast_math.hpp).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
+# Bottom layer first: the core, the plants, the lab logs and the sensor model, identification,
+# studies, the module list, then the program that composes them.
 add_subdirectory(src)
-# The plant, identification and study modules (each depends on the core; spring3d and fit on
-# multibody's equations too), then the program that composes them.
 add_subdirectory(sim2d)
 add_subdirectory(multibody)
 add_subdirectory(spring3d)
+add_subdirectory(logs)
+add_subdirectory(sensors)
 add_subdirectory(fit)
-add_subdirectory(src/study)
-add_subdirectory(src/app)
+add_subdirectory(study)
+add_subdirectory(modules)
+add_subdirectory(app)
 
 if(WALLPUSH_BUILD_TESTS)
   enable_testing()
@@ -65,7 +70,7 @@ if(WALLPUSH_PYTHON)
   add_subdirectory(python)  # binds everything above; its pytest suite runs under ctest
 endif()
 
-# find_package(wallpush [COMPONENTS sim2d fit study]) for users who link their own controller
+# find_package(wallpush [COMPONENTS sim2d multibody spring3d logs sensors fit study modules]) for users who link their own controller
 # or use the modules (each module installs its own export set, see cmake/wallpushInstall.cmake).
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/wallpushConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfig.cmake

@@ -6,8 +6,8 @@
 #               calibration tests (tests/fit/test_fit_calibration.cpp) are hundreds of repeats of
 #               the fits test_fit already runs under the sanitizers, about 12 CPU minutes in
 #               Release and several times that instrumented; .ci/test.sh runs them
-#   tsan        g++ ThreadSanitizer build of the sweep engine and the program; the sweep tests,
-#               tests/study (build-tsan/)
+#   tsan        g++ ThreadSanitizer build of the sweep engine and the program; the tests labelled
+#               study: tests/study and the sweep's program tests in tests/cli (build-tsan/)
 #   fuzz        clang libFuzzer + ASan + UBSan fuzz targets; each executes its corpus and
 #               regression inputs once (-runs=0; no live fuzzing in CI) (build-fuzz/)
 # The Python package is off in all three (WALLPUSH_PYTHON=OFF: an instrumented extension would

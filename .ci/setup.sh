@@ -21,4 +21,4 @@ if [ -f build/python/wallpush/__init__.py ]; then
   $SUDO mkdir -p "$site"
   echo "$PWD/build/python" | $SUDO tee "$site/wallpush.pth" > /dev/null
 fi
-./build/src/app/wallpush run scenarios/report-force-ramp.yaml -o out/report-force-ramp
+./build/app/wallpush run scenarios/report-force-ramp.yaml -o out/report-force-ramp

@@ -5,7 +5,7 @@ target_link_libraries(bench_rigid PRIVATE wallpush::core wallpush::multibody ben
 add_executable(bench_spring bench_spring.cpp)
 target_link_libraries(bench_spring PRIVATE wallpush::sim2d box2d::box2d benchmark::benchmark)
 add_executable(bench_fit bench_fit.cpp)
-target_link_libraries(bench_fit PRIVATE wallpush::fit benchmark::benchmark)
+target_link_libraries(bench_fit PRIVATE wallpush::sensors wallpush::fit benchmark::benchmark)
 target_compile_definitions(bench_fit PRIVATE WALLPUSH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE wallpush::study wallpush::multibody benchmark::benchmark)

@@ -1,17 +1,17 @@
 // bench/bench_fit.cpp: `wallpush fit` on a 10-minute lab log at 1 kHz (600,000 rows, 197 MB of
-// canonical CSV): reading the CSV plus both fits, single run per iteration. Goal (issue 15,
-// point 6): at most 2 s and at most 300 MB (issue 4's was 5 s and 1 GB). Time is wall time, CPU
+// canonical CSV): reading the CSV plus both fits, single run per iteration. Goal: at most
+// 2 s and at most 300 MB. Time is wall time, CPU
 // the process's (every thread: Ceres' too). Reports the peak resident memory
-// as max_rss_MB. Run with --benchmark_repetitions=5 and quote the minimum and the median: the
-// project's machine is shared.
+// as max_rss_MB. Run with --benchmark_repetitions=5 and quote the minimum and the median,
+// because other load on the machine spreads the times.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <filesystem>
 
 #include "wallpush/fit/fit_report.hpp"
-#include "wallpush/fit/lab_log_writer.hpp"
-#include "wallpush/fit/streams.hpp"
+#include "wallpush/sensors/lab_log_writer.hpp"
+#include "wallpush/logs/streams.hpp"
 #include "wallpush/run.hpp"
 
 namespace {
@@ -24,7 +24,7 @@ const std::string& log_file() {
     const auto p = std::filesystem::temp_directory_path() / "wallpush-bench-fit-600s.csv";
     Scenario s = load_scenario(WALLPUSH_SCENARIOS "/identification-rigid.yaml", {"duration=600"});
     resolve_gains(s);
-    fit::LabLogSink lab(p, fit::SensorModel{}, s.seed, nullptr);
+    sensors::LabLogSink lab(p, sensors::SensorModel{}, s.seed, nullptr);
     run_rigid(s, &lab);
     lab.commit();
     return p.string();
@@ -38,7 +38,7 @@ void BM_Fit600kRows(benchmark::State& st) {
   fit::InertiaFitOptions euler;  // the log is the simulator's at its default integrator (inertia_fit.hpp D1)
   euler.discretisation = fit::Discretisation::euler;
   for (auto _ : st) {
-    const fit::Log log = fit::load_log(file, "");
+    const logs::Log log = logs::load_log(file, "");
     const fit::Identification id = fit::identify(log, VehicleParams{}, fit::default_parameters(VehicleParams{}), euler);
     benchmark::DoNotOptimize(id.params[fit::kInertiaRoll].value);
     rows = log.size();
@@ -53,7 +53,7 @@ BENCHMARK(BM_Fit600kRows)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProce
 /// The CSV reading alone (libcsv and number parsing), for the split of the figure above.
 void BM_Read600kRows(benchmark::State& st) {
   const std::string& file = log_file();
-  for (auto _ : st) benchmark::DoNotOptimize(fit::load_log(file, "").size());
+  for (auto _ : st) benchmark::DoNotOptimize(logs::load_log(file, "").size());
 }
 BENCHMARK(BM_Read600kRows)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 

@@ -1,5 +1,5 @@
-// bench/bench_spring3d.cpp: plant steps per second of the 3-D spring plant (spring3d, issue 13
-// point 8), the report's vehicle, 1 ms steps, Euler (4 sub-steps: the arm's mode), no rows:
+// bench/bench_spring3d.cpp: plant steps per second of the 3-D spring plant (spring3d), the
+// report's vehicle, 1 ms steps, Euler (4 sub-steps: the arm's mode), no rows:
 //   BM_Spring3dStuck: the contact controller (50 Hz) holding 7.27 N for 10 s, the tip stuck;
 //   BM_Spring3dSlipping: the same with a 1.8 kg controller model at mu_s = mu_k = 0.1: the tip
 //     slides down from the start until the vehicle falls away (about 0.6 s: the run's set-up
@@ -42,7 +42,7 @@ void steps_of(benchmark::State& st, const Scenario& s, Run run) {
     benchmark::DoNotOptimize(r.max_abs_contact_yaw);
     steps += r.steps;
     for (const auto& [k, v] : r.plant_metrics)
-      if (k == "time_slipping") slipped += static_cast<std::int64_t>(v * 1000);
+      if (k.name == "time_slipping") slipped += static_cast<std::int64_t>(v * 1000);
   }
   st.SetItemsProcessed(steps);
   st.counters["sliding_share"] = steps > 0 ? static_cast<double>(slipped) / static_cast<double>(steps) : 0.0;

@@ -3,8 +3,8 @@
 // with 1 and 2 jobs: counters runs_per_second and run_steps_per_second (plant steps of all
 // runs per wall-clock second). Also the lock-step kernel alone on one core, and the scalar
 // loop (--no-lockstep) for comparison, and the multibody plant's kernel on the same runs. Goals:
-// 50 M run-steps/s per core, 1.8x with 2 jobs (issue 5); the multibody kernel 30 M run-steps/s
-// per job with 20 dBW (issue 12).
+// 50 M run-steps/s per core, 1.8x with 2 jobs; the multibody kernel 30 M run-steps/s
+// per job with 20 dBW.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/long_runs.sh: long-run memory and time measurements (issue 6, part 5): one simulated
+# bench/long_runs.sh: long-run memory and time measurements: one simulated
 # hour at 1 kHz on the rigid, the spring and the spring3d plant, and sweeps of 10,000 runs, each also at a
 # tenth of its length, so that growth with the run length or the number of runs shows.
 #
@@ -14,8 +14,8 @@
 # spring3d-1kHz sweep-lockstep sweep-scalar sweep-spring sweep-hour" (default: all; spring3d: the
 # contact-yaw step under 20 dBW, the tip stuck); JOBS=N sweep worker threads [2]. Outputs are
 # deleted after each run (a 1 kHz hour is 1.2 to 1.6 GB of CSV); logs and heaptrack files stay
-# in WORKDIR [a new temporary folder]. Not part of CI: the whole set takes about 6 minutes on the
-# 2-core machine (figures and what they showed: bench/README.md).
+# in WORKDIR [a new temporary folder]. Not part of CI: the whole set takes about 6 minutes on a
+# 2-core machine (figures and what they show: bench/README.md).
 set -euo pipefail
 
 WALLPUSH=${1:?usage: bench/long_runs.sh WALLPUSH [WORKDIR]}

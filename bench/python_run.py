@@ -1,9 +1,9 @@
 """bench/python_run.py: the cost of wallpush.run (Python) against `wallpush run` (the program), and
-of a Python controller against the built-in one (issue 14: `run` within 10 % of the program; a 60 s
+of a Python controller against the built-in one (the goals: `run` within 10 % of the program; a 60 s
 run with a Python controller at 50 Hz at most 2x the built-in run). Not part of CI; prints one
 line a case.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python_run.py build/src/app/wallpush [REPEATS]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_run.py build/app/wallpush [REPEATS]
 
 Part 1, `run` against the program: for report-step-response over 100 s of simulated time
 (100 000 plant steps at 1 kHz), with rows at 100 Hz and without rows, the best of REPEATS (5) of

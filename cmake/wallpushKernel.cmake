@@ -1,5 +1,5 @@
 # cmake/wallpushKernel.cmake: the compile options of the lock-step kernels (one file per plant,
-# wallpush/lockstep_batch.hpp's loop on its model): -O3 -fno-math-errno, vectorised over the
+# wallpush/detail/lockstep_batch.hpp's loop on its model): -O3 -fno-math-errno, vectorised over the
 # lanes. No -ffast-math: the divergence test needs NaN and infinity; no FMA contraction
 # (-ffp-contract=off everywhere), so a lane computes the scalar loop's bits. The instruction
 # set WALLPUSH_KERNEL_ARCH defaults to the best of this machine (x86-64-v4 with AVX-512,

@@ -1,4 +1,4 @@
-# multibody/: the exact multibody plant (issue 12): the vehicle on a massless arm about the
+# multibody/: the exact multibody plant: the vehicle on a massless arm about the
 # contact point, four degrees of freedom, Kane's equations on a generic scalar. Depends on
 # wallpush::core (and Ceres's jet header).
 # Ceres only for its header-only jets (automatic differentiation of the linearisation): its
@@ -12,5 +12,5 @@ set_target_properties(wallpush_multibody PROPERTIES EXPORT_NAME multibody POSITI
 target_include_directories(wallpush_multibody PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(wallpush_multibody PUBLIC wallpush::core)
-target_include_directories(wallpush_multibody PRIVATE $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+target_include_directories(wallpush_multibody SYSTEM PRIVATE $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
 wallpush_install_module(wallpush_multibody wallpushMultibodyTargets)

@@ -1,11 +1,11 @@
-# python/: the `wallpush` Python package (issue 14): the extension wallpush._wallpush (pybind11,
+# python/: the `wallpush` Python package: the extension wallpush._wallpush (pybind11,
 # built against the Debian interpreter /usr/bin/python3) and the pure-Python wallpush/__init__.py,
 # laid out in ${CMAKE_CURRENT_BINARY_DIR} (build/python/wallpush/) so that directory is importable.
 # At the top of the dependency graph: it binds the core and every registered module.
 set(WALLPUSH_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/wallpush)
 
 pybind11_add_module(_wallpush MODULE NO_EXTRAS src/module.cpp)
-target_link_libraries(_wallpush PRIVATE wallpush_modules wallpush::core wallpush::fit wallpush::study)
+target_link_libraries(_wallpush PRIVATE wallpush::modules wallpush::sensors wallpush::fit wallpush::study wallpush::logs wallpush::core)
 set_target_properties(_wallpush PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${WALLPUSH_PYTHON_PACKAGE_DIR})

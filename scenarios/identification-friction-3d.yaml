@@ -1,4 +1,4 @@
-# Friction identification on plant spring3d (issue 13 point 7): break-away in several directions
+# Friction identification on plant spring3d: break-away in several directions
 # of the wall plane. The report's vehicle and contact controller (no wall-slide controller), the
 # brake on at mu_s = mu_k = 0.8; eight times the brake is released to the truth, mu_s 0.3 and
 # mu_k 0.25, and a tangential load ramps through the cone until the tip breaks away:
@@ -10,17 +10,17 @@
 #     -2.4 to -2.6 rad).
 # The brake engages again 55-85 ms after the onset, before the accelerating slide diverges, so
 # the end of each slide (some 20 % of its samples) runs at the brake's 0.8, which the fit's
-# Cauchy loss must reject (the truth's mu_k 0.25 is close to mu_s to keep that share small: at
-# 0.2 it was 25 % and biased mu_k by +0.02 to +0.045). Straight-down slips (the push below
-# m_e g / mu_s = 1.08 N) were tried and left out: the falling tip lifted off and the run diverged
-# every time (spring3d/README.md, the friction fit). -20 dBW of disturbance (the onsets within
+# Cauchy loss must reject (the truth's mu_k 0.25 is close to mu_s to keep that share small; at
+# 0.2 the share is 25 % and mu_k is biased by +0.02 to +0.045). No straight-down slips (the push
+# below m_e g / mu_s = 1.08 N): the falling tip lifts off and the run diverges
+# (spring3d/README.md, the friction fit). -20 dBW of disturbance (the onsets within
 # +-5 ms over the seeds, so the brake's timing holds for every seed) and the default sensor
 # model's noise (forces 0.05 N, slip velocity 2 mm/s, no spikes: lab_log_writer.hpp).
 #   wallpush run scenarios/identification-friction-3d.yaml -o out/ident-friction-3d --lab-log out/friction-3d-log.csv
 #   wallpush fit out/friction-3d-log.csv --discretisation euler -o out/friction-3d-fit
 # fit.json then lists each break-away event's time, ratio and first-slip direction
 # (break_away_events). Measured over 346 seeds: mu_k worst error 0.0064, mu_s 0.0117, both
-# intervals calibrated (99.4 and 93.1 %): fit/README.md, "Friction in the wall plane".
+# intervals calibrated (99.4 and 93.1 %): docs/validation.md.
 duration: 29   # s
 time_step: 0.001   # s
 plant: spring3d

@@ -1,5 +1,5 @@
-# Sensor model of a lab log in the real instruments' layouts (issue 15 point 4; wallpush run
-# SCENARIO --lab-log FILE.yaml THIS), read back by the mapping the run writes beside it:
+# Sensor model of a lab log in the real instruments' layouts (wallpush run SCENARIO
+# --lab-log FILE.yaml THIS), read back by the mapping the run writes beside it:
 #   sensor: the ATI Net F/T demo CSV at 1 kHz, its RDT sequence counting from 0.35 s before the
 #           run (its clock is estimated by cross-correlation: estimate_offset);
 #   mocap:  a Motive 1.24 take at 120 Hz, Euler YXZ in degrees, positions in mm, the rigid body
@@ -7,7 +7,7 @@
 #   fc:     PX4's actuator_controls_0 as ulog2csv writes it, 250 Hz, microseconds since boot
 #           (the run starts 312.4 s after boot; the offset is known from PX4's time sync), with
 #           timing jitter, logger stalls and logging dropouts of 0.3 to 1 s.
-# Make the log and fit it (README: Identification from lab logs):
+# Make the log and fit it (docs/guides/identification.md):
 #   wallpush run scenarios/identification-rigid.yaml -o out/real-run --lab-log out/real-log/log.yaml scenarios/identification-real-formats.yaml
 #   wallpush log inspect --map out/real-log/log.yaml
 #   wallpush fit --map out/real-log/log.yaml --discretisation euler -o out/real-fit --write-vehicle out/real-identified.yaml

@@ -1,8 +1,8 @@
-# Identification excitation on the rigid plant (issue 4): random steps of the contact-yaw
+# Identification excitation on the rigid plant: random steps of the contact-yaw
 # setpoint (+-0.2 rad, every 1-2.5 s), the force setpoint (3-12 N, every 1.5-3.5 s) and the
 # altitude setpoint (+-0.08 m, every 1-2.5 s, to move contact pitch) under a
 # disturbance of 10 dBW per sample (sigma 3.2 rad/s^2 at 1 ms; the report's 20 dBW is sigma 10),
-# logged at 1 kHz. Make its lab log and fit it (README: Identification):
+# logged at 1 kHz. Make its lab log and fit it (docs/guides/identification.md):
 #   wallpush run scenarios/identification-rigid.yaml -o out/ident --lab-log out/ident-log.csv
 #   wallpush fit out/ident-log.csv --discretisation euler -o out/ident-fit --write-vehicle out/identified.yaml
 description: "Identification: contact-yaw and force setpoint steps with disturbance (rigid plant)"

@@ -1,4 +1,4 @@
-# Vertical slip on a force ramp, plant spring3d (issue 13 point 4): as spring3d-slip-down.yaml
+# Vertical slip on a force ramp, plant spring3d: as spring3d-slip-down.yaml
 # (the controller's model of the vehicle 1.8 kg for 1.4 kg, which loads the tip down the wall),
 # but the wall's friction is fixed (mu_s 0.27, mu_k 0.2) and the push falls from 12 N to 3 N
 # over 40 s. The tip slips down when the ratio of vertical to normal force reaches mu_s: the

@@ -1,13 +1,13 @@
-# Sweep (wallpush sweep): the slip limit on the 3-D contact plant (issue 13 point 6): force
+# Sweep (wallpush sweep): the slip limit on the 3-D contact plant: force
 # setpoint 2 to 20 N against the static friction coefficient 0.02 to 0.5 (kinetic 0.01, below
 # every mu_s), under the report's disturbance (20 dBW), 20 seeds per point. As
 # slip-limit-force-friction.yaml (sim2d: seen from above, the tip slips only sideways), but the
 # tip slips in any direction of the wall plane: the maps carry the lateral (B4) and vertical (B5)
-# static bounds (src/study/wallpush/study/bounds.hpp) and, on map_p_slip.png, an arrow per point
+# static bounds (study/wallpush/study/bounds.hpp) and, on map_p_slip.png, an arrow per point
 # along the mean direction of its first slips (points.csv: mean_first_slip_direction and
 # first_slips_down / _sideways / _up). The boundary search bisects mu_s, for each force, for the
-# smallest mu_s at which the slip probability is 5 % or less. 3600 runs, about 100 s on 2 cores (README,
-# "Where the report's vehicle first slips"); tests/study SlipStudy runs it reduced.
+# smallest mu_s at which the slip probability is 5 % or less. 3600 runs (the map and its reading:
+# docs/results.md); tests/study SlipStudy runs it reduced.
 name: spring3d-slip-limit
 description: "Force setpoint against static friction on spring3d: where and which way the tip first slips"
 scenario:

@@ -1,4 +1,4 @@
-# Wall traversal diagonally on plant spring3d (issue 13 point 5, the diagonal part): the tip
+# Wall traversal diagonally on plant spring3d: the tip
 # moves 0.3 m up and to the side at 45 degrees, to (y, z) = (0.3/sqrt2, 0.3/sqrt2) =
 # (0.2121, 0.2121) m, in the stick-slip steps of spring3d-wall-traversal-up.yaml (eleven
 # releases of 0.25 s every 0.4 s from 2.5 s, the brake on in between). In each release roll

@@ -1,9 +1,9 @@
-# Wall traversal up the wall on plant spring3d (issue 13 point 5, the upward part): push at
+# Wall traversal up the wall on plant spring3d: push at
 # 7.27 N with the brake on, lower the force to 1.5 N, then step the tip 0.3 m up the wall by
 # stick-slip (inchworm): eleven short releases of the brake (0.25 s each, every 0.4 s from
 # 2.5 s to 6.75 s; mu_s 0.8 -> 0.08), the brake on in between, push at 7.27 N again and hold.
 # Why steps: on the free servo hinge the thrust has no first-order authority over the contact
-# pitch of a sliding tip (spring3d/README.md, "Why up the wall is hard here"), so the tip cannot
+# pitch of a sliding tip (spring3d/README.md, "Wall traversal"), so the tip cannot
 # be servoed up while it slides. With the brake on the contact controller rides the vehicle
 # below the tip by the step tilt (W10: offset + gain x remaining height, clamped), so the arm
 # pushes the tip up; a release lets it go and the brake stops it. The tilt shrinks with the

@@ -1,4 +1,4 @@
-# spring3d/: the 3-D spring plant (issue 13): the exact multibody vehicle on a stiff axial
+# spring3d/: the 3-D spring plant: the exact multibody vehicle on a stiff axial
 # spring-damper arm, a point-mass tip on the wall plane with static and kinetic friction in any
 # direction and lift-off. Depends on wallpush::multibody (its equations) and wallpush::core.
 add_library(wallpush_spring3d wallpush/spring3d/spring3d_plant.cpp)

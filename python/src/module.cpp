@@ -5,7 +5,7 @@
 // It reuses the core for everything it returns: the scenario parser (a dict becomes a yaml-cpp
 // node parsed by the same strict parser), summary_json (the summary dict is summary.json's
 // object), the registry (register_modules, as the program does) and the loop (a Python
-// controller runs through run_on_plant like a built-in one), the lab-log writer (fit::LabLogSink,
+// controller runs through run_on_plant like a built-in one), the lab-log writer (sensors::LabLogSink,
 // as `run --lab-log`), the fit (fit::run_fit, as `wallpush fit`) and the sweep engine
 // (study::run_sweep on the registered plants, as `wallpush sweep`). The loop, the fit and the
 // sweep run with the GIL released; a Python controller takes it back for each update.
@@ -26,12 +26,12 @@
 #include <tuple>
 #include <vector>
 
-#include "modules.hpp"
+#include "wallpush/modules/modules.hpp"
 #include "wallpush/contact_controller.hpp"
 #include "wallpush/design.hpp"
 #include "wallpush/error.hpp"
 #include "wallpush/fit/fit_request.hpp"
-#include "wallpush/fit/lab_log_writer.hpp"
+#include "wallpush/sensors/lab_log_writer.hpp"
 #include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
 #include "wallpush/registry.hpp"
@@ -208,9 +208,9 @@ py::dict load_scenario_py(py::handle scenario, const std::vector<std::string>& s
 // ---------------------------------------------------------------------------------------------
 // Controllers written in Python.
 
-/// Fields of the plain structs (Measurement, Setpoints, Command) as CPython getset descriptors: a
-/// read takes 0.02 us, where def_readwrite's property (a pybind11 call) took 0.11 us (a plain
-/// Python attribute: 0.006 us). A contact law in Python reads 14 fields an update.
+/// Fields of the plain structs (Measurement, Setpoints, Command) as CPython getset descriptors
+/// rather than def_readwrite properties, because a property read is a pybind11 call, several
+/// times the cost of a descriptor's, and a contact law in Python reads 14 fields an update.
 template <class T>
 struct Field {
   const char* name;
@@ -266,11 +266,11 @@ void add_fields(py::class_<T>& cls, const std::array<Field<T>, N>& fields) {
   }
 }
 
-/// Command.__init__(thrust=0, torque_roll=0, torque_pitch=0, torque_yaw=0) as a CPython method:
-/// 0.47 us with four keywords where pybind11's py::init took 0.96 us (a tuple: 0.016 us); a
-/// Python controller makes one an update. It constructs the value and its holder as pybind11's
-/// constructor dispatcher does (the value, then the type's init_instance); a second __init__ on
-/// the same object sets its fields again.
+/// Command.__init__(thrust=0, torque_roll=0, torque_pitch=0, torque_yaw=0) as a CPython method
+/// rather than pybind11's py::init, because py::init's dispatch about doubles the cost of a call
+/// with keywords and a Python controller makes one an update. It constructs the value and its
+/// holder as pybind11's constructor dispatcher does (the value, then the type's init_instance);
+/// a second __init__ on the same object sets its fields again.
 PyObject* command_init(PyObject* self, PyObject* args, PyObject* kwargs) {
   static const char* keywords[] = {"thrust", "torque_roll", "torque_pitch", "torque_yaw", nullptr};
   Command c;
@@ -495,7 +495,7 @@ class SigintGuard {
 std::size_t checked_rows(const Scenario& s) {
   if (s.output.rate <= 0) return 0;
   const double rows = std::floor(s.duration * s.output.rate + 1e-9) + 1;
-  const auto cols = static_cast<double>(common_columns().size() + plant_of(s).extra_columns);
+  const auto cols = static_cast<double>(common_columns().size() + plant_of(s).columns.size());
   const double need = rows * cols * sizeof(double);
   if (const std::uint64_t budget = default_memory_budget(); need > static_cast<double>(budget))
     throw InputError(s.file, 0, "output.rate",
@@ -522,14 +522,14 @@ nlohmann::json run_summary_json(const Scenario& s, const RunSummary& r, const Co
 py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Controller* controller,
                  const std::vector<std::string>& lab_log) {
   Scenario s = parse_source(read_source(scenario, sets));
-  const ContactYawDesign design = resolve_gains(s);  // as `wallpush run`: the design summary.json reports
+  const ContactYawDesign& design = *s.controller.resolved_design;  // as `wallpush run`: the design summary.json reports
   ColumnSink sink;
   sink.expected_rows = checked_rows(s);
   RunSummary r;
   auto* py_controller = dynamic_cast<PyController*>(controller);
   // Inactive without lab_log; its files stay under temporary names until commit() (removed when
   // the run ends by an exception or an interrupt).
-  fit::LabLogSink lab(lab_log, s.seed, s.output.rate > 0 ? &sink : nullptr);
+  sensors::LabLogSink lab(lab_log, s.seed, s.output.rate > 0 ? &sink : nullptr);
   {
     // Declared first, so that it runs last, with the GIL back: the controller's per-run caches go.
     const std::unique_ptr<PyController, void (*)(PyController*)> release_caches(
@@ -612,6 +612,18 @@ py::object builtin_controller_of(py::handle scenario, const std::vector<std::str
   // the ContactController it is (contact-rate is a subclass that is not bound).
   if (auto cc = take_contact_controller(sc.controller)) return py::cast(std::move(cc));
   return py::cast(std::move(sc.controller));
+}
+
+/// design_defaults: the design's default inputs (DesignInputs): force_range (N), the diagonals of
+/// Q and R, the model; what `wallpush design` takes without options.
+py::dict design_defaults_py() {
+  const DesignInputs d;
+  py::dict o;
+  o["force_range"] = py::make_tuple(d.force_lo, d.force_hi);
+  o["Q"] = std::vector<double>{d.Q(0, 0), d.Q(1, 1), d.Q(2, 2), d.Q(3, 3)};
+  o["R"] = std::vector<double>{d.R(0, 0), d.R(1, 1)};
+  o["model"] = d.model;
+  return o;
 }
 
 /// design: the contact-yaw LQR design of `wallpush design --json` for a vehicle (None: the
@@ -840,7 +852,7 @@ py::array_t<double> matrix_array(const M& m) {
 
 PYBIND11_MODULE(_wallpush, m) {
   m.doc() = "wallpush's C++ core (pybind11); use the package `wallpush`. Units: SI and radians.";
-  app::register_modules();  // every plant and controller the program knows
+  modules::register_modules();  // every plant and controller the program knows
   m.attr("__version__") = WALLPUSH_VERSION;
 
   input_error_type = PyErr_NewExceptionWithDoc(
@@ -1004,6 +1016,7 @@ PYBIND11_MODULE(_wallpush, m) {
         "`wallpush sweep` into the folder `out`; returns the report (runs, warnings, ...). Use wallpush.sweep.");
   m.def("merge", &merge_py, py::arg("parts"), py::arg("out"), py::arg("plots"), py::arg("max_memory"),
         "`wallpush merge` of shard folders into `out`; returns the report. Use wallpush.merge.");
+  m.def("design_defaults", &design_defaults_py, "The design's default inputs (force_range N, Q, R diagonals, model).");
   m.def("design", &design_py, py::arg("vehicle"), py::arg("force_range"), py::arg("Q"), py::arg("R"), py::arg("model"),
         "The contact-yaw LQR design as `wallpush design --json` gives it (plain data). Use wallpush.design.");
   m.def("common_columns", &common_columns, "The time-series columns every plant writes, in order.");

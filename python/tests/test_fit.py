@@ -1,6 +1,6 @@
 """wallpush.fit against `wallpush fit`: the same fit.json (every key and number) for the same log,
 options and mapping, the same files when asked for them, and the program's exit-2 line for
-every bad-log case of its own suite (tests/fit/test_fit_cli.cpp) and for bad options."""
+every bad-log case of its own suite (tests/cli/test_fit.cpp) and for bad options."""
 
 import json
 
@@ -9,7 +9,7 @@ import pytest
 import wallpush
 from conftest import SCENARIOS, run_cli
 
-# A 20 s identification log (1 kHz) of the rigid plant, as tests/fit/test_fit_cli.cpp makes it.
+# A 20 s identification log (1 kHz) of the rigid plant, as tests/cli/test_fit.cpp makes it.
 LOG_SECONDS = "20"
 
 
@@ -61,7 +61,7 @@ def test_the_default_discretisation_is_zoh(logs):
     # Nothing passed is discretisation="zoh" (the same dict: the default is used, not only
     # recorded); on this Euler log it is the wrong filter pair, whose roll inertia is below the
     # euler fit's by the half-sample bias (noise-free -1.28 % of the truth, tests/fit
-    # test_inertia_fit.cpp). Measured on this 20 s log (the one tests/fit/test_fit_cli.cpp
+    # test_inertia_fit.cpp). Measured on this 20 s log (the one tests/cli/test_fit.cpp
     # makes): -1.54 %.
     log = logs / "log.csv"
     by_default = wallpush.fit(log)
@@ -94,7 +94,7 @@ def rows(n):
     return "".join(f"{k * 0.001:f},0,0.48,0,0,15.5,0,0,0,7.2,0,0\n" for k in range(n))
 
 
-# The bad logs of the program's suite (tests/fit/test_fit_cli.cpp BadLogsExitWith2...): the file
+# The bad logs of the program's suite (tests/cli/test_fit.cpp BadLogsExitWith2...): the file
 # written, the program's arguments, the key named.
 BAD_LOGS = [
     ("missing column", {"missing.csv": "t,roll,pitch\n0,0,0\n"}, "missing.csv", None, "contact_yaw"),

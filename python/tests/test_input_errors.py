@@ -79,7 +79,7 @@ def test_a_missing_file_and_an_unconvertible_value(wallpush_exe, tmp_path):
     assert e.value.key == "setpoints.force"
 
 
-# The scenario cases of the program's own suite (tests/core/test_cli_errors.cpp), each a file.
+# The scenario cases of the program's own suite (tests/cli/test_errors.cpp), each a file.
 CLI_SUITE = [
     ("yaml syntax", "duration: 1\nsetpoints:\n  force: [1, 2\n"),
     ("unknown key", "duration: 1\ncontroller:\n  type: contact\n  rte: 50\n"),
@@ -100,7 +100,7 @@ CLI_SUITE = [
 
 
 def test_a_file_without_a_final_line_break_runs_in_both(wallpush_exe, tmp_path):
-    # YAML without its last line break is read (issue 15 point 7), by the program and the package.
+    # YAML without its last line break is read, by the program and the package.
     path = tmp_path / "s.yaml"
     path.write_text("duration: 0.1\noutput:\n  rate: 0")
     out = run_cli(wallpush_exe, "run", path, "-o", tmp_path / "out", "--no-plots", "-q")

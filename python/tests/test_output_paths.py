@@ -38,8 +38,8 @@ def test_fit_refuses_a_vehicle_file_inside_out(wallpush_exe, tmp_path):
     cli = run_cli(wallpush_exe, *args)
     assert (cli.returncode, cli.stderr) == (2, f"wallpush: error: {e.value}\n")
     assert os.listdir(tmp_path) == []  # neither the folder nor a temporary one
-    # Over an earlier result: refused before the fit, the result left byte for byte (before the
-    # check the folder was replaced and the vehicle file's rename failed: a RuntimeError).
+    # Over an earlier result: refused before the fit, the result left byte for byte (else the
+    # folder would be replaced and the vehicle file's rename fail: a RuntimeError).
     first = wallpush.fit(None, map=MAPPING, out=out, no_plots=True)
     before = contents(out)
     assert "fit.json" in before and first["converged"]
@@ -77,7 +77,7 @@ def test_merge_refuses_parts_inside_out_and_keeps_them(wallpush_exe, tmp_path):
         with pytest.raises(wallpush.InputError) as e:
             wallpush.merge(given, out=out, plots=False)
         assert e.value.key == "parts" and f"'{given[-1]}' " in str(e.value)
-    assert contents(out) == before  # the parts kept (before the check: deleted), the results unchanged
+    assert contents(out) == before  # the parts kept (not deleted with OUT), the results unchanged
     assert sorted(os.listdir(tmp_path)) == ["m", "small.yaml"]
     # Moved out of it, the same parts merge onto it: the unsharded sweep's runs.
     for p in parts:

@@ -13,7 +13,7 @@ import pytest
 import wallpush
 from conftest import run_cli
 
-# tests/study/test_cli.cpp's small rigid-plant sweep: a grid (4 forces x 2 controller rates, 5
+# tests/cli/test_sweep.cpp's small rigid-plant sweep: a grid (4 forces x 2 controller rates, 5
 # seeds each, under the report's disturbance) and a boundary search on the force.
 SWEEP = """name: small
 scenario:
@@ -112,7 +112,7 @@ def test_the_same_frames_for_one_and_two_threads_and_for_a_dict(tmp_path, sweep_
     assert not np.array_equal(other["runs"]["max_abs_contact_yaw"], one["runs"]["max_abs_contact_yaw"])
 
 
-# The bad sweep files of the program's suite (tests/study/test_cli.cpp
+# The bad sweep files of the program's suite (tests/cli/test_sweep.cpp
 # BadSweepFilesExitTwoWithOneClearLine) and a bad key: the file text, the key named.
 BAD = [
     ("misspelt axis key", "scenario: {duration: 1}\naxes:\n  - {key: setpoints.forse, values: [1, 2]}\n", "axes[0].key"),

@@ -1,9 +1,9 @@
-"""wallpush from Python: scenarios, runs, controllers, fits and sweeps of the C++ simulator (issue 14).
+"""wallpush from Python: scenarios, runs, controllers, fits and sweeps of the C++ simulator.
 
 Units are SI throughout (s, m, kg, N, N m) and angles are in radians, as in the C++ core and
-the scenario files (README "Scenario reference"). The C++ loop runs with the GIL released, so
-runs in several Python threads proceed in parallel; Ctrl-C (SIGINT) stops a run promptly with
-KeyboardInterrupt.
+the scenario files (docs/reference/scenario.md; the package: docs/reference/python.md). The
+C++ loop runs with the GIL released, so runs in several Python threads proceed in parallel;
+Ctrl-C (SIGINT) stops a run promptly with KeyboardInterrupt.
 
     import wallpush
     r = wallpush.run("scenarios/report-step-response.yaml", seed=3)
@@ -119,14 +119,14 @@ def run(scenario, seed=None, controller=None, output_rate=None, sets=None, lab_l
     return Result(summary, names, columns)
 
 
-def design(vehicle=None, force_range=(2, 15), Q=None, R=None, model="report"):
+def design(vehicle=None, force_range=None, Q=None, R=None, model=None):
     """The contact-yaw LQR design (report sections 4.2 and 5.1), as `wallpush design --json`.
 
     vehicle: None (the report's), a vehicle file, a built-in name or a dict of vehicle keys;
-    force_range: (LO, HI) in N whose pitch extremes are averaged (eq. 12); Q, R: the diagonals of
-    the weights of x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s] (default 1 0 1 0) and
-    u = [tau_phi, tau_psi] N m (default 1 5); model: "report" (eq. 17) or a plant that linearises
-    itself ("multibody"). Returns a dict: A, B, Q, R, K, N as 2-D NumPy arrays,
+    force_range: (LO, HI) in N whose pitch extremes are averaged (eq. 12; default 2 15); Q, R: the
+    diagonals of the weights of x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s] (default 1 0 1 0)
+    and u = [tau_phi, tau_psi] N m (default 1 5); model: "report" (eq. 17, the default) or a plant
+    that linearises itself ("multibody"). The defaults are the library's (`wallpush design`'s). Returns a dict: A, B, Q, R, K, N as 2-D NumPy arrays,
     closed_loop_poles as a complex NumPy array (1/s), theta_bar (rad), thrust (N), and the JSON's
     riccati_residual, model, vehicle and units. Bad inputs raise InputError naming the
     program's option (--force-range, --Q, --R, --model).
@@ -144,9 +144,11 @@ def design(vehicle=None, force_range=(2, 15), Q=None, R=None, model="report"):
             w = np.diag(w)
         return [float(x) for x in np.ravel(w)]
 
-    q = diagonal(Q, [1.0, 0.0, 1.0, 0.0], "Q")
-    r = diagonal(R, [1.0, 5.0], "R")
-    lo, hi = force_range
+    defaults = _wallpush.design_defaults()
+    q = diagonal(Q, defaults["Q"], "Q")
+    r = diagonal(R, defaults["R"], "R")
+    lo, hi = defaults["force_range"] if force_range is None else force_range
+    model = defaults["model"] if model is None else model
     d = _wallpush.design(vehicle, (float(lo), float(hi)), q, r, model)
     for key in ("A", "B", "Q", "R", "K", "N"):
         d[key] = np.array(d[key], dtype=np.float64)

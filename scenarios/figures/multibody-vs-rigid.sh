@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# scenarios/figures/multibody-vs-rigid.sh: makes multibody-vs-rigid.png (issue 12, point 3):
+# scenarios/figures/multibody-vs-rigid.sh: makes multibody-vs-rigid.png:
 # contact yaw (rad) and lateral force (N) of the 0.08 rad contact-yaw step at 0.4 s under the
 # report's gains, rigid plant (the report's model) against the exact multibody plant, at 2, 6
 # and 15 N (report-step-response.yaml, RK4, 4 s, rows at 1 kHz). Usage, from the top folder:
-#   bash scenarios/figures/multibody-vs-rigid.sh [build/src/app/wallpush]
+#   bash scenarios/figures/multibody-vs-rigid.sh [build/app/wallpush]
 set -euo pipefail
-exe=${1:-build/src/app/wallpush}
+exe=${1:-build/app/wallpush}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 for force in 2 6 15; do

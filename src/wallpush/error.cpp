@@ -54,4 +54,11 @@ InputError::InputError(std::string file, int line, std::string key, std::string 
       problem_(std::move(problem)),
       line_(line) {}
 
+std::string format_number(double v, int significant) {
+  std::ostringstream o;
+  o.precision(significant);
+  o << v;
+  return o.str();
+}
+
 }  // namespace wallpush

@@ -38,4 +38,7 @@ inline constexpr const char* kTruncatedFileProblem =
 std::string format_input_error(const std::string& file, int line, const std::string& key,
                                const std::string& problem);
 
+/// A number for messages and notes, with `significant` digits (6 by default).
+std::string format_number(double v, int significant = 6);
+
 }  // namespace wallpush

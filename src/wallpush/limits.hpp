@@ -2,7 +2,7 @@
 // valid but huge input is refused up front with a message naming the limit instead of ending
 // in an out-of-memory kill: the size of YAML inputs and of one CSV record, and the memory
 // budget that the fit (lab logs) and the sweep engine (per-run records) check their estimates
-// against (README "Faults and limits").
+// against (docs/reference/cli.md, "Faults and limits").
 #pragma once
 
 #include <cstdint>

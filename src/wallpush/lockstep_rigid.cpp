@@ -2,7 +2,7 @@
 // report's model, rigid_model.hpp, instantiated on this file's Lane), compiled for the
 // instruction set WALLPUSH_KERNEL_ARCH (rigid_lockstep in lockstep.cpp calls it). Plain-data
 // headers only: no library type is instantiated here.
-#include "wallpush/lockstep_batch.hpp"
+#include "wallpush/detail/lockstep_batch.hpp"
 #include "wallpush/rigid_model.hpp"
 
 namespace wallpush::kernel {

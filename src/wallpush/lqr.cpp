@@ -16,18 +16,9 @@
 // Checks:      PBH stabilisability rank [A - l I, B] = n and detectability
 //              rank [A - l I; Q^{1/2}] = n for eigenvalues l of A with Re(l) >= -1e-9;
 //              Hamiltonian eigenvalues with |Re| <= 1e-10 ||H||_F mean no stabilising solution.
-// GCC 12 reports false -Wmaybe-uninitialized inside Eigen 3.4's selfadjoint/triangular
-// matrix-vector kernels when Eigen is included with -I instead of -isystem.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include "wallpush/lqr.hpp"
 
 #include <Eigen/Eigenvalues>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// wallpush/mixer.hpp: the X-quadrotor mixer and motor saturation (issue: actuators).
+// wallpush/mixer.hpp: the X-quadrotor mixer and motor saturation.
 //
 // Motors at (+-a, +-a) in the body frame, a = l_arm / sqrt(2), numbered
 //   0: front-right (+a,-a), spin s=+1     1: rear-left (-a,+a), s=+1

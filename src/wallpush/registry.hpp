@@ -2,7 +2,7 @@
 // controller) registers its name, the parser of its own YAML keys and its factory; the scenario
 // parser knows only the common keys and hands every other key to the module the scenario names.
 // The core registers its own modules (the rigid plant; the contact, contact-rate and baseline
-// controllers); a program registers the others with one line each (src/app/modules.cpp).
+// controllers); a program registers the others with one line each (modules/wallpush/modules/modules.cpp).
 //
 // Parsed options are held type-erased in the Scenario (std::any) and read back by the module
 // with options_of<T>. See ARCHITECTURE.md "Adding a plant or a controller".
@@ -44,8 +44,10 @@ struct PlantModule {
   std::function<std::any(const MapReader& root, Scenario& s)> parse;
   /// Runs the scenario on this plant (controller: a caller's own, else the scenario's).
   std::function<RunSummary(const Scenario& s, SampleSink* sink, Controller* controller)> run;
-  /// Number of plant-specific time-series columns (after common_columns()).
-  std::size_t extra_columns = 0;
+  /// The plant's time-series columns after common_columns() (its kExtraColumns) and its summary
+  /// metrics (its Metrics::kOutputs): name, unit and role of each (plant_outputs.hpp).
+  std::span<const OutputSpec> columns;
+  std::span<const OutputSpec> metrics;
   /// Extra plots drawn after the standard ones (may be empty).
   std::function<std::vector<PlotSpec>(const Scenario& s)> plots;
   /// Smallest static friction coefficient over the run, for the sweep's analytic bounds; empty:

@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "wallpush/integrator.hpp"
+#include "wallpush/plant_outputs.hpp"
 #include "wallpush/rigid_model.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
@@ -29,7 +30,7 @@ class RigidPlant {
  public:
   using State = RigidState;
   /// Names of the plant-specific time-series columns (none for the rigid plant).
-  static constexpr std::array<const char*, 0> kExtraColumns{};
+  static constexpr std::array<OutputSpec, 0> kExtraColumns{};
 
   RigidPlant(const VehicleParams& vehicle, Integrator integrator);
 

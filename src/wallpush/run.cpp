@@ -29,7 +29,7 @@ PlantModule rigid_plant_module() {
   m.name = "rigid";
   m.description = "the report's rigid model (eqs. 1-18): arm rigidly attached at the contact point";
   m.run = run_rigid;
-  m.extra_columns = RigidPlant::kExtraColumns.size();
+  m.columns = RigidPlant::kExtraColumns;
   m.contact_yaw_linearisation = contact_yaw_model;  // eq. 17: `lqr.model: report`
   m.lockstep = rigid_lockstep;
   return m;
@@ -71,7 +71,7 @@ nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const Contac
   j["wall_time_s"] = r.wall_time_s;
   j["steps_per_second"] = r.wall_time_s > 0 ? static_cast<double>(r.steps) / r.wall_time_s : 0.0;
   j["seed"] = s.seed;
-  for (const auto& [k, v] : r.plant_metrics) j[k] = v;
+  for (const PlantMetric& m : r.plant_metrics) j[std::string(m.spec.name)] = m.value;
   j["design"] = {{"theta_bar", d.theta_bar}, {"thrust", d.thrust}, {"K", matrix_json(d.K)}, {"N", matrix_json(d.N)},
                  {"model", d.model_source}};
   j["units"] = "SI: s, rad, rad/s, N, N m; *_fraction in [0, 1]";

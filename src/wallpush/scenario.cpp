@@ -18,13 +18,6 @@ std::string num(double v) { return format_number(v); }
 
 }  // namespace
 
-std::string format_number(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
-
 Schedule read_schedule(const MapReader& r, const std::string& key, double fallback, double lo, double hi) {
   if (!r.has(key)) {
     r.node(key);
@@ -402,6 +395,7 @@ ContactYawDesign resolve_gains(Scenario& s) {
   cc.gains.K = d.K;
   cc.gains.N = d.N;
   cc.gains_resolved = true;
+  cc.resolved_design = d;
   if (const ControllerModule* m = find_controller(cc.type); m && m->check_gains) m->check_gains(s);
   return d;
 }

@@ -1,8 +1,8 @@
 // wallpush/scenario.hpp: a scenario file as plain parameters, parsed strictly and validated
 // once (unknown keys, wrong types and out-of-range values are InputErrors naming file, line
 // and key). The core parses the common keys; the plant's and the controller's own keys are
-// parsed by their registered modules (registry.hpp) into type-erased options. See README
-// "Scenario reference" for every key, its unit and default.
+// parsed by their registered modules (registry.hpp) into type-erased options. See
+// docs/reference/scenario.md for every key, its unit and default.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,6 +33,9 @@ struct ControllerConfig {
   std::optional<Eigen::Matrix2d> N;              ///< given setpoint scaling (else eq. 25)
   ContactGains gains;            ///< pitch and altitude gains; K, N filled by resolve_gains
   bool gains_resolved = false;   ///< resolve_gains has filled K and N (parse_scenario calls it)
+  /// The design resolve_gains solved (or took from K): what summary.json and `design` report,
+  /// kept so that the Riccati equation is solved once per scenario.
+  std::optional<ContactYawDesign> resolved_design;
   bool model_mismatch = false;   ///< true when `model:` gave the controller its own vehicle
   VehicleParams model;           ///< the controller's idea of the vehicle (defaults to the plant's)
   std::any options;              ///< the controller module's own options (empty: its defaults)
@@ -92,7 +95,8 @@ YAML::Node load_scenario_tree(const std::string& path, const std::vector<std::st
 Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const std::string& base_dir);
 
 /// Designs (or takes the given) contact-yaw gains; throws InputError naming `controller.lqr`
-/// when the Riccati solve fails. Returns the design (K, N filled into the scenario's gains).
+/// when the Riccati solve fails. Returns the design (K, N filled into the scenario's gains, the
+/// design kept in controller.resolved_design).
 /// parse_scenario and load_scenario call it, so a parsed scenario never holds unset gains; call
 /// it again after changing a parsed scenario's vehicle, controller model or lqr inputs.
 ContactYawDesign resolve_gains(Scenario& s);
@@ -111,8 +115,6 @@ void read_wall_friction(const MapReader& root, Schedule& mu_static, Schedule& mu
 /// The vehicle's identified friction coefficients (`vehicle.friction`) as constant schedules,
 /// when it gives them; otherwise the arguments keep their defaults.
 void vehicle_wall_friction(const VehicleParams& v, Schedule& mu_static, Schedule& mu_kinetic);
-/// A number for messages (6 significant digits).
-std::string format_number(double v);
 
 /// The timeseries.csv names accepted under `initial:`, in RigidState order.
 const std::vector<std::string>& state_names();

@@ -10,7 +10,7 @@
 //   every n_o steps a row goes to the sink (state, delivered command, wall force, setpoints,
 //   plant-specific columns); the row at the end of the run is the one a longer run writes at
 //   that time (a controller update due then is made for it), so a run's rows are a prefix of
-//   a longer run's, byte for byte (tests/core/test_long_runs.cpp).
+//   a longer run's, byte for byte (tests/cli/test_long_runs.cpp).
 // Numerical faults: a non-finite controller output, wall force or plant state ends the run at
 // the step it appears (stable = false, RunSummary::failure names the quantity, the time and the
 // source); so does a controller that throws. The row of that step is not written, nor any
@@ -21,9 +21,11 @@
 //   Measurement measure(const State&) const;   WallForce wall_force(const State&, const Command&) const;
 //   static bool finite(const State&);   MonitoredAngles angles(const State&) const;
 //   optionally  static std::string first_non_finite(const State&)  (the quantity's name, "" if none)
-//   kExtraColumns;   void extra_values(const State&, std::span<double>) const;
-//   optionally  struct Metrics { void observe(const Plant&, const State&, double t, double h);
-//                                void write(std::vector<std::pair<std::string,double>>&) const; };
+//   kExtraColumns (a std::array of OutputSpec: name, unit, role; plant_outputs.hpp);
+//   void extra_values(const State&, std::span<double>) const;
+//   optionally  struct Metrics { static constexpr std::array<OutputSpec, K> kOutputs;
+//                                void observe(const Plant&, const State&, double t, double h);
+//                                void write(std::vector<PlantMetric>&) const; };  (kOutputs' order)
 //   optionally  struct StepCache;  MonitoredAngles angles(const State&, StepCache&) const;
 //               State step(const State&, const Command&, const AngularDisturbance&, double h, const StepCache&) const;
 //               (angles() of the current state fills the cache; the next step's first stage, at that state,
@@ -48,6 +50,7 @@
 #include "wallpush/disturbance.hpp"
 #include "wallpush/divergence.hpp"
 #include "wallpush/mixer.hpp"
+#include "wallpush/plant_outputs.hpp"
 #include "wallpush/schedule.hpp"
 #include "wallpush/types.hpp"
 
@@ -95,6 +98,9 @@ struct RunFailure {
 class SampleSink {
  public:
   virtual ~SampleSink() = default;
+  /// Called once before columns() with the plant's extra columns (the last names columns() gets):
+  /// their units and roles (plant_outputs.hpp), for sinks that treat outputs by role.
+  virtual void plant_columns(std::span<const OutputSpec> extra) { (void)extra; }
   /// Called once before the first row with the column names.
   virtual void columns(const std::vector<std::string>& names) = 0;
   /// One row, in the order of columns().
@@ -118,15 +124,22 @@ struct RunSummary {
   std::int64_t steps = 0, controller_updates = 0, saturated_updates = 0;
   double simulated_time = 0;  ///< s
   double wall_time_s = 0;     ///< s
-  std::vector<std::pair<std::string, double>> plant_metrics;  ///< plant-specific (e.g. slip)
+  std::vector<PlantMetric> plant_metrics;  ///< the plant's own (Metrics::kOutputs), e.g. slip
 };
+
+/// The plant metric with that role (RunSummary::plant_metrics), or nullptr.
+inline const PlantMetric* find_metric(const RunSummary& s, OutputRole role) {
+  for (const PlantMetric& m : s.plant_metrics)
+    if (m.spec.role == role) return &m;
+  return nullptr;
+}
 
 /// Metrics accumulator of plant P: P::Metrics when the plant defines one, else nothing.
 template <class P>
 struct PlantMetricsOf {
   struct None {
     void observe(const P&, const typename P::State&, double, double) {}
-    void write(std::vector<std::pair<std::string, double>>&) const {}
+    void write(std::vector<PlantMetric>&) const {}
   };
   using type = None;
 };
@@ -198,7 +211,8 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   std::vector<double> row;
   if (sink) {
     auto names = common_columns();
-    for (const char* c : P::kExtraColumns) names.emplace_back(c);
+    for (const OutputSpec& c : P::kExtraColumns) names.emplace_back(c.name);
+    sink->plant_columns(P::kExtraColumns);
     sink->columns(names);
     row.resize(names.size());
   }
@@ -242,7 +256,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     for (std::size_t c = 0; c < row.size(); ++c)
       if (!std::isfinite(row[c])) {
         const auto common = common_columns();
-        return c < common.size() ? common[c] : std::string(P::kExtraColumns[c - common.size()]);
+        return c < common.size() ? common[c] : std::string(P::kExtraColumns[c - common.size()].name);
       }
     sink->row(row);
     return "";

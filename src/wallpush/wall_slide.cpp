@@ -17,7 +17,7 @@ namespace {
 double tilt_of(const Measurement& y) { return std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1); }
 }  // namespace
 
-void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical) {
+void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical, std::string_view no_height) {
   if (!root.has("wall_slide")) {
     root.node("wall_slide");
     return;
@@ -36,7 +36,7 @@ void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical) {
   if (!vertical) {  // W7-W8 and W10 act on the tip's height, which the planar plant has not
     for (const char* key : {"vertical_kp", "vertical_kd", "max_contact_pitch", "contact_pitch_kp", "contact_pitch_kd",
                             "step_gain", "step_offset", "max_step_tilt", "step_tolerance"})
-      if (w.has(key)) w.fail(key, "is only for plant spring3d (the planar plant has no height)");
+      if (w.has(key)) w.fail(key, "is only for a plant whose tip moves up and down the wall (" + std::string(no_height) + ")");
     w.finish();
     return;
   }

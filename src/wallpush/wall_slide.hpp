@@ -58,6 +58,8 @@
 // false; their keys are refused) and W1-W6, with Theta = Theta' = 0, are section 10.1's controller.
 #pragma once
 
+#include <string_view>
+
 #include <memory>
 
 #include "wallpush/controller.hpp"
@@ -95,8 +97,9 @@ struct WallSlideConfig {
 
 /// Reads the optional `wall_slide:` block of a plant's keys into `cfg` (enabled when present),
 /// or marks it read; bad values throw InputError naming the key. `vertical`: the plant has the
-/// wall's height (spring3d); when false (spring2d) the W7-W8 and W10 keys are refused.
-void read_wall_slide(const MapReader& root, WallSlideConfig& cfg, bool vertical);
+/// wall's height (spring3d); when false (spring2d) the W7-W8 and W10 keys are refused, the
+/// message ending with the plant's `no_height` (why, and where to turn).
+void read_wall_slide(const MapReader& root, WallSlideConfig& cfg, bool vertical, std::string_view no_height = {});
 
 /// The wall-slide controller around the scenario's controller when `cfg` is enabled, else null
 /// (the run then makes the scenario's own). `brake`: the plant's mu_s(t); `vertical`: the plant

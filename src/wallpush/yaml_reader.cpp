@@ -180,7 +180,7 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
   if (!in) throw InputError(path, 0, "", "cannot be read");
   try {
-    // A last line without a line break is accepted (issue 15, point 7): a YAML file cut at a
+    // A last line without a line break is accepted: a YAML file cut at a
     // line end cannot be told from a complete one anyway, and editors write such files.
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {

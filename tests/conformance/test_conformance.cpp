@@ -1,6 +1,6 @@
 // tests/conformance/test_conformance.cpp: every registered plant x every registered controller
-// (issue 11, point 8) runs the same checks through the built program, started with an argument
-// vector (run_cli of tests/core/cli_util.hpp, no shell):
+// runs the same checks through the built program, started with an argument
+// vector (run_cli of tests/support/cli_util.hpp, no shell):
 //   Holds5N          the report's vehicle pushes 5 N for 20 s under the report's disturbance
 //                    (20 dBW on every axis, motors limited): a controller registered as holding
 //                    contact stays stable with the mean normal force within 2 % of 5 N and
@@ -25,7 +25,7 @@
 #include <utility>
 #include <vector>
 
-#include "modules.hpp"
+#include "wallpush/modules/modules.hpp"
 #include "cli_util.hpp"
 #include "wallpush/registry.hpp"
 
@@ -38,7 +38,7 @@ namespace test = wallpush::test;
 using Pair = std::pair<std::string, std::string>;
 
 std::vector<Pair> every_pair() {
-  wallpush::app::register_modules();
+  wallpush::modules::register_modules();
   std::vector<Pair> v;
   for (const auto& p : wallpush::registered_plants())
     for (const auto& c : wallpush::registered_controllers()) v.emplace_back(p.name, c.name);

@@ -141,7 +141,7 @@ TEST(BaselineController, PushesWithTheForceSetpointAtRest) {
 }
 
 TEST(ContactController, NoPathRunsOnUnsetGains) {
-  // Issue 11, point 2. A parsed scenario has its gains resolved (the design of its vehicle);
+  // A parsed scenario has its gains resolved (the design of its vehicle);
   // gains never designed nor given are NaN and refused by the controller and by make_controller.
   const Scenario parsed = load_scenario(std::string(WALLPUSH_SCENARIOS) + "/report-step-response.yaml");
   EXPECT_TRUE(parsed.controller.gains_resolved);

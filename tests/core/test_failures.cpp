@@ -86,7 +86,7 @@ namespace {
 /// The rigid plant with one extra time-series column that turns NaN from t_bad on while the
 /// state stays finite: a value no state check sees.
 struct NaNColumnPlant : RigidPlant {
-  static constexpr std::array<const char*, 1> kExtraColumns{"probe"};
+  static constexpr std::array<OutputSpec, 1> kExtraColumns{{{"probe", "1"}}};
   double t_bad;
   NaNColumnPlant(double tb) : RigidPlant(VehicleParams{}, Integrator::euler), t_bad(tb) {}
   mutable double t = 0;

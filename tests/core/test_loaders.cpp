@@ -57,8 +57,8 @@ TEST(ScenarioLoader, VehicleNameTooLongForTheFileSystemIsNotAFile) {
 }
 
 TEST(VehicleLoader, DerivedInertiaThatUnderflowsIsRejected) {
-  // Fuzz finding: arm_length 2.3e-320 m (positive, so valid) gave roll, pitch and yaw inertias
-  // of exactly 0 kg m^2, then 1/I in the model: the vehicle was accepted.
+  // arm_length 2.3e-320 m (positive, so valid) gives roll, pitch and yaw inertias of exactly
+  // 0 kg m^2, then 1/I in the model: such a vehicle must be refused.
   const YamlOrigin origin{"v.yaml", {}};
   const auto parse = [&](const std::string& text) {
     return parse_scenario(load_yaml_text("vehicle:\n" + text, "text"), origin, "");

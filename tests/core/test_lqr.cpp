@@ -1,4 +1,4 @@
-// tests/test_lqr.cpp: CARE / LQR solver: known answers, random systems, refusals.
+// tests/core/test_lqr.cpp: CARE / LQR solver: known answers, random systems, refusals.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,18 +9,9 @@
 #include <random>
 #include <string>
 
-// GCC 12 reports false -Wmaybe-uninitialized inside Eigen 3.4's selfadjoint/triangular
-// matrix-vector kernels when Eigen is included with -I instead of -isystem.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include "wallpush/lqr.hpp"
 
 #include <Eigen/Eigenvalues>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;

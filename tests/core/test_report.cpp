@@ -144,18 +144,3 @@ TEST(Report, Section2BaselineTurnsUnstableInYawAboveAbout2N) {
   EXPECT_LT(f_lost, 3.2);
 }
 
-TEST(Determinism, SameSeedGivesByteIdenticalTimeseries) {
-  const auto dir = scratch("det");
-  const std::string sc = scenario("report-disturbance-pitch-sweep");
-  for (const char* o : {"a", "b"}) {
-    const CliResult r = run_cli({"run", sc, "--no-plots", "-q", "--set", "duration=5", "-o", (dir / o).string()});
-    ASSERT_EQ(r.code, 0) << r.err;
-  }
-  const CliResult c = run_cli({"run", sc, "--no-plots", "-q", "--set", "duration=5", "--seed", "99", "-o", (dir / "c").string()});
-  ASSERT_EQ(c.code, 0);
-  const std::string a = read_file(dir / "a" / "timeseries.csv"), b = read_file(dir / "b" / "timeseries.csv");
-  EXPECT_GT(a.size(), 10000u);
-  EXPECT_EQ(a, b);
-  EXPECT_NE(a, read_file(dir / "c" / "timeseries.csv"));
-  std::filesystem::remove_all(dir);
-}

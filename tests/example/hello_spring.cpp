@@ -1,14 +1,18 @@
 // tests/example/hello_spring.cpp: a scenario run on a module's plant from an installed wallpush
-// (find_package(wallpush REQUIRED COMPONENTS sim2d multibody spring3d fit study)), and a test. Loads the
+// (find_package(wallpush REQUIRED COMPONENTS sim2d multibody spring3d logs sensors fit study modules)),
+// and a test. Loads the
 // scenario given as argument 1 (spring-step-response.yaml) with the overrides that follow (e.g.
 // duration=3) and runs it on the Box2D spring plant, on the exact multibody plant and on the 3-D
 // spring plant, each registered the way a program registers a module (one line); exits 0 when
 // every run is stable and its mean wall force is within 2 % of the force setpoint.
-#include <wallpush/multibody/multibody_plant.hpp>
-#include <wallpush/registry.hpp>
-#include <wallpush/scenario.hpp>
-#include <wallpush/sim2d/spring_plant.hpp>
-#include <wallpush/spring3d/spring3d_plant.hpp>
+#include <wallpush/fit.hpp>  // the umbrella headers of the installed components
+#include <wallpush/logs.hpp>
+#include <wallpush/multibody.hpp>
+#include <wallpush/sensors.hpp>
+#include <wallpush/sim2d.hpp>
+#include <wallpush/spring3d.hpp>
+#include <wallpush/study.hpp>
+#include <wallpush/wallpush.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -14,6 +14,14 @@
 
 #include "wallpush/error.hpp"
 
+namespace wallpush::logs {}     // the fit's and the logs' tests use both
+namespace wallpush::sensors {}
+
+namespace wallpush::fit {
+using namespace wallpush::logs;     // the lab log the fit reads
+using namespace wallpush::sensors;  // the simulator's lab logs
+}  // namespace wallpush::fit
+
 namespace wallpush::fit::test {
 
 /// A fresh folder under the system temp dir, removed at the end of the test (`tag` tells apart
@@ -58,9 +66,9 @@ InputError expect_input_error(F&& f) {
 }  // namespace wallpush::fit::test
 
 #include "wallpush/fit/inertia_fit.hpp"
-#include "wallpush/fit/lab_log_writer.hpp"
-#include "wallpush/fit/log.hpp"
-#include "wallpush/fit/streams.hpp"
+#include "wallpush/sensors/lab_log_writer.hpp"
+#include "wallpush/logs/log.hpp"
+#include "wallpush/logs/streams.hpp"
 #include "wallpush/run.hpp"
 #include "wallpush/scenario.hpp"
 #include "wallpush/sim2d/spring_plant.hpp"

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "wallpush/fit/log.hpp"
+#include "wallpush/logs/log.hpp"
 #include "wallpush/fit/parameters.hpp"
 
 namespace wallpush::fit::test {
@@ -15,11 +15,11 @@ namespace wallpush::fit::test {
 /// A 1 kHz log of a pushing end-effector: the lateral force ramps while it sticks, breaks away
 /// at mu_s F_n, slides at ~5 cm/s against mu_k F_n for 0.3 s, sticks again. Sensor noise on the
 /// forces (N) and the slip velocity (m/s); `spikes` is the share of 20 N force outliers.
-inline Log stick_slip_log(double mu_s, double mu_k, int cycles, std::uint64_t seed, double spikes = 0, bool slip = true) {
+inline logs::Log stick_slip_log(double mu_s, double mu_k, int cycles, std::uint64_t seed, double spikes = 0, bool slip = true) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0, 1);
   std::uniform_real_distribution<double> u01(0, 1);
-  Log log;
+  logs::Log log;
   log.source = "synthetic";
   std::vector<double> fn, fl, v;
   double t = 0, dir = 1;
@@ -59,11 +59,11 @@ inline Log stick_slip_log(double mu_s, double mu_k, int cycles, std::uint64_t se
 /// 0 = +y, pi/2 = up), to mu_s F_n, then slides along it at up to 5 cm/s against mu_k F_n
 /// (the force on the wall along the slip); columns force_lateral/_vertical and
 /// ee_slip_velocity_y/_z (and the speed ee_slip_velocity), noise as stick_slip_log's.
-inline Log stick_slip_plane_log(double mu_s, double mu_k, const std::vector<double>& angles, int cycles, std::uint64_t seed) {
+inline logs::Log stick_slip_plane_log(double mu_s, double mu_k, const std::vector<double>& angles, int cycles, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0, 1);
   std::uniform_real_distribution<double> u01(0, 1);
-  Log log;
+  logs::Log log;
   log.source = "synthetic plane";
   std::vector<double> fn, fy, fz, vy, vz, sp;
   double t = 0;

@@ -17,8 +17,8 @@
 //   figures cannot go stale). Each parameter is checked on its own; the four of one experiment
 //   all pass with probability >= 1 - 4 x 0.0091 = 0.963 when calibrated. The seeds are fixed, so
 //   a run's outcome is reproducible (no flaky retries): the probabilities are over the seed set.
-//   What the experiments found and fixed on the way: the comment above expect_calibrated.
-// Run time (Release, this 2-core host, measured as user CPU per seed): rigid 0.36 s, spring
+//   Why the intervals are built as they are: the comment above expect_calibrated.
+// Run time (Release, user CPU per seed): rigid 0.36 s, spring
 // inertias 0.75 s, spring friction 0.19 s, multibody (two fits) 0.76 s, synthetic 0.01 s: about
 // 12 CPU minutes for the label, the experiments are separate ctest tests (ctest -j2 runs them side
 // by side).
@@ -65,7 +65,7 @@ int threshold(int n, double level = 0.95) {
 }
 
 TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
-  // (B1) against independent values (scipy.stats.binom.sf): the old criterion, 17 of 20, and
+  // (B1) against independent values (scipy.stats.binom.sf): a 17-of-20 criterion and
   // the plan of the file header.
   EXPECT_NEAR(binomial_at_least(17, 20, 0.95), 0.984098, 1e-6);
   EXPECT_NEAR(binomial_at_least(17, 20, 0.85), 0.647725, 1e-6);
@@ -80,36 +80,36 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
   for (int n = 20; n < kSeeds; ++n) EXPECT_LT(1 - binomial_at_least(threshold(n), n, 0.90), 0.9) << n;
 }
 
-/// What these experiments found and fixed, in turn (every interval now passes the 95 % rule):
-/// 1. A bias low (rigid plant, 346 seeds: contact pitch -0.24 sd, pitch -0.17, contact yaw -0.16,
-///    roll -0.43) from the filter pair's discretisation: it took the log for a continuous plant
-///    with held accelerations while the plants integrate explicit Euler, off by half a sample
-///    (inertia_fit.hpp D0-D2; test_inertia_fit.cpp TheFilterPairMatchesThePlantsDiscretisation).
-///    With the Euler filter the mean errors were -0.08 to +0.03 sd; rigid roll 332, pitch 327,
-///    contact yaw 327, but contact pitch 317 (spread 1.10 x the reported std); the spring plant's
-///    pitch 314, contact pitch 320.
-/// 2. The spread. Not serial correlation S misses (0.25, 1 and 5 s blocks gave the same std within
-///    3 %), not the weight matrix (the report's fit is just identified), not sensor noise (without
-///    it the spread was the same; without the disturbance it was gone). Over 1038 noise-free seeds
-///    -+ 1.96 std held contact pitch 92.9 %, pitch 93.5 %: the excitation comes in bursts (setpoint
-///    steps), so a parameter's information sits in 25 to 45 of the 120 blocks, its variance
-///    estimate has that few degrees of freedom and the blocks that carry it have leverage. The
-///    intervals are now Student's t with the effective degrees of freedom and the std at least the
-///    block jackknife's (gmm.hpp T1-T3, J1-J2). These 346 seeds: rigid roll 335, pitch 330, contact
-///    yaw 331, contact pitch 321 (92.8 %); spring roll 337, pitch 320 (92.5 %), contact yaw 333,
-///    contact pitch 321 (92.8 %): all pass, the lowest three narrowly (their errors still spread
-///    1.04-1.08 x the mean reported std).
-/// 3. The exact model on the multibody plant (32 moments for 3 inertias, 120 blocks): roll 318,
-///    pitch 311, yaw 306 with the t intervals (mean errors -0.27, +0.18, -0.04 sd, spread 1.08,
-///    1.19, 1.22 x the reported std, then the largest of Ceres', a block bootstrap's that held the
-///    first step and a jackknife's that held the weight): the many-moments problem of the
+/// Why the intervals are built as they are (hits out of these 346 seeds):
+/// 1. The filter pair follows the plants' explicit Euler (inertia_fit.hpp D0-D2;
+///    test_inertia_fit.cpp TheFilterPairMatchesThePlantsDiscretisation), because a pair that
+///    takes the log for a continuous plant with held accelerations is off by half a sample and
+///    biases the rigid plant's estimates low (contact pitch -0.24 sd, pitch -0.17, contact yaw
+///    -0.16, roll -0.43); with the Euler pair the mean errors are -0.08 to +0.03 sd.
+/// 2. The intervals are Student's t with the effective degrees of freedom and the std at least
+///    the block jackknife's (gmm.hpp T1-T3, J1-J2), because -+ 1.96 std misses even with the Euler
+///    pair (rigid contact pitch 317, its errors spread 1.10 x the reported std; the spring plant's
+///    pitch 314). The spread is not serial correlation S misses (0.25, 1 and 5 s blocks give the
+///    same std within 3 %), not the weight matrix (the report's fit is just identified), not
+///    sensor noise (without it the spread is the same; without the disturbance it is gone). Over
+///    1038 noise-free seeds -+ 1.96 std holds contact pitch 92.9 %, pitch 93.5 %: the excitation
+///    comes in bursts (setpoint steps), so a parameter's information sits in 25 to 45 of the 120
+///    blocks, its variance estimate has that few degrees of freedom and the blocks that carry it
+///    have leverage. With the t intervals: rigid roll 335, pitch 330, contact yaw 331, contact
+///    pitch 321 (92.8 %); spring roll 337, pitch 320 (92.5 %), contact yaw 333, contact pitch 321
+///    (92.8 %): all pass, the lowest three narrowly (their errors spread 1.04-1.08 x the mean
+///    reported std).
+/// 3. The exact model on the multibody plant (32 moments for 3 inertias, 120 blocks) takes the
+///    jackknife that re-runs the two steps without each block (gmm.hpp J1): 340, 338, 335 (98.3,
+///    97.7, 96.8 %), its std 1.27, 1.16, 1.11 times the errors' spread (the jackknife variance is
+///    biased upwards, Efron and Stein 1981). It is needed for the many-moments problem of the
 ///    two-step GMM, whose weight S^-1 from 120 blocks of 32 moments is noisy and moves the
-///    estimate. Fewer moments (16: 323, 316, 326 with stds 1.5 and 1.3 times larger; 4: roll and
-///    yaw unidentified) and a weight shrunk to S's diagonal (-+ t std of the sandwich: 335, 329,
-///    323, with errors 1.23, 1.06, 1.19 times larger) were worse. The jackknife that re-runs the
-///    two steps without each block (gmm.hpp J1) gives 340, 338, 335 (98.3, 97.7, 96.8 %): its std
-///    is 1.27, 1.16, 1.11 times the errors' spread (the jackknife variance is biased upwards,
-///    Efron and Stein 1981); the block bootstrap is gone.
+///    estimate: with the t intervals and the largest of Ceres' std, a block bootstrap's that holds
+///    the first step and a jackknife's that holds the weight, roll 318, pitch 311, yaw 306 (mean
+///    errors -0.27, +0.18, -0.04 sd, spread 1.08, 1.19, 1.22 x the reported std). Fewer moments
+///    (16: 323, 316, 326 with stds 1.5 and 1.3 times larger; 4: roll and yaw unidentified) and a
+///    weight shrunk to S's diagonal (-+ t std of the sandwich: 335, 329, 323, with errors 1.23,
+///    1.06, 1.19 times larger) do worse.
 /// Prints and checks one parameter's coverage (95 %).
 void expect_calibrated(const std::string& what, int hits) {
   std::printf("calibration %-40s %3d / %d intervals contain the truth (%.1f %%)\n", what.c_str(), hits, kSeeds,
@@ -276,14 +276,14 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
 }
 
 TEST(Calibration, Spring3dFrictionInTheWallPlane) {
-  // identification-friction-3d.yaml (issue 13 point 7): spring3d, eight brake releases with
+  // identification-friction-3d.yaml: spring3d, eight brake releases with
   // break-away sideways and diagonally (released mu_s 0.3, mu_k 0.25); the fit knows only
   // Coulomb's law in the plane (friction_fit.hpp F1-F5), the log comes from spring3d's hybrid
-  // multibody plant. mu_kinetic starts at the default 0.6. Both within the issue's 0.02 on every
+  // multibody plant. mu_kinetic starts at the default 0.6. Both within 0.02 on every
   // seed and calibrated by the rule of the file header (power there). Measured on these 346
   // seeds: mu_kinetic worst 0.0064, mean +0.0042, 344 / 346 = 99.4 %; mu_static (read at the
   // onset, F4b, misread events left out, F4c) worst 0.0117, mean -0.0003, 322 / 346 = 93.1 %
-  // (before F4b/F4c: worst 0.0336, mean -0.0057, 231 / 346 = 66.8 %).
+  // (F4b and F4c because without them mu_static is worst 0.0336, mean -0.0057, 66.8 %).
   const std::string scenario = std::string(WALLPUSH_SCENARIOS) + "/identification-friction-3d.yaml";
   FrictionTally tally{0.3, 0.25};
   double lo_dir = 10, hi_dir = -10;  // the first-slip directions seen, rad

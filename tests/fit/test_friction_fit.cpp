@@ -12,8 +12,13 @@
 #include "stick_slip_log.hpp"
 #include "wallpush/fit/friction_fit.hpp"
 
+namespace wallpush::logs {}     // (declared: the using-directives below)
+namespace wallpush::sensors {}
+
 namespace wallpush::fit {
 namespace {
+using namespace wallpush::logs;     // the lab log the fit reads
+using namespace wallpush::sensors;  // the simulator's lab logs
 
 using test::stick_slip_log;
 

@@ -12,8 +12,13 @@
 
 #include "wallpush/fit/gmm.hpp"
 
+namespace wallpush::logs {}     // (declared: the using-directives below)
+namespace wallpush::sensors {}
+
 namespace wallpush::fit {
 namespace {
+using namespace wallpush::logs;     // the lab log the fit reads
+using namespace wallpush::sensors;  // the simulator's lab logs
 
 /// The blocks of the GMM estimate of a mean: m_b(theta) = theta - x_b (A_b = [1], c_b = x_b),
 /// so theta_hat is the mean of the x_b.

@@ -1,5 +1,5 @@
-// tests/fit/test_multibody_fit.cpp: identification with the exact (multibody) model (issue 12,
-// point 5): the angle-to-coordinate inverse and Kane's terms against the model, recovery on logs
+// tests/fit/test_multibody_fit.cpp: identification with the exact (multibody) model: the
+// angle-to-coordinate inverse and Kane's terms against the model, recovery on logs
 // of the multibody plant from a start away from the truth, the J test that flags the report's
 // model on those logs (and the exact model on the rigid plant's logs), the CLI. The calibration
 // of the intervals on the multibody plant's logs and the report's model's bias over many seeds:

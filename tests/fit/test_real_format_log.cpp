@@ -1,10 +1,11 @@
-// tests/fit/test_real_format_log.cpp: a fit on real-format streams end to end (issue 15 point
-// 4): the simulator's lab-log writer writes the shipped sensor model's streams in the real
-// instruments' layouts (scenarios/identification-real-formats.yaml: the ATI demo CSV, a Motive
-// 1.24 take in Euler YXZ degrees and mm, PX4's actuator_controls_0 as ulog2csv writes it, with
-// jitter and logging dropouts), the fit reads them through the mapping it writes (the sensor's
+// tests/fit/test_real_format_log.cpp: a fit on real-format streams end to end: the simulator's
+// lab-log writer writes the shipped sensor model's streams in the real instruments' layouts
+// (scenarios/identification-real-formats.yaml: the ATI demo CSV, a Motive 1.24 take in Euler
+// YXZ degrees and mm, PX4's actuator_controls_0 as ulog2csv writes it, with jitter and
+// logging dropouts), the fit reads them through the mapping it writes (the sensor's
 // clock offset estimated), and each written layout is read by the same reader path, with the
-// same detected format and version, as the real file of its kind (../shared/realfiles).
+// same detected format and version, as the real file of its kind (the real files folder beside
+// the checkout, WALLPUSH_REALFILES).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,9 +17,9 @@
 
 #include "fit_test_util.hpp"
 #include "real_files.hpp"
-#include "wallpush/fit/frames.hpp"
+#include "wallpush/logs/frames.hpp"
 #include "wallpush/fit/inertia_fit.hpp"
-#include "wallpush/fit/inspect.hpp"
+#include "wallpush/logs/inspect.hpp"
 
 namespace wallpush::fit {
 namespace {
@@ -283,10 +284,10 @@ TEST(RealFormatLog, LayoutKeysAreStrictAndNeedAMappedLog) {
   EXPECT_EQ(test::expect_input_error([&] { LabLogSink(d.file("log.yaml"), m, 1, nullptr); }).key(), "--lab-log");
 }
 
-// A fuzz finding (tests/fuzz/regressions/sensor_model/): clock_offset -1e300 on a real layout
-// made the first tick, ceil(-clock_offset * rate), an out-of-range double-to-int64 cast (UB), and
-// the writer looped for ever at one time; a rate of 1e300 overflowed the cast of the "raise
-// output.rate" message. Rates are at most 100 kHz and clock offsets at most 1e6 s either way
+// The input of tests/fuzz/regressions/sensor_model/: clock_offset -1e300 on a real layout
+// would make the first tick, ceil(-clock_offset * rate), an out-of-range double-to-int64 cast
+// (UB), and the writer loop for ever at one time; a rate of 1e300 would overflow the cast of
+// the "raise output.rate" message. Rates are at most 100 kHz and clock offsets at most 1e6 s either way
 // (lab_log_writer.hpp), named by key and line; the bounds themselves are accepted.
 TEST(RealFormatLog, HugeRatesAndClockOffsetsAreRefusedByKey) {
   TempDir d;
@@ -308,8 +309,8 @@ TEST(RealFormatLog, HugeRatesAndClockOffsetsAreRefusedByKey) {
   EXPECT_EQ(edge.sensor.rate, 1e5);
   EXPECT_EQ(edge.sensor.clock_offset, -1e6);
   EXPECT_EQ(edge.fc.clock_offset, -1e6);
-  // A model built in C++ meets the same bounds when the sink is made (before: the huge values
-  // above ran straight into the int64 cast), on the canonical log too.
+  // A model built in C++ meets the same bounds when the sink is made (so the huge values
+  // above never reach the int64 cast), on the canonical log too.
   const auto sink_problem = [&](SensorModel m, const char* file) {
     return test::expect_input_error([&] { LabLogSink(d.file(file), m, 1, nullptr); }).problem();
   };

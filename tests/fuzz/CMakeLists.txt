@@ -18,7 +18,7 @@ foreach(name IN ITEMS scenario vehicle sweep sensor_model params mapping canonic
   else()
     add_executable(${t} ${t}.cpp replay_main.cpp ${PROJECT_SOURCE_DIR}/tests/register_modules.cpp)
   endif()
-  target_link_libraries(${t} PRIVATE wallpush_modules wallpush::fit wallpush::study)
+  target_link_libraries(${t} PRIVATE wallpush::modules wallpush::sensors wallpush::fit wallpush::study)
   target_compile_definitions(${t} PRIVATE
     WALLPUSH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
     WALLPUSH_FUZZ_FIXTURES="${_fuzz_dir}/fixtures")

@@ -24,7 +24,7 @@ namespace wallpush::fuzz {
 /// The scratch folder of this process (created on first use, removed at exit). Every target
 /// writes its input and fixed companion files (vehicle, scenario, streams) here. In /dev/shm
 /// when there is one: rewriting a file on ext4 starts a write-back at each close (auto_da_alloc),
-/// which made the targets wait for the disk (13 instead of hundreds of executions per second).
+/// which makes the targets wait for the disk (13 instead of hundreds of executions per second).
 inline const std::filesystem::path& scratch() {
   struct Dir {
     std::filesystem::path path;

@@ -1,5 +1,5 @@
-// tests/fuzz/fuzz_mapping.cpp: libFuzzer target for the fit's mapping file (fit/wallpush/fit/streams.hpp
-// load_mapping) and the mapped log it describes (read_mapped_log: every stream, clock offsets
+// tests/fuzz/fuzz_mapping.cpp: libFuzzer target for the fit's mapping file
+// (logs/wallpush/logs/streams.hpp load_mapping) and the mapped log it describes (read_mapped_log: every stream, clock offsets
 // given or estimated by cross-correlation, resampling, gap splitting). The streams it may name
 // are the small sample files of tests/fuzz/fixtures/, copied beside the input.
 #include <filesystem>
@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   (void)fixtures;
   const std::string path = fuzz::write_file("mapping.yaml", data, size);
-  fit::Log log;
-  if (fuzz::accepts([&] { log = fit::load_log("", path); })) fuzz::check_log(log);
+  logs::Log log;
+  if (fuzz::accepts([&] { log = logs::load_log("", path); })) fuzz::check_log(log);
   return 0;
 }

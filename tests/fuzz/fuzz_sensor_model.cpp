@@ -1,5 +1,5 @@
 // tests/fuzz/fuzz_sensor_model.cpp: libFuzzer target for the sensor-model YAML of
-// `wallpush run --lab-log FILE.yaml SENSOR.yaml` (fit/wallpush/fit/lab_log_writer.hpp
+// `wallpush run --lab-log FILE.yaml SENSOR.yaml` (fit/wallpush/sensors/lab_log_writer.hpp
 // load_sensor_model), then, for an accepted model, the writer itself: a LabLogSink on
 // scratch()/log.yaml (and log.csv when every stream is canonical) fed the rows of a short run
 // (the shipped identification-rigid.yaml cut to 1 s, recorded once per process), finish() and no
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fuzz_yaml.hpp"
-#include "wallpush/fit/lab_log_writer.hpp"
+#include "wallpush/sensors/lab_log_writer.hpp"
 #include "wallpush/registry.hpp"
 
 namespace {
@@ -42,8 +42,8 @@ const RecordingSink& recorded_run() {
 bool in(double x, double lo, double hi) { return std::isfinite(x) && x >= lo && x <= hi; }
 
 /// The promises of an accepted model (lab_log_writer.hpp's header).
-void check_model(const fit::SensorModel& m) {
-  for (const fit::StreamModel* s : {&m.sensor, &m.mocap, &m.fc}) {
+void check_model(const sensors::SensorModel& m) {
+  for (const sensors::StreamModel* s : {&m.sensor, &m.mocap, &m.fc}) {
     if (!(std::isfinite(s->rate) && s->rate > 0)) fuzz::broken("a stream rate not positive and finite");
     if (!std::isfinite(s->clock_offset)) fuzz::broken("a clock offset not finite");
   }
@@ -54,9 +54,9 @@ void check_model(const fit::SensorModel& m) {
   if (m.sensor_layout.format != "canonical" && m.sensor_layout.format != "ati_demo") fuzz::broken("sensor format");
   if (m.mocap_layout.format != "canonical" && m.mocap_layout.format != "motive") fuzz::broken("mocap format");
   if (m.fc_layout.format != "canonical" && m.fc_layout.format != "ulog2csv") fuzz::broken("fc format");
-  for (const fit::StreamLayout* l : {&m.sensor_layout, &m.mocap_layout, &m.fc_layout}) {
+  for (const sensors::StreamLayout* l : {&m.sensor_layout, &m.mocap_layout, &m.fc_layout}) {
     if (!in(l->jitter, 0, 0.5) || !in(l->late_fraction, 0, 0.5)) fuzz::broken("jitter or late_fraction outside [0, 0.5]");
-    const fit::DropoutModel& d = l->dropouts;
+    const sensors::DropoutModel& d = l->dropouts;
     if (!(in(d.every, 0, INFINITY) && std::isfinite(d.min) && d.min > 0 && std::isfinite(d.max) && d.max >= d.min))
       fuzz::broken("dropouts: every < 0, min <= 0 or max < min");
     if (d.every > 0 && d.every < 2 * d.max) fuzz::broken("dropouts: every below twice max");
@@ -73,10 +73,10 @@ void check_model(const fit::SensorModel& m) {
 
 /// The writer on the recorded run, up to finish(); an InputError (rates above the run's rows,
 /// clock offsets a layout refuses, too few samples) is a clean rejection.
-void write_log(const std::string& name, const fit::SensorModel& m) {
+void write_log(const std::string& name, const sensors::SensorModel& m) {
   const RecordingSink& run = recorded_run();
   fuzz::accepts([&] {
-    fit::LabLogSink lab(fuzz::scratch() / name, m, 1, nullptr);
+    sensors::LabLogSink lab(fuzz::scratch() / name, m, 1, nullptr);
     lab.columns(run.names);
     for (const auto& r : run.rows) lab.row(r);
     lab.finish();
@@ -88,8 +88,8 @@ void write_log(const std::string& name, const fit::SensorModel& m) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   (void)recorded_run();  // before the first input: the run is not part of any input's work
   const std::string path = fuzz::write_file("sensor.yaml", data, size);
-  fit::SensorModel m;
-  if (!fuzz::accepts([&] { m = fit::load_sensor_model(path); })) return 0;
+  sensors::SensorModel m;
+  if (!fuzz::accepts([&] { m = sensors::load_sensor_model(path); })) return 0;
   check_model(m);
   write_log("log.yaml", m);
   if (m.sensor_layout.format == "canonical" && m.mocap_layout.format == "canonical" && m.fc_layout.format == "canonical")

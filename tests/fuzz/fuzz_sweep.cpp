@@ -1,5 +1,5 @@
 // tests/fuzz/fuzz_sweep.cpp: libFuzzer target for the sweep-file loader
-// (src/study/wallpush/study/sweep_spec.hpp load_sweep: parse_sweep and validate_axes, which builds
+// (study/wallpush/study/sweep_spec.hpp load_sweep: parse_sweep and validate_axes, which builds
 // the scenario at each axis's extremes). For a small accepted design the points, boundary lines
 // and point indices are built too. A path `scenario:` may name base.yaml beside the input.
 #include "fuzz_yaml.hpp"

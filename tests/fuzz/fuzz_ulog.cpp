@@ -3,7 +3,7 @@
 // dropouts): the input is a .ulg file, read through fixed mappings (the attitude topic with an
 // FRD quaternion, a nested field of a second instance), then with every topic decoded.
 #include "fuzz_logs.hpp"
-#include "wallpush/fit/formats/ulog.hpp"
+#include "wallpush/logs/formats/ulog.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wallpush;
@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 )", data, size);
   // Every topic decoded: each column holds one value per data message read.
   const std::string file = (fuzz::scratch() / "log.ulg").string();
-  fit::detail::UlogFile u;
-  if (fuzz::accepts([&] { u = fit::detail::read_ulog(file); }))
+  logs::detail::UlogFile u;
+  if (fuzz::accepts([&] { u = logs::detail::read_ulog(file); }))
     for (const auto& t : u.topics) {
       if (t.cols.size() != t.columns.size()) fuzz::broken("a decoded topic lacks columns");
       for (const auto& c : t.cols)

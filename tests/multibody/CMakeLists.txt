@@ -6,8 +6,8 @@ find_library(WALLPUSH_MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(WALLPUSH_MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
 file(GLOB WALLPUSH_MULTIBODY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_multibody ${WALLPUSH_MULTIBODY_TESTS} ${PROJECT_SOURCE_DIR}/tests/register_modules.cpp)
-target_link_libraries(test_multibody PRIVATE wallpush_modules wallpush::multibody wallpush::core ${WALLPUSH_MUJOCO_LIBRARY}
+target_link_libraries(test_multibody PRIVATE wallpush::modules wallpush::multibody wallpush::core ${WALLPUSH_MUJOCO_LIBRARY}
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_multibody PRIVATE WALLPUSH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 target_include_directories(test_multibody PRIVATE ${WALLPUSH_MUJOCO_INCLUDE})
-gtest_discover_tests(test_multibody DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS multibody)
+wallpush_discover_tests(test_multibody LABELS multibody)

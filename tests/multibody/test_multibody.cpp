@@ -1,7 +1,7 @@
 // tests/multibody/test_multibody.cpp: the multibody plant (multibody_model.hpp, eqs. M1-M11)
 // against an independent MuJoCo 2.2 model of the same mechanism (mujoco_mechanism.hpp), both at
 // RK4 1 ms, fed the same inputs: every coordinate within 1e-6 rad over 4 s and the wall force
-// within 1e-4 N (issue 12, point 2), open loop with random torques and closed loop with the
+// within 1e-4 N, open loop with random torques and closed loop with the
 // contact controller (contact-yaw steps at 2, 6 and 15 N, a contact-pitch release, the report's
 // 20 dBW disturbance with the same draws fed to both). Plus known answers: the static balance
 // of eq. 11 and the report's model as the small-pitch limit.
@@ -192,7 +192,7 @@ double peak(const std::vector<double>& v, bool absolute = false) {
 TEST(MultibodyPlant, AgreesWithTheReportsModelWhenHardlyPitched) {
   // The 0.08 rad contact-yaw step under the contact controller at 0.01 N: the vehicle is almost
   // upright, the terms the report drops (products of the pitch with the other angles) vanish and
-  // the two plants agree; at 15 N they do not (issue 12's table: 0.0803 / 0.0955 rad peaks).
+  // the two plants agree; at 15 N they do not (0.0803 / 0.0955 rad peaks).
   const auto peak_difference = [](double force) {
     const auto f = "setpoints.force=" + std::to_string(force);
     const auto rigid = step_run({f, "plant=rigid"}).yaw, exact = step_run({f, "plant=multibody"}).yaw;
@@ -210,16 +210,16 @@ TEST(MultibodyPlant, AgreesWithTheReportsModelWhenHardlyPitched) {
   EXPECT_NEAR(small[1], small[2], 1e-5);
   EXPECT_GT(large[0], 0.01);
   EXPECT_NEAR(large[1], 0.0803, 5e-4);  // the rigid plant: the report's model
-  EXPECT_NEAR(large[2], 0.0955, 1e-3);  // the exact plant, as the independent MuJoCo model of the issue
+  EXPECT_NEAR(large[2], 0.0955, 1e-3);  // the exact plant, as an independent MuJoCo model
 }
 
 TEST(MultibodyPlant, WhatTheReportsModelMisses) {
-  // Issue 12, point 3: the 0.08 rad contact-yaw step under the report's gains (designed on
-  // eq. 17), no motor limits, 6 s, from 2 to 31 N on both plants. Prints the README's table
-  // (ctest -R WhatTheReportsModelMisses -V). The exact plant overshoots more and pushes harder
-  // sideways, increasingly with the force up to 24 N (19 % at 15 N: the issue's MuJoCo figure;
-  // above 20 % from 20 N), settles
-  // later, and no longer settles within 2 % by 6 s from 28 N; both stay stable to 31 N.
+  // The 0.08 rad contact-yaw step under the report's gains (designed on
+  // eq. 17), no motor limits, 6 s, from 2 to 31 N on both plants. Prints the table of
+  // docs/results.md (ctest -R WhatTheReportsModelMisses -V). The exact plant overshoots more and
+  // pushes harder sideways, increasingly with the force up to 24 N (19 % at 15 N, as in an
+  // independent MuJoCo model; above 20 % from 20 N), settles later, and from 28 N does not
+  // settle within 2 % by 6 s; both stay stable to 31 N.
   std::printf("| force (N) | contact-yaw peak, rigid / multibody (rad) | lateral force peak, rigid / multibody (N) | "
               "settling (2 %%), rigid / multibody (s) |\n|---|---|---|---|\n");
   double last_ratio = 0;

@@ -1,5 +1,5 @@
 // tests/multibody/test_multibody_linear.cpp: the exact model's linearisation (multibody_linear.hpp,
-// L1-L3) and the design on it (issue 12, point 4): the automatic derivatives against central
+// L1-L3) and the design on it: the automatic derivatives against central
 // finite differences of the plant's own equations, the lateral/longitudinal decoupling, eq. 17 as
 // the upright limit, and what the exact design changes on the exact plant.
 #include <gtest/gtest.h>
@@ -132,9 +132,9 @@ TEST(MultibodyLinear, TheExactDesignOvershootsLessOnTheExactPlant) {
 }
 
 TEST(MultibodyLinear, TheReportsGainsOnTheExactLinearisation) {
-  // Issue 12, point 3: the contact-yaw loop closed with the report's gains (designed on eq. 17
+  // The contact-yaw loop closed with the report's gains (designed on eq. 17
   // at 0.487 rad), continuous time, linearised at each force's own pitch (eq. 11), on eq. 17 and on
-  // the exact model. Prints the README's table (ctest -R TheReportsGainsOnTheExact -V).
+  // the exact model. Prints the table of docs/results.md (ctest -R TheReportsGainsOnTheExact -V).
   const VehicleParams v;
   const ContactYawDesign d = design_contact_yaw(v, DesignInputs{});
   ASSERT_TRUE(d.ok());
@@ -203,7 +203,7 @@ std::complex<double> slowest(const Eigen::Vector4cd& ev) {
 }
 
 TEST(MultibodyLinear, ClosedLoopContactPitchLosesStiffnessAndGoesUnstableNear27N) {
-  // Issue 12, point 3: the whole loop (L4), the report's gains, 2 to 31 N, on the exact plant
+  // The whole loop (L4), the report's gains, 2 to 31 N, on the exact plant
   // and on the report's model. Checks: (a) the loop decouples at first order (the cross blocks
   // vanish) and its lateral block has the eigenvalues of (L3)'s A - B K (an independent route:
   // the design's 4x4 model); (b) the report's model keeps its contact-pitch pair where the
@@ -212,8 +212,8 @@ TEST(MultibodyLinear, ClosedLoopContactPitchLosesStiffnessAndGoesUnstableNear27N
   // of the push about the contact point, absent from eq. 18) and crosses it between 26 and 28 N;
   // (c) simulations of the exact plant (noise-free, 50 Hz zero-order hold) released from
   // Theta = 0.05 rad decay at that pole's rate, and beyond the crossing do not come back to
-  // Theta = 0 but settle with the centre of mass above the contact point. Prints the README's
-  // table (ctest -R ClosedLoopContactPitch -V).
+  // Theta = 0 but settle with the centre of mass above the contact point. Prints the table of
+  // docs/results.md (ctest -R ClosedLoopContactPitch -V).
   const VehicleParams v;
   const ContactYawDesign d = design_contact_yaw(v, DesignInputs{});
   ASSERT_TRUE(d.ok());

@@ -1,11 +1,11 @@
 // tests/sim2d/test_failures.cpp: numerical faults on the spring plant. A non-finite value in its
-// state (a velocity the old check missed) or in its Box2D contact forces, a NaN from the
+// state (also a velocity that is not a column) or in its Box2D contact forces, a NaN from the
 // controller and a throwing user controller each end the run at the step they appear, with
 // stable = false and a failure naming the quantity, the time and the plant or controller; the
 // time series stops before that step, with only finite numbers in it.
 #include <gtest/gtest.h>
 
-#include "../core/fault_injection.hpp"
+#include "fault_injection.hpp"
 #include "helpers.hpp"
 #include "wallpush/sim2d/spring_plant.hpp"
 

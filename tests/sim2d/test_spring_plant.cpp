@@ -18,8 +18,8 @@ static_assert(Plant<SpringPlant>, "the spring plant satisfies the core's Plant c
 constexpr double kH = 1e-3;  // s
 
 /// Holds roll and pitch where the test puts them (zero torques keep them) and contact pitch at
-/// zero; thrust T; yaw torque cancelling the wall's lateral force on the arm (measured, as the
-/// issue asks) plus a PD on contact yaw.
+/// zero; thrust T; yaw torque cancelling the wall's lateral force on the arm (measured) plus
+/// a PD on contact yaw.
 struct Pusher {
   const SpringPlant& p;
   double thrust;
@@ -156,8 +156,8 @@ double step_response_difference(double stiffness) {
   double d = 0;
   for (size_t i = 0; i < std::min(rigid.rows.size(), spring.rows.size()); ++i)
     d = std::max(d, std::abs(rigid.rows[i][k] - spring.rows[i][k]));
-  EXPECT_EQ(b.plant_metrics[0].first, "slip_events");
-  EXPECT_EQ(b.plant_metrics[0].second, 0.0);
+  EXPECT_EQ(b.plant_metrics[0].spec.name, "slip_events");
+  EXPECT_EQ(b.plant_metrics[0].value, 0.0);
   return d;
 }
 
@@ -181,7 +181,7 @@ std::pair<double, double> ramp_needs(const std::vector<std::string>& sets) {
   const RunSummary r = run_spring2d(s, &c);
   EXPECT_TRUE(r.stable);
   const auto ratio = c.column("force_ratio");
-  return {*std::max_element(ratio.begin(), ratio.end()), r.plant_metrics[0].second};
+  return {*std::max_element(ratio.begin(), ratio.end()), r.plant_metrics[0].value};
 }
 
 TEST(SpringPlant, SlipsOnlyWhenMuStaticIsBelowTheNeededRatio) {

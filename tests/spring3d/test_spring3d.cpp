@@ -1,4 +1,4 @@
-// tests/spring3d/test_spring3d.cpp: the 3-D spring plant (issue 13) against what it must obey
+// tests/spring3d/test_spring3d.cpp: the 3-D spring plant against what it must obey
 // independently of its own equations: the energy balance of the mechanism computed from its
 // definition (kinetic, spring and gravity energy from positions alone, powers of thrust,
 // torques, damping and the wall), the multibody plant it converges to as the arm stiffens, the
@@ -167,8 +167,8 @@ TEST(Spring3dModel, ThePlanarConstraintIsWorklessAndHoldsThePlane) {
   // (S9), (S10): with contact pitch and the tip's height held (their rates 0), the constraint
   // forces do no work, so the same energy balance holds in every mode, with the rail's vertical
   // reaction in the wall power; Theta and z_e do not move (exactly: their rates stay 0).
-  // Measured: at most 1.0e-6 (the integration's, as unconstrained, hence 2e-6); with Jv_2 left in
-  // (S4)-(S5) (tried) the balance breaks by 5.9e-5 to 3.6e-2.
+  // Measured: at most 1.0e-6 (the integration's, as unconstrained, hence 2e-6). Jv_2 is left out
+  // of (S4)-(S5) under the constraint, because with it the balance breaks by 5.9e-5 to 3.6e-2.
   const Command u{12.0, 0.05, -0.08, 0.02};
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     double moved = 0, held = 0;
@@ -232,7 +232,7 @@ Capture run(const std::string& file, std::vector<std::string> sets, RunSummary* 
 }
 
 TEST(Spring3dPlant, ConvergesToTheMultibodyPlantAsTheArmStiffens) {
-  // Issue 13 point 2: the contact-yaw step of fig. 10 at 6 and 15 N on spring3d within 0.5 % of
+  // The contact-yaw step of fig. 10 at 6 and 15 N on spring3d within 0.5 % of
   // the step of the multibody plant at k = 1e5 N/m, and closer at 1e6.
   for (const char* force : {"6", "15"}) {
     const std::vector<std::string> common{"setpoints.force=" + std::string(force), "integrator=rk4", "output.rate=1000"};
@@ -289,7 +289,7 @@ Onset onset(std::vector<std::string> sets, bool ramp_friction = true) {
   o.load_direction = std::atan2(last[fv], last[fl]);
   o.slip_direction = r.plant_metrics.empty() ? 0 : [&] {
     for (const auto& [k, v] : r.plant_metrics)
-      if (k == "first_slip_direction") return v;
+      if (k.name == "first_slip_direction") return v;
     return 0.0;
   }();
   o.thrust = last[th], o.pitch = last[pi], o.roll = last[ro];
@@ -306,7 +306,7 @@ Onset onset(std::vector<std::string> sets, bool ramp_friction = true) {
 }
 
 TEST(Spring3dPlant, SlipStartsAtMuStaticAndSlidesAtMuKineticInEveryDirection) {
-  // Issue 13 point 1: the load's direction in the wall plane set by the contact-yaw setpoint
+  // The load's direction in the wall plane set by the contact-yaw setpoint
   // (lateral) and by a controller model heavier or lighter than the vehicle (vertical: the arm,
   // massless on a free servo hinge, carries force along itself in the vertical plane, so the
   // vertical load follows the arm's inclination; a heavier model leaves the vehicle above the
@@ -362,7 +362,7 @@ TEST(Spring3dPlant, VerticalSlipStartsAtTheStaticBound) {
 }
 
 TEST(Spring3dPlant, AFallingForceSlipsTheTipDownAtTheStaticBound) {
-  // Issue 13 point 4, the force ramp: the heavier controller model loads the tip down at a
+  // The force ramp: the heavier controller model loads the tip down at a
   // nearly constant vertical force while the normal force falls from 12 N to 3 N over 40 s
   // (0.225 N/s) at a fixed mu_s = 0.27: the tip slips down where the cone no longer holds it,
   // with the static bound at the onset within 3 % of mu_s (as above), at a normal force well
@@ -410,8 +410,8 @@ Traversal traverse(const std::string& file, double engaged_at, std::vector<std::
     }
   }
   for (const auto& [k, v] : r.plant_metrics) {
-    if (k == "lift_off_events") out.lift_offs = v;
-    if (k == "time_lifted") out.time_lifted = v;
+    if (k.name == "lift_off_events") out.lift_offs = v;
+    if (k.name == "time_lifted") out.time_lifted = v;
   }
   std::printf("%s: tip at (%.5f, %.5f) m, moved %.3g m after %.1f s, last slid at %.3f s, %g lift-offs for %.3f s\n",
               file.c_str(), out.y, out.z, out.moved_after, engaged_at, out.last_slid, out.lift_offs, out.time_lifted);
@@ -419,7 +419,7 @@ Traversal traverse(const std::string& file, double engaged_at, std::vector<std::
 }
 
 TEST(Spring3dTraversal, SidewaysLandsAndHolds) {
-  // Issue 13 point 5 (sideways): spring3d-wall-traversal.yaml steps the tip 0.3 m along the
+  // Sideways: spring3d-wall-traversal.yaml steps the tip 0.3 m along the
   // wall at constant height, to (0.3, 0) m, in eighteen 0.25 s brake releases (2.5-9.55 s),
   // roll pushing it sideways (W4-W6) and W10 holding its height. The target is a point of the
   // wall plane, so both coordinates are asserted within 1 cm. Measured: it ends at (0.2961,
@@ -427,7 +427,7 @@ TEST(Spring3dTraversal, SidewaysLandsAndHolds) {
   // from 9.8 s), last slips at 9.15 s, lifts off 5 times for 14 ms in all, after the brake stops
   // a moving tip. Seeds 1-4 give the same figures (no disturbance).
   // Power: with W10 off (step_gain 0: W7-W8 in each release) the tip rises 3.59 cm (measured;
-  // the earlier continuous release with W7-W8 rose 5.8 cm), so the height check fails without it.
+  // one continuous release with W7-W8 rises 5.8 cm), so the height check fails without it.
   const Traversal r = traverse("spring3d-wall-traversal.yaml", 9.8);
   EXPECT_EQ(r.rows, 1501u);  // 15 s at 100 Hz: it ran to the end
   EXPECT_NEAR(r.y, 0.3, 0.01);
@@ -441,7 +441,7 @@ TEST(Spring3dTraversal, SidewaysLandsAndHolds) {
 }
 
 TEST(Spring3dTraversal, UpLandsAndHolds) {
-  // Issue 13 point 5 (up): spring3d-wall-traversal-up.yaml steps the tip 0.3 m up the wall in
+  // Up: spring3d-wall-traversal-up.yaml steps the tip 0.3 m up the wall in
   // eleven 0.25 s brake releases (W10, stick-slip). Measured: the tip ends 1.5 mm below 0.3 m,
   // 0 m sideways, moves 0 m after the brake is engaged for good (last release ends at 6.75 s;
   // checked from 7.2 s), lifts off 6 times for 12 ms in all, each just after the brake stops a
@@ -462,7 +462,7 @@ TEST(Spring3dTraversal, UpLandsAndHolds) {
 }
 
 TEST(Spring3dTraversal, DiagonalLandsAndHolds) {
-  // Issue 13 point 5 (diagonal): spring3d-wall-traversal-diagonal.yaml moves the tip 0.3 m at 45
+  // Diagonal: spring3d-wall-traversal-diagonal.yaml moves the tip 0.3 m at 45
   // degrees, to (0.3/sqrt2, 0.3/sqrt2) = (0.2121, 0.2121) m, in the eleven releases of the up
   // scenario, roll pushing it sideways (W4-W6) and W10 up. Measured: it ends at (0.2069,
   // 0.2164) m, 6.7 mm from the target, moves 0 m after the brake is engaged for good, and lifts
@@ -502,7 +502,7 @@ TEST(Spring3dTraversal, StepKeysAreStrict) {
 }
 
 TEST(Spring3dPlant, AStuckTipAtNinetyPercentOfTheConeDoesNotMoveForAMinute) {
-  // Issue 13 point 1: held at 90 % of mu_s F_n for 60 s, the tip drifts less than 1 um. The
+  // Held at 90 % of mu_s F_n for 60 s, the tip drifts less than 1 um. The
   // load: the 0.3 rad contact-yaw step; mu_s set so that the held ratio is 0.9 mu_s.
   const std::vector<std::string> base{"plant=spring3d", "setpoints.contact_yaw=[[0, 0], [1, 0], [5, 0.3]]",
                                       "output.rate=100", "duration=66"};
@@ -526,7 +526,7 @@ TEST(Spring3dPlant, AStuckTipAtNinetyPercentOfTheConeDoesNotMoveForAMinute) {
   EXPECT_LT(use, 0.905);
   EXPECT_LT(drift, 1e-6);
   for (const auto& [k, v] : r.plant_metrics)
-    if (k == "slip_events") { EXPECT_EQ(v, 0.0); }
+    if (k.name == "slip_events") { EXPECT_EQ(v, 0.0); }
 }
 
 TEST(Spring3dPlant, TheTipLiftsOffFliesAndLandsAndTheRunGoesOn) {

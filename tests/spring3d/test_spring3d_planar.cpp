@@ -1,4 +1,4 @@
-// tests/spring3d/test_spring3d_planar.cpp: issue 13 point 2, second half: spring3d with the
+// tests/spring3d/test_spring3d_planar.cpp: spring3d with the
 // planar constraint ((S9)-(S12) of spring3d_model.hpp: contact pitch and the tip's height held)
 // against sim2d (Box2D 2.4.1: another engine, float32, an iterative solver and the rigid model's
 // rotations) on the same lateral slip: onset, sliding force, slip distance and velocity; the
@@ -86,7 +86,7 @@ void print(const char* name, const LateralSlip& o) {
 double rel(double a, double b) { return std::abs(a / b - 1); }
 
 TEST(Spring3dPlanar, AgreesWithSim2dOnTheLateralSlip) {
-  // Issue 13 point 2: the constrained spring3d and sim2d on the same lateral slip, the vehicle
+  // The constrained spring3d and sim2d on the same lateral slip, the vehicle
   // with I_roll = I_yaw so that the yaw inertia about the centre of mass is the same in both
   // (S12). Tolerances and why: sim2d detects the onset when Box2D's friction impulse is within
   // 1e-3 of mu_s and the tip already moves at stick_velocity (a step or more later), in float32
@@ -144,10 +144,11 @@ TEST(Spring3dPlanar, TheYawInertiaIsWhatRemainsOnTheReportVehicle) {
 
 TEST(Spring3dPlanar, UnconstrainedTheConeAlsoCarriesTheTipsWeight) {
   // The same run without the constraint: the cone carries the lateral load and the tip's weight
-  // m_e g (the massless arm on the free servo hinge leaves the tip's weight to the wall, README
-  // "the slip study"), so it slips where mu_s = hypot(F_y / N, m_e g / N) (within 0.5 %;
-  // measured 0.31284 against hypot(0.30934, 0.0466) = 0.31283), earlier than sim2d (0.1-0.4 s;
-  // measured 0.23 s at 0.02 /s), and slides down as well as sideways (measured 1.7 cm in 0.2 s).
+  // m_e g (the massless arm on the free servo hinge leaves the tip's weight to the wall,
+  // docs/results.md "Where the tip first slips"), so it slips where
+  // mu_s = hypot(F_y / N, m_e g / N) (within 0.5 %; measured 0.31284 against
+  // hypot(0.30934, 0.0466) = 0.31283), earlier than sim2d (0.1-0.4 s; measured 0.23 s at
+  // 0.02 /s), and slides down as well as sideways (measured 1.7 cm in 0.2 s).
   const LateralSlip box = lateral_slip("spring2d", {kIsotropic}, 0.2);
   const LateralSlip free = lateral_slip("spring3d", {kIsotropic}, 0.2);
   print("sim2d", box);

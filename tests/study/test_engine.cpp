@@ -70,7 +70,7 @@ TEST(Classify, FirstEventWins) {
   EXPECT_EQ(r.outcome, Outcome::saturated);
   EXPECT_TRUE(r.unstable && r.saturated && !r.slipped);
   EXPECT_DOUBLE_EQ(*r.first_event_time, 2.0);
-  e.summary.plant_metrics = {{"slip_events", 1.0}};
+  e.summary.plant_metrics = {{{"slip_events", "1", OutputRole::slip_events}, 1.0}};
   e.first_slip = 1.5;
   EXPECT_EQ(classify(e, 0.0).outcome, Outcome::slipped);
   // Above the threshold only counts as saturated.

@@ -1,4 +1,4 @@
-// tests/study/test_slip_study.cpp: the slip study on the 3-D contact plant (issue 13 point 6):
+// tests/study/test_slip_study.cpp: the slip study on the 3-D contact plant:
 // the lateral (B4) and vertical (B5) static bounds of bounds.hpp, and the shipped sweep
 // scenarios/spring3d-slip-limit.yaml run reduced (its own file, a few keys overridden as with
 // --set), checked against them: the bisected boundary against (B5) where the disturbance is
@@ -80,7 +80,8 @@ TEST(StaticBounds, LateralAndVerticalBoundsApart) {
   EXPECT_NEAR(b.mu_vertical, kTipWeight / fx, 1e-12);
   EXPECT_NEAR(b.lateral_margin, 0.5 * fx - 10 * std::sin(0.3), 1e-9);
   EXPECT_NEAR(b.vertical_margin, 0.5 * fx - kTipWeight, 1e-9);
-  // The combined margin (B3) keeps the rigid model's wall force (no tip weight), as before.
+  // The combined margin (B3) keeps the rigid model's wall force (no tip weight), as the
+  // lateral margin does.
   EXPECT_NEAR(b.friction_margin, 0.5 * fx - 10 * std::sin(0.3), 1e-9);
 }
 

@@ -39,8 +39,8 @@ TEST(SweepFile, AxisRangeThatOverflowsIsAnInputError) {
 }
 
 TEST(SweepFile, TinyBoundaryToleranceIsTheLargestBisectionCount) {
-  // log2(range / 1e-320) is infinite: its cast to int was UB (INT_MIN on x86, clamped to 0
-  // bisections) before the clamp moved in front of the cast.
+  // log2(range / 1e-320) is infinite: it is clamped before the cast to int, because the cast
+  // of an infinity is UB (INT_MIN on x86, then clamped to 0 bisections).
   const auto s = study::parse_sweep(
       YAML::Load("scenario: {duration: 1}\naxes: [{key: setpoints.force, from: 2, to: 10, steps: 3}]\n"
                  "boundary: {axis: setpoints.force, tolerance: 1e-320}\n"),

@@ -1,6 +1,8 @@
 // wallpush/fit/fit_report.cpp: fit.json, plots and the identified vehicle file.
 #include "wallpush/fit/fit_report.hpp"
 
+#include "wallpush/error.hpp"  // format_number
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -13,7 +15,7 @@ namespace wallpush::fit {
 
 namespace fs = std::filesystem;
 
-Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+Identification identify(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& io, const FrictionFitOptions& fo) {
   Identification id;
   id.inertia = params.model == FitModel::report ? fit_inertias(log, vehicle, params, io)
@@ -50,7 +52,7 @@ namespace {
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 }  // namespace
 
-nlohmann::json fit_json(const Identification& id, const Log& log) {
+nlohmann::json fit_json(const Identification& id, const logs::Log& log) {
   nlohmann::json j;
   for (int p : model_parameters(id.inertia.model)) {
     const ParamEstimate& e = id.params[static_cast<std::size_t>(p)];
@@ -101,7 +103,7 @@ nlohmann::json fit_json(const Identification& id, const Log& log) {
   return j;
 }
 
-void write_fit_outputs(const fs::path& dir, Identification& id, const Log& log, const VehicleParams& vehicle,
+void write_fit_outputs(const fs::path& dir, Identification& id, const logs::Log& log, const VehicleParams& vehicle,
                        const InertiaFitOptions& io, bool plots) {
   std::array<double, kParamCount> values{};
   for (int p = 0; p < kParamCount; ++p) values[static_cast<std::size_t>(p)] = id.params[static_cast<std::size_t>(p)].value;

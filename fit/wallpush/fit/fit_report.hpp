@@ -31,14 +31,14 @@ struct Identification {
 };
 
 /// Runs both fits: the inertias of params.model's model, and the friction.
-Identification identify(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+Identification identify(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
                         const InertiaFitOptions& inertia_options = {}, const FrictionFitOptions& friction_options = {});
 
 /// fit.json's content.
-nlohmann::json fit_json(const Identification& id, const Log& log);
+nlohmann::json fit_json(const Identification& id, const logs::Log& log);
 
 /// Writes fit.json, the CSVs and (when `plots`) the PNGs into `dir`. Plot failures become warnings.
-void write_fit_outputs(const std::filesystem::path& dir, Identification& id, const Log& log, const VehicleParams& vehicle,
+void write_fit_outputs(const std::filesystem::path& dir, Identification& id, const logs::Log& log, const VehicleParams& vehicle,
                        const InertiaFitOptions& inertia_options, bool plots);
 
 /// The vehicle YAML: `vehicle` with the identified inertias (identifiable ones; with the

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "wallpush/error.hpp"
-#include "wallpush/fit/streams.hpp"
+#include "wallpush/logs/streams.hpp"
 #include "wallpush/interrupt.hpp"
 #include "wallpush/limits.hpp"
 #include "wallpush/output.hpp"
@@ -22,9 +22,9 @@ FitOutcome run_fit(const FitRequest& r) {
     throw InputError("", 0, "LOG", "give either a canonical log file or --map MAP.yaml (not both)");
   // (The program's option parser checks these two already; a library caller gets the same rule.)
   if (!(r.smoothing > 0 && std::isfinite(r.smoothing)))
-    throw InputError("", 0, "--smoothing", "must be a positive number of seconds, not " + format_number(r.smoothing));
+    throw InputError("", 0, "--smoothing", "must be a positive number of seconds, not " + format_number(r.smoothing, 3));
   if (!(r.slip_threshold > 0 && std::isfinite(r.slip_threshold)))
-    throw InputError("", 0, "--slip-threshold", "must be a positive speed in m/s, not " + format_number(r.slip_threshold));
+    throw InputError("", 0, "--slip-threshold", "must be a positive speed in m/s, not " + format_number(r.slip_threshold, 3));
   if (r.discretisation != "euler" && r.discretisation != "zoh")
     throw InputError("", 0, "--discretisation", "must be euler or zoh, not '" + r.discretisation + "'");
   FitOutcome o;
@@ -32,10 +32,10 @@ FitOutcome run_fit(const FitRequest& r) {
   FitParameters params = default_parameters(o.vehicle, model);
   if (!r.params.empty()) apply_parameter_file(r.params, &params);
   apply_parameter_options(r.fix, r.free, &params);
-  LogLimits limits;
+  logs::LogLimits limits;
   limits.memory_budget = r.max_memory > 0 ? r.max_memory : default_memory_budget();
   limits.budget_from_option = r.max_memory > 0;
-  o.log = load_log(r.log, r.map, limits);
+  o.log = logs::load_log(r.log, r.map, limits);
   InertiaFitOptions io;
   io.smoothing = r.smoothing;
   io.discretisation = r.discretisation == "zoh" ? Discretisation::zoh : Discretisation::euler;

@@ -1,7 +1,7 @@
 // wallpush/fit/fit_request.hpp: one `wallpush fit` as a library call: the log (a canonical CSV
 // or a mapping YAML), the vehicle, the parameter options and the fit options in; the
 // identification and fit.json's content out, plus (when asked) the program's output folder and
-// vehicle file. The program (src/app/cmd_fit.cpp) and the Python package (wallpush.fit) both
+// vehicle file. The program (app/cmd_fit.cpp) and the Python package (wallpush.fit) both
 // call run_fit, so for the same inputs they give the same fit.json.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "wallpush/fit/fit_report.hpp"
-#include "wallpush/fit/log.hpp"
+#include "wallpush/logs/log.hpp"
 #include "wallpush/vehicle.hpp"
 
 namespace wallpush::fit {
@@ -36,7 +36,7 @@ struct FitRequest {
 
 /// The result of one fit.
 struct FitOutcome {
-  Log log;                ///< the log as read (source, samples, segments)
+  logs::Log log;              ///< the log as read (source, samples, segments)
   VehicleParams vehicle;  ///< the starting vehicle
   Identification id;      ///< both fits (with the plot warnings, when plots were drawn)
   nlohmann::json json;    ///< fit.json's content (fit_json)

@@ -33,7 +33,7 @@ struct SlidingCost {
 /// The running median of x over [k - half, k + half] inside segment s (fewer samples at its
 /// ends: the median of those) into out[s.begin, s.end). The window is kept sorted as it slides
 /// (one sample out, one in), so each step costs a few comparisons instead of a selection; x finite.
-void median_filter(const std::vector<double>& x, const Segment& s, int half, std::vector<double>* out) {
+void median_filter(const std::vector<double>& x, const logs::Segment& s, int half, std::vector<double>* out) {
   const auto h = static_cast<std::size_t>(half);
   std::vector<double> w;  // x[a, b), sorted
   w.reserve(2 * h + 1);
@@ -137,7 +137,7 @@ std::string fmt(double v) {
 
 }  // namespace
 
-FrictionFitResult fit_friction(const Log& log, const FitParameters& params, const FrictionFitOptions& opt) {
+FrictionFitResult fit_friction(const logs::Log& log, const FitParameters& params, const FrictionFitOptions& opt) {
   FrictionFitResult out;
   out.mu_static.fixed = params[kMuStatic].fixed;
   out.mu_kinetic.fixed = params[kMuKinetic].fixed;

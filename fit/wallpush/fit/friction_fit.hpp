@@ -40,7 +40,7 @@
 #include <vector>
 
 #include "wallpush/fit/inertia_fit.hpp"
-#include "wallpush/fit/log.hpp"
+#include "wallpush/logs/log.hpp"
 #include "wallpush/fit/parameters.hpp"
 
 namespace wallpush::fit {
@@ -74,6 +74,6 @@ struct FrictionFitResult {
   std::vector<std::string> warnings;
 };
 
-FrictionFitResult fit_friction(const Log& log, const FitParameters& params, const FrictionFitOptions& options = {});
+FrictionFitResult fit_friction(const logs::Log& log, const FitParameters& params, const FrictionFitOptions& options = {});
 
 }  // namespace wallpush::fit

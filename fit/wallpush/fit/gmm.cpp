@@ -2,6 +2,8 @@
 // inertia fits share (see gmm.hpp).
 #include "wallpush/fit/gmm.hpp"
 
+#include "wallpush/error.hpp"  // format_number
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
@@ -119,11 +121,11 @@ double Kernel::first(std::span<const double> x, std::size_t k) const {
   return acc / (2 * h);
 }
 
-int kernel_half_width(const Log& log, const InertiaFitOptions& opt) {
+int kernel_half_width(const logs::Log& log, const InertiaFitOptions& opt) {
   return std::max(2, static_cast<int>(std::lround(opt.smoothing / log.period())));
 }
 
-EvaluationPoints evaluation_points(const Log& log, std::size_t before, std::size_t after, const InertiaFitOptions& opt) {
+EvaluationPoints evaluation_points(const logs::Log& log, std::size_t before, std::size_t after, const InertiaFitOptions& opt) {
   const double h = log.period();
   const auto per_block = static_cast<std::size_t>(std::max(1.0, std::round(opt.block / h)));
   const auto dec = static_cast<std::size_t>(std::max(1, opt.decimation));
@@ -166,13 +168,6 @@ Eigen::MatrixXd moment_whitening(const Eigen::MatrixXd& mb) {
   // U^T U = S^-1:  S = L L^T  ->  U = L^-1.
   const Eigen::LLT<Eigen::MatrixXd> llt(S);
   return Eigen::MatrixXd(llt.matrixL().solve(Eigen::MatrixXd::Identity(q, q)));
-}
-
-std::string format_number(double v, int prec) {
-  std::ostringstream o;
-  o.precision(prec);
-  o << v;
-  return o.str();
 }
 
 namespace {
@@ -274,7 +269,7 @@ void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, co
                " % of the value";
     }
     if (e.identifiable && e.note.empty())
-      e.note = "instrumental-variable GMM, " + std::to_string(blocks) + " blocks of " + format_number(opt.block) + " s";
+      e.note = "instrumental-variable GMM, " + std::to_string(blocks) + " blocks of " + format_number(opt.block, 3) + " s";
   }
 }
 

@@ -47,8 +47,8 @@
 // is (G-1)/(G-q-2) times Sigma^-1, 1.38 for 32 moments in 120 blocks), and the dispersion of
 // the weight's shape moves the estimate (Windmeijer 2005). On the multibody plant's 346 seeds
 // the exact model's errors spread 1.44 (roll) to 1.64 (pitch) times (T1)'s std and 1.08 to
-// 1.22 times the former floor (the larger of a block bootstrap's that held the first step and a
-// jackknife's that held the weight); the re-estimating jackknife's std is 1.11 to 1.27 times the
+// 1.22 times the larger of the stds of a block bootstrap that holds the first step and of a
+// jackknife that holds the weight; the re-estimating jackknife's std is 1.11 to 1.27 times the
 // spread (the jackknife variance is biased upwards, Efron and Stein 1981): the intervals are
 // conservative, containing the truth 96.8 to 98.3 % of the time
 // (tests/fit/test_fit_calibration.cpp).
@@ -68,7 +68,7 @@
 #include <vector>
 
 #include "wallpush/fit/inertia_fit.hpp"
-#include "wallpush/fit/log.hpp"
+#include "wallpush/logs/log.hpp"
 
 
 namespace wallpush::fit {
@@ -93,7 +93,7 @@ struct Kernel {
   double smooth(std::span<const double> x, std::size_t k) const;
   /// F of several arrays at once, out[i] = F[x_i](k_i), given the first sample each reads,
   /// windows[i] = &x_i[k_i - m - 1]: each sum in smooth()'s order (the same bits), the sums
-  /// interleaved (one addition's latency no longer bounds each step).
+  /// interleaved (so one addition's latency does not bound each step).
   void smooth(std::span<const double* const> windows, double* out) const;
   /// D2[x](k) (reads k-m-1..k+m+1), 1/s^2 times x's unit.
   double second(std::span<const double> x, std::size_t k) const;
@@ -108,7 +108,7 @@ struct Kernel {
 std::pair<double, double> hold_weights(Discretisation d);
 
 /// The kernel's half-width m in samples for the log's period: max(2, smoothing / h).
-int kernel_half_width(const Log& log, const InertiaFitOptions& opt);
+int kernel_half_width(const logs::Log& log, const InertiaFitOptions& opt);
 
 /// Where the moments are evaluated: every `decimation`-th sample k of each segment with
 /// `before` samples before it and `after` after it, and the block (of `block` seconds) of each.
@@ -116,7 +116,7 @@ struct EvaluationPoints {
   std::vector<std::size_t> k, block;
   std::size_t blocks = 0;
 };
-EvaluationPoints evaluation_points(const Log& log, std::size_t before, std::size_t after, const InertiaFitOptions& opt);
+EvaluationPoints evaluation_points(const logs::Log& log, std::size_t before, std::size_t after, const InertiaFitOptions& opt);
 
 /// The Ceres options of both fits' solves (dense QR, tolerances 1e-12, silent).
 ceres::Solver::Options gmm_solver_options(const InertiaFitOptions& opt);
@@ -178,7 +178,5 @@ double t_quantile_975(double nu);
 /// P(F(d1, d2) > x), the F distribution's upper tail (regularised incomplete beta).
 double f_distribution_tail(double d1, double d2, double x);
 
-/// "0.123" with `prec` significant digits, for notes.
-std::string format_number(double v, int prec = 3);
 
 }  // namespace wallpush::fit

@@ -28,7 +28,7 @@ constexpr std::array<int, 8> kBlocks{kInertiaRoll,  kInertiaPitch,    kInertiaCo
                                      kThrustScale, kTorqueRollScale, kTorquePitchScale,  kTorqueYawScale};
 
 /// Central-difference rate of x inside each segment, rad/s.
-std::vector<double> derivative(std::span<const double> t, std::span<const double> x, const std::vector<Segment>& segs) {
+std::vector<double> derivative(std::span<const double> t, std::span<const double> x, const std::vector<logs::Segment>& segs) {
   std::vector<double> d(x.size(), 0.0);
   for (const auto& s : segs)
     for (std::size_t k = s.begin; k < s.end; ++k) {
@@ -45,7 +45,7 @@ struct Series {
   std::span<const double> t, cyaw, cyaw_rate, cpitch, cpitch_rate, roll, pitch, thrust, tr, tp, ty, fn;
   double mass = 0, r = 0, g = kGravity;
 
-  Series(const Log& log, const VehicleParams& v)
+  Series(const logs::Log& log, const VehicleParams& v)
       : t(log.t), cyaw(log.at("contact_yaw")), cpitch(log.at("contact_pitch")), roll(log.at("roll")),
         pitch(log.at("pitch")), thrust(log.at("thrust")), tr(log.at("torque_roll")), tp(log.at("torque_pitch")),
         ty(log.at("torque_yaw")), fn(log.at("force_normal")), mass(v.mass), r(v.contact_distance) {
@@ -153,7 +153,7 @@ constexpr std::size_t kBasisChunk = 1 << 15;
 /// with the samples before and after it that the filters read (F[.](k - L) reaches back to
 /// k - L - m - 1, F[.](k) forward to k + m); a chunk whose basis column is zero throughout gives
 /// the filters' exact 0 without evaluating them.
-Filtered filter_log(const Log& log, const Series& s, const std::array<double, 4>& s0, const InertiaFitOptions& opt,
+Filtered filter_log(const logs::Log& log, const Series& s, const std::array<double, 4>& s0, const InertiaFitOptions& opt,
                     bool instruments) {
   const Kernel sg(kernel_half_width(log, opt), log.period(), opt.discretisation);
   const std::size_t R = sg.reach();
@@ -325,7 +325,7 @@ SpecificationTest report_specification(std::vector<Moment> moments, std::vector<
 
 }  // namespace
 
-InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+InertiaFitResult fit_inertias(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
                               const InertiaFitOptions& opt) {
   InertiaFitResult out;
   out.discretisation = opt.discretisation;
@@ -496,7 +496,7 @@ InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, cons
   return out;
 }
 
-std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& vehicle, const InertiaFitOptions& opt) {
+std::array<double, 4> fit_equation_error(const logs::Log& log, const VehicleParams& vehicle, const InertiaFitOptions& opt) {
   const Series s(log, vehicle);
   const Filtered f = filter_log(log, s, {1, 1, 1, 1}, opt, false);
   std::array<double, kAxes> num{}, den{};
@@ -510,7 +510,7 @@ std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& ve
   return {num[2] / den[2], num[3] / den[3], num[0] / den[0], num[1] / den[1]};
 }
 
-AccelerationTrace acceleration_trace(const Log& log, const VehicleParams& vehicle,
+AccelerationTrace acceleration_trace(const logs::Log& log, const VehicleParams& vehicle,
                                      const std::array<double, kParamCount>& values, const InertiaFitOptions& opt,
                                      std::size_t max_rows) {
   const Series s(log, vehicle);

@@ -59,7 +59,7 @@
 #include <string>
 #include <vector>
 
-#include "wallpush/fit/log.hpp"
+#include "wallpush/logs/log.hpp"
 #include "wallpush/fit/parameters.hpp"
 #include "wallpush/vehicle.hpp"
 
@@ -143,13 +143,13 @@ struct InertiaFitResult {
 
 /// Fits the inertias (and free scales) of the report's model to the log (params.model must be
 /// FitModel::report; identify() picks the model's fit).
-InertiaFitResult fit_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+InertiaFitResult fit_inertias(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
                               const InertiaFitOptions& options = {});
 
 /// The plain equation-error estimate, for comparison (biased in closed loop): the same
 /// filtered signals as the fit, least squares per axis without instruments:
 ///   I_a = sum F[g_a]^2 / sum F[g_a] D2[y_a].   Returns I_phi, I_theta, I_Psi, I_Theta.
-std::array<double, 4> fit_equation_error(const Log& log, const VehicleParams& vehicle,
+std::array<double, 4> fit_equation_error(const logs::Log& log, const VehicleParams& vehicle,
                                          const InertiaFitOptions& options = {});
 
 /// Columns for the acceleration plot: t, then measured (smoothed) and predicted (with the
@@ -161,7 +161,7 @@ struct AccelerationTrace {
   std::vector<std::string> axes;       ///< the axes, in column order (<axis>_acc_measured, _predicted)
   std::vector<std::string> equations;  ///< each axis's equation, for plot titles ("eq. 8")
 };
-AccelerationTrace acceleration_trace(const Log& log, const VehicleParams& vehicle,
+AccelerationTrace acceleration_trace(const logs::Log& log, const VehicleParams& vehicle,
                                      const std::array<double, kParamCount>& values,
                                      const InertiaFitOptions& options, std::size_t max_rows);
 

@@ -2,6 +2,8 @@
 // principal inertias (see the formula block in multibody_fit.hpp).
 #include "wallpush/fit/multibody_fit.hpp"
 
+#include "wallpush/error.hpp"  // format_number
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
@@ -100,14 +102,14 @@ struct Coordinates {
   /// f(i, first) for the samples i where q^ and q^' are set, first being the first such sample
   /// of i's segment.
   template <class F>
-  void each_smoothed(const Log& log, F&& f) const {
+  void each_smoothed(const logs::Log& log, F&& f) const {
     for (const auto& seg : log.segments)
       if (seg.size() > 2 * kernel.reach())
         for (std::size_t i = seg.begin + kernel.reach(); i + kernel.reach() < seg.end; ++i) f(i, seg.begin + kernel.reach());
   }
 };
 
-Coordinates make_coordinates(const Log& log, const std::array<double, 4>& scales, const InertiaFitOptions& opt) {
+Coordinates make_coordinates(const logs::Log& log, const std::array<double, 4>& scales, const InertiaFitOptions& opt) {
   Coordinates c(Kernel(kernel_half_width(log, opt), log.period(), opt.discretisation));
   const std::size_t n = log.size();
   const auto& cyaw = log.at("contact_yaw");
@@ -146,7 +148,7 @@ Coordinates make_coordinates(const Log& log, const std::array<double, 4>& scales
 /// (K5)'s f~_i = f(q^_{i-m-1}, q^'_{i-m-1}, u_i; I) as pieces in I (f~ = piece 0 + sum_j I_j
 /// piece 1 + j), at every sample from m + 1 after the first smoothed one of its segment (reading
 /// raw angles up to i only), N m [piece][coordinate][sample].
-std::array<std::array<std::vector<double>, kCoords>, 4> lagged_forces(const Log& log, const Coordinates& c,
+std::array<std::array<std::vector<double>, kCoords>, 4> lagged_forces(const logs::Log& log, const Coordinates& c,
                                                                        const mb::MultibodyCoefficients<double>& coeff) {
   std::array<std::array<std::vector<double>, kCoords>, 4> out;
   for (auto& piece : out)
@@ -162,7 +164,7 @@ std::array<std::array<std::vector<double>, kCoords>, 4> lagged_forces(const Log&
 }
 
 /// The model's generalised accelerations q''(q^_i, q^'_i, u_i; I) at every smoothed sample, rad/s^2.
-std::array<std::vector<double>, kCoords> model_accelerations(const Log& log, const Coordinates& c,
+std::array<std::vector<double>, kCoords> model_accelerations(const logs::Log& log, const Coordinates& c,
                                                              const mb::MultibodyCoefficients<double>& coeff) {
   std::array<std::vector<double>, kCoords> out;
   for (auto& v : out) v.assign(log.size(), 0.0);
@@ -272,7 +274,7 @@ mb::MultibodyCoefficients<double> coefficients(const VehicleParams& v, double ro
 
 }  // namespace
 
-InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+InertiaFitResult fit_multibody_inertias(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
                                         const InertiaFitOptions& opt) {
   InertiaFitResult out;
   out.model = FitModel::multibody;
@@ -356,7 +358,7 @@ InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& veh
   // from the blocks), else the generalised forces only, else each coordinate's own.
   const InstrumentSet set = instrument_set(pts.blocks);
   if (set.instruments < 2 * kCoords)
-    out.warnings.push_back("the log has " + std::to_string(pts.blocks) + " blocks of " + format_number(opt.block) +
+    out.warnings.push_back("the log has " + std::to_string(pts.blocks) + " blocks of " + format_number(opt.block, 3) +
                            " s: the multibody fit uses " + std::to_string(set.pairs.size()) +
                            " moments (" + set.description + "); all 32 need 64 blocks");
   const auto& pairs = set.pairs;
@@ -448,7 +450,7 @@ InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& veh
   return out;
 }
 
-AccelerationTrace multibody_acceleration_trace(const Log& log, const VehicleParams& vehicle,
+AccelerationTrace multibody_acceleration_trace(const logs::Log& log, const VehicleParams& vehicle,
                                                const std::array<double, kParamCount>& values,
                                                const InertiaFitOptions& opt, std::size_t max_rows) {
   AccelerationTrace tr;

@@ -68,13 +68,13 @@ KaneTerms kane_terms(const std::array<double, multibody::kMultibodyStateSize>& x
 
 /// Fits the body's principal inertias of the exact model to the log (params.model must be
 /// FitModel::multibody; the command scales are held at their values).
-InertiaFitResult fit_multibody_inertias(const Log& log, const VehicleParams& vehicle, const FitParameters& params,
+InertiaFitResult fit_multibody_inertias(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
                                         const InertiaFitOptions& options = {});
 
 /// The acceleration plot's columns for the exact model: t, then the measured D2[q_c] and the
 /// predicted F[q''_c] (multibody_accelerations with the given inertias and scales) of
 /// contact_yaw, contact_pitch, arm_roll and servo_angle, rad/s^2.
-AccelerationTrace multibody_acceleration_trace(const Log& log, const VehicleParams& vehicle,
+AccelerationTrace multibody_acceleration_trace(const logs::Log& log, const VehicleParams& vehicle,
                                                const std::array<double, kParamCount>& values,
                                                const InertiaFitOptions& options, std::size_t max_rows);
 

@@ -1,6 +1,6 @@
 // wallpush/multibody/multibody_linear.hpp: the exact multibody dynamics linearised at the
 // pushing equilibrium, for the contact-yaw LQR design on the exact model (`controller.lqr.model:
-// multibody`, `wallpush design --model multibody`; issue 12, point 4).
+// multibody`, `wallpush design --model multibody`).
 //
 // Equilibrium at design pitch theta_bar (eqs. 11-13): Psi = Theta = rho = 0, s = theta_bar, all
 // rates zero, T = m g / cos(theta_bar), torques zero. Jacobians by automatic differentiation

@@ -1,11 +1,11 @@
 // wallpush/multibody/multibody_lockstep.cpp: the multibody plant's lock-step kernel: the batch
-// loop (wallpush/lockstep_batch.hpp) on Kane's equations (multibody_model.hpp, M1-M14) and the
+// loop (wallpush/detail/lockstep_batch.hpp) on Kane's equations (multibody_model.hpp, M1-M14) and the
 // Euler angles (M10, M11), instantiated on the kernel's Lane and vectorised over the lanes;
 // compiled for WALLPUSH_KERNEL_ARCH. Plain-data headers only. multibody_lockstep in
 // multibody_plant.cpp calls it.
 #include "wallpush/multibody/multibody_lockstep.hpp"
 
-#include "wallpush/lockstep_batch.hpp"
+#include "wallpush/detail/lockstep_batch.hpp"
 
 namespace wallpush::multibody {
 

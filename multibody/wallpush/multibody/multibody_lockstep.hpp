@@ -1,6 +1,6 @@
 // wallpush/multibody/multibody_lockstep.hpp: the plain-data interface of the multibody plant's
 // lock-step kernel (multibody_lockstep.cpp, compiled for the kernels' instruction set): the
-// batch loop of wallpush/lockstep_batch.hpp on Kane's equations (multibody_model.hpp).
+// batch loop of wallpush/detail/lockstep_batch.hpp on Kane's equations (multibody_model.hpp).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-// wallpush/multibody/multibody_model.hpp: the exact rigid-body dynamics of the pushing vehicle
-// (issue 12), written once on a generic scalar T (double, Ceres jets, lanes) like
+// wallpush/multibody/multibody_model.hpp: the exact rigid-body dynamics of the pushing vehicle,
+// written once on a generic scalar T (double, Ceres jets, lanes) like
 // rigid_model.hpp, which keeps the report's decoupled approximation beside it.
 //
 // Mechanism. W: origin at the contact point, x into the wall, z up, gravity -g e_z. A massless

@@ -106,9 +106,9 @@ std::vector<RunSummary> multibody_lockstep(const Scenario& s, std::span<const st
 PlantModule multibody_plant_module() {
   PlantModule m;
   m.name = "multibody";
-  m.description = "the exact rigid-body dynamics of the vehicle on its arm (issue 12; the report's model is `rigid`)";
+  m.description = "the exact rigid-body dynamics of the vehicle on its arm (the report's model is `rigid`)";
   m.run = run_multibody;
-  m.extra_columns = MultibodyPlant::kExtraColumns.size();
+  m.columns = MultibodyPlant::kExtraColumns;
   m.contact_yaw_linearisation = exact_contact_yaw_model;  // `lqr.model: multibody`
   m.lockstep = multibody_lockstep;
   return m;

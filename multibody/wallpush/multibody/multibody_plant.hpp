@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "wallpush/plant_outputs.hpp"
 #include "wallpush/integrator.hpp"
 #include "wallpush/multibody/multibody_model.hpp"
 #include "wallpush/registry.hpp"
@@ -59,7 +60,7 @@ class MultibodyPlant {
   using State = MultibodyState;
   /// The two coordinates the rigid model has no name for: the arm's roll about its own axis and
   /// the servo angle, rad.
-  static constexpr std::array<const char*, 2> kExtraColumns{"arm_roll", "servo_angle"};
+  static constexpr std::array<OutputSpec, 2> kExtraColumns{{{"arm_roll", "rad"}, {"servo_angle", "rad"}}};
 
   MultibodyPlant(const VehicleParams& vehicle, Integrator integrator);
   static constexpr std::string_view name() { return "multibody"; }

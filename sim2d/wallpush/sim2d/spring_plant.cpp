@@ -356,10 +356,9 @@ void SpringPlant::Metrics::observe(const SpringPlant&, const State& x, double, d
   }
 }
 
-void SpringPlant::Metrics::write(std::vector<std::pair<std::string, double>>& out) const {
-  out.emplace_back("slip_events", slip_events);
-  out.emplace_back("max_slip_distance", max_slip_distance);
-  out.emplace_back("time_slipping", time_slipping);
+void SpringPlant::Metrics::write(std::vector<PlantMetric>& out) const {
+  const double values[] = {slip_events, max_slip_distance, time_slipping};
+  for (std::size_t i = 0; i < kOutputs.size(); ++i) out.push_back({kOutputs[i], values[i]});
 }
 
 RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller) {
@@ -388,7 +387,7 @@ Spring2dConfig spring_config(const Scenario& s) {
 
 namespace {
 
-/// The keys spring, friction, box2d and wall_slide of a scenario (README "Scenario reference").
+/// The keys spring, friction, box2d and wall_slide of a scenario (docs/reference/scenario.md).
 Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double h = s.time_step;
@@ -420,7 +419,7 @@ Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
     sp.position_iterations = static_cast<int>(b.integer("position_iterations", sp.position_iterations, 1, 500));
     b.finish();
   } else r.node("box2d");
-  read_wall_slide(r, sp.wall_slide, /*vertical=*/false);
+  read_wall_slide(r, sp.wall_slide, /*vertical=*/false, "the planar plant has no height: plant spring3d has");
   return sp;
 }
 
@@ -452,7 +451,8 @@ PlantModule spring_plant_module() {
   m.keys = {"spring", "friction", "box2d", "wall_slide"};
   m.parse = [](const MapReader& r, Scenario& s) -> std::any { return parse_spring2d(r, s); };
   m.run = run_spring2d;
-  m.extra_columns = SpringPlant::kExtraColumns.size();
+  m.columns = SpringPlant::kExtraColumns;
+  m.metrics = SpringPlant::Metrics::kOutputs;
   m.plots = spring_plots;
   m.min_static_friction = [](const Scenario& s) { return spring_config(s).friction_static.min(); };
   return m;

@@ -48,6 +48,7 @@
 #include <utility>
 #include <vector>
 
+#include "wallpush/plant_outputs.hpp"
 #include "wallpush/rigid_plant.hpp"
 #include "wallpush/scenario.hpp"
 #include "wallpush/types.hpp"
@@ -117,8 +118,17 @@ struct SpringState {
 class SpringPlant {
  public:
   using State = SpringState;
-  static constexpr std::array<const char*, 8> kExtraColumns{
-      "ee_x", "ee_y", "ee_slip_velocity", "stick", "spring_extension", "force_ratio", "mu_static", "mu_kinetic"};
+  /// The extra time-series columns: the end-effector's position (x along the wall normal, y along
+  /// the wall), its sliding velocity along the wall, the stick flag, the arm's extension, the
+  /// force ratio |F_lateral / F_normal| and the friction coefficients in force.
+  static constexpr std::array<OutputSpec, 8> kExtraColumns{{{"ee_x", "m"},
+                                                            {"ee_y", "m", OutputRole::tip_lateral},
+                                                            {"ee_slip_velocity", "m/s", OutputRole::tip_slip_velocity},
+                                                            {"stick", "1", OutputRole::stick},
+                                                            {"spring_extension", "m"},
+                                                            {"force_ratio", "1"},
+                                                            {"mu_static", "1"},
+                                                            {"mu_kinetic", "1"}}};
 
   /// The scenario parser checks the stiffness against spring2d_max_stiffness for its step.
   SpringPlant(const VehicleParams& vehicle, const Spring2dConfig& config, Integrator integrator);
@@ -152,8 +162,12 @@ class SpringPlant {
 
   /// Slip statistics for summary.json.
   struct Metrics {
+    /// summary.json's slip metrics, in write()'s order.
+    static constexpr std::array<OutputSpec, 3> kOutputs{{{"slip_events", "1", OutputRole::slip_events},
+                                                         {"max_slip_distance", "m", OutputRole::max_slip_distance},
+                                                         {"time_slipping", "s", OutputRole::time_slipping}}};
     void observe(const SpringPlant& p, const State& x, double t, double h);
-    void write(std::vector<std::pair<std::string, double>>& out) const;
+    void write(std::vector<PlantMetric>& out) const;
     double slip_events = 0, max_slip_distance = 0, time_slipping = 0;
     bool slipping = false;
     double slip_start_y = 0;

@@ -1,4 +1,4 @@
-// wallpush/spring3d/spring3d_model.hpp: the 3-D spring plant's equations (issue 13), the
+// wallpush/spring3d/spring3d_model.hpp: the 3-D spring plant's equations, the
 // report's spring model (eqs. 33-37) on the exact multibody dynamics of multibody_model.hpp,
 // written once on a generic scalar T.
 //

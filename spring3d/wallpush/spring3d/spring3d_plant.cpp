@@ -286,14 +286,10 @@ void Spring3dPlant::Metrics::observe(const Spring3dPlant&, const State& x, doubl
   } else lifted = false;
 }
 
-void Spring3dPlant::Metrics::write(std::vector<std::pair<std::string, double>>& out) const {
-  out.emplace_back("slip_events", slip_events);
-  out.emplace_back("max_slip_distance", max_slip_distance);
-  out.emplace_back("time_slipping", time_slipping);
-  out.emplace_back("lift_off_events", lift_off_events);
-  out.emplace_back("time_lifted", time_lifted);
-  out.emplace_back("first_slip_at", first_slip_at);
-  out.emplace_back("first_slip_direction", first_slip_direction);
+void Spring3dPlant::Metrics::write(std::vector<PlantMetric>& out) const {
+  const double values[] = {slip_events,    max_slip_distance, time_slipping,       lift_off_events,
+                           time_lifted,    first_slip_at,     first_slip_direction};
+  for (std::size_t i = 0; i < kOutputs.size(); ++i) out.push_back({kOutputs[i], values[i]});
 }
 
 namespace {
@@ -322,7 +318,7 @@ RunSummary run_spring3d(const Scenario& s, SampleSink* sink, Controller* control
 
 namespace {
 
-/// The keys spring, friction and wall_slide of a scenario (README "Scenario reference").
+/// The keys spring, friction and wall_slide of a scenario (docs/reference/scenario.md).
 Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Spring3dConfig c = spring3d_defaults(s.vehicle);
@@ -387,7 +383,8 @@ PlantModule spring3d_plant_module() {
   m.keys = {"spring", "friction", "wall_slide", "planar"};
   m.parse = [](const MapReader& r, Scenario& s) -> std::any { return parse_spring3d(r, s); };
   m.run = run_spring3d;
-  m.extra_columns = Spring3dPlant::kExtraColumns.size();
+  m.columns = Spring3dPlant::kExtraColumns;
+  m.metrics = Spring3dPlant::Metrics::kOutputs;
   m.plots = spring3d_plots;
   m.min_static_friction = [](const Scenario& s) { return spring3d_config(s).friction_static.min(); };
   return m;

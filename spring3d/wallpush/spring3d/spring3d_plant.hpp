@@ -1,5 +1,5 @@
-// wallpush/spring3d/spring3d_plant.hpp: `plant: spring3d`, the tip on the wall plane in 3-D
-// (issue 13): the exact multibody vehicle on a stiff axial spring-damper arm, a point-mass tip
+// wallpush/spring3d/spring3d_plant.hpp: `plant: spring3d`, the tip on the wall plane in 3-D:
+// the exact multibody vehicle on a stiff axial spring-damper arm, a point-mass tip
 // that sticks, slides at mu_k in any direction of the wall plane, lifts off and comes back.
 // The equations (S1)-(S8) are in spring3d_model.hpp; the choices and their measured errors in
 // spring3d/README.md.
@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "wallpush/plant_outputs.hpp"
 #include "wallpush/integrator.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/rigid_plant.hpp"
@@ -71,9 +72,24 @@ struct Spring3dState {
 class Spring3dPlant {
  public:
   using State = Spring3dState;
-  static constexpr std::array<const char*, 14> kExtraColumns{
-      "ee_x", "ee_y", "ee_z", "ee_slip_velocity", "ee_slip_velocity_y", "ee_slip_velocity_z", "stick", "contact",
-      "spring_extension", "force_ratio", "mu_static", "mu_kinetic", "arm_roll", "servo_angle"};
+  /// The extra time-series columns: the tip's position (x along the wall normal, y lateral, z up),
+  /// its sliding speed and velocity in the wall plane, the stick and contact flags, the arm's
+  /// extension, the force ratio |F_t| / F_n, the friction coefficients in force, the arm's roll
+  /// and the servo angle.
+  static constexpr std::array<OutputSpec, 14> kExtraColumns{{{"ee_x", "m"},
+                                                             {"ee_y", "m", OutputRole::tip_lateral},
+                                                             {"ee_z", "m"},
+                                                             {"ee_slip_velocity", "m/s", OutputRole::tip_slip_velocity},
+                                                             {"ee_slip_velocity_y", "m/s", OutputRole::tip_slip_velocity},
+                                                             {"ee_slip_velocity_z", "m/s", OutputRole::tip_slip_velocity},
+                                                             {"stick", "1", OutputRole::stick},
+                                                             {"contact", "1"},
+                                                             {"spring_extension", "m"},
+                                                             {"force_ratio", "1"},
+                                                             {"mu_static", "1"},
+                                                             {"mu_kinetic", "1"},
+                                                             {"arm_roll", "rad"},
+                                                             {"servo_angle", "rad"}}};
 
   /// Throws std::invalid_argument when the step cannot be resolved (spring3d_substeps is 0).
   Spring3dPlant(const VehicleParams& vehicle, const Spring3dConfig& config, Integrator integrator, double h);
@@ -104,8 +120,17 @@ class Spring3dPlant {
 
   /// Slip and lift-off statistics for summary.json.
   struct Metrics {
+    /// summary.json's slip and lift-off metrics, in write()'s order.
+    static constexpr std::array<OutputSpec, 7> kOutputs{
+        {{"slip_events", "1", OutputRole::slip_events},
+         {"max_slip_distance", "m", OutputRole::max_slip_distance},
+         {"time_slipping", "s", OutputRole::time_slipping},
+         {"lift_off_events", "1"},
+         {"time_lifted", "s"},
+         {"first_slip_at", "s"},
+         {"first_slip_direction", "rad", OutputRole::first_slip_direction}}};
     void observe(const Spring3dPlant& p, const State& x, double t, double h);
-    void write(std::vector<std::pair<std::string, double>>& out) const;
+    void write(std::vector<PlantMetric>& out) const;
     double slip_events = 0, max_slip_distance = 0, time_slipping = 0;
     double lift_off_events = 0, time_lifted = 0;
     double first_slip_at = std::numeric_limits<double>::quiet_NaN();         ///< s; null in JSON when it never slips

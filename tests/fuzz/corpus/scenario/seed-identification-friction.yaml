@@ -1,4 +1,4 @@
-# Friction identification on the spring plant (issue 4): stick-slip from brake releases.
+# Friction identification on the spring plant: stick-slip from brake releases.
 # The brake holds the end-effector (mu_s 0.8, mu_k 0.6) while the vehicle pushes 7.27 N; five
 # times the force ramps down to 1.5 N over 1 s, the brake is released to mu_s 0.3, mu_k 0.2
 # for 3 s (then the force ramps back up), and meanwhile the

@@ -12,7 +12,7 @@ controller:
   type: contact
   rate: 50               # Hz
   gains:
-    altitude_kp: 54.0    # N/m   (the defaults: critically damped at 6 rad/s on eq. 18, see README)
+    altitude_kp: 54.0    # N/m   (the defaults: critically damped at 6 rad/s on eq. 18, docs/model.md)
     altitude_kd: 18.0    # N s/m
 setpoints:
   force: 7.27            # N (pitch 0.487 rad)

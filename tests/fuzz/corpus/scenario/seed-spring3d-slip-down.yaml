@@ -1,4 +1,4 @@
-# Vertical slip on plant spring3d (issue 13 point 4): the report's vehicle holds 7.27 N with a
+# Vertical slip on plant spring3d: the report's vehicle holds 7.27 N with a
 # controller whose model of it is heavier than it is (1.8 kg for 1.4 kg). The altitude loop then
 # leaves the vehicle above the contact point (contact pitch about +0.18 rad). Its arm, free on
 # the servo hinge, pushes along itself, so the tip is loaded down the wall at about 0.25 of the

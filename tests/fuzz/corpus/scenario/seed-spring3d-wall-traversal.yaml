@@ -1,11 +1,11 @@
-# Wall traversal sideways on plant spring3d (issue 13 point 5, the sideways part): the tip
+# Wall traversal sideways on plant spring3d: the tip
 # moves 0.3 m along the wall at constant height, to (y, z) = (0.3, 0) m, in stick-slip steps
 # as up and diagonally (spring3d-wall-traversal-up.yaml): eighteen releases of 0.25 s every
 # 0.4 s from 2.5 s, the brake on in between. In each release roll pushes the vehicle along the
 # wall (W4-W6) while the contact controller rides at the angle that carries the tip's weight,
-# tilted by W10 against the tip's height error; with the brake on the tip holds. A continuous
-# release with W7-W8 (the earlier version of this scenario) let the tip rise 5.8 cm; W7 off or
-# of the other sign did not help: the tip fell and the run diverged (spring3d/README.md).
+# tilted by W10 against the tip's height error; with the brake on the tip holds. W10 steps the
+# height because a continuous release with W7-W8 lets the tip rise 5.8 cm, and W7 off or of the
+# other sign lets it fall (spring3d/README.md).
 # Claim (tests/spring3d Spring3dTraversal.SidewaysLandsAndHolds): the tip ends 4.1 mm from the
 # target (y 0.2961, z 0.0013 m), moves 0 m after the brake is engaged for good; it lifts off 5
 # times for 14 ms in all, after the brake engages on a moving tip. No disturbance.

@@ -1,5 +1,4 @@
-# Sweep (wallpush sweep): max-force-actuator-limit.yaml on the exact multibody plant (issue 12,
-# point 6): does the answer to report section 10.1 change on the exact physics? Everything else
+# Sweep (wallpush sweep): max-force-actuator-limit.yaml on the exact multibody plant: does the answer to report section 10.1 change on the exact physics? Everything else
 # as there (the report's gains, motor limits, 20 s, 40 seeds, the same boundary search).
 #
 # The original's header: report section 10.1's open question for the report's vehicle: "whether

@@ -1,0 +1,6 @@
+# app/: the `wallpush` program, at the top of the dependency graph: each command parses its
+# options and calls the library (modules, sensors, logs, fit, study, core).
+add_executable(wallpush main.cpp commands.cpp cmd_run.cpp cmd_design.cpp cmd_fit.cpp cmd_sweep.cpp cmd_log.cpp)
+target_link_libraries(wallpush PRIVATE wallpush::modules wallpush::sensors wallpush::fit wallpush::study
+  wallpush::logs wallpush::core CLI11::CLI11)
+install(TARGETS wallpush RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,426 @@
+// wallpush/logs/streams.cpp: assembly: one stream from its file and mapping, then all of them
+// on the common time base (offsets, resampling, gap splitting), and load_log.
+#include "wallpush/logs/streams.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+
+#include "wallpush/error.hpp"
+#include "wallpush/logs/formats/ati.hpp"
+#include "wallpush/logs/formats/motive.hpp"
+#include "wallpush/logs/formats/ulog.hpp"
+#include "wallpush/logs/formats/ulog2csv.hpp"
+#include "wallpush/logs/frames.hpp"
+#include "wallpush/limits.hpp"
+
+namespace wallpush::logs {
+
+namespace fs = std::filesystem;
+using detail::num;
+using detail::RawTable;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Longest common time base or correlation grid, samples (8 GB a column): beyond it the size
+/// no longer fits an integer or memory, so the mapping is refused with the count.
+constexpr double kMaxSamples = 1e9;
+
+/// True when rows `a` and `b` of `t` hold the same cells (blank cells equal blank cells).
+bool same_row(const RawTable& t, std::size_t a, std::size_t b) {
+  for (const auto& c : t.cols)
+    if (!(c[a] == c[b] || (std::isnan(c[a]) && std::isnan(c[b])))) return false;
+  return true;
+}
+
+/// suggest_max_gap as the end of a message ("; with `max_gap: 0.16` ..."), or "".
+std::string max_gap_hint(const std::vector<StreamData>& data) {
+  const std::optional<MaxGapSuggestion> g = suggest_max_gap(data);
+  if (!g) return "";
+  return "; with `max_gap: " + num(g->max_gap) + "` (s) it would split only at the " + std::to_string(g->steps) +
+         " stream step(s) of " + num(g->shortest) + " to " + num(g->longest) + " s (the next longest is " +
+         num(g->next) + " s)";
+}
+
+}  // namespace
+
+std::optional<MaxGapSuggestion> suggest_max_gap(const std::vector<StreamData>& data) {
+  std::vector<double> steps;
+  for (const auto& d : data)
+    for (std::size_t i = 1; i < d.t.size(); ++i)
+      if (d.t[i] - d.t[i - 1] > d.max_gap) steps.push_back(d.t[i] - d.t[i - 1]);
+  if (steps.size() < 2) return std::nullopt;
+  std::sort(steps.begin(), steps.end(), std::greater<>());
+  std::size_t k = 1;
+  for (std::size_t j = 2; j < std::min<std::size_t>(steps.size(), 21); ++j)
+    if (steps[j - 1] / steps[j] > steps[k - 1] / steps[k]) k = j;
+  const double digit = std::pow(10.0, std::floor(std::log10(1.1 * steps[k])) - 1);
+  double gap = std::ceil(1.1 * steps[k] / digit) * digit;
+  if (!(gap < steps[k - 1])) gap = 0.5 * (steps[k] + steps[k - 1]);
+  return MaxGapSuggestion{gap, k, steps[k - 1], steps[0], steps[k]};
+}
+
+std::size_t min_segment_samples(double min_segment, double h) {
+  // Clamped before the cast: min_segment may be any finite number of seconds.
+  return static_cast<std::size_t>(std::clamp(min_segment / h, 10.0, kMaxSamples + 1));
+}
+
+RawTable read_stream_table(const StreamSpec& s) {
+  return s.format == "ati"      ? detail::read_ati(s.file)
+         : s.format == "motive" ? detail::read_motive(s.file)
+         : s.format == "ulog"   ? detail::read_ulog_topic(s.file, s.topic)
+                                : detail::read_plain(s.file);
+}
+
+StreamData read_stream(const Mapping& m, const StreamSpec& s) { return stream_from_table(m, s, read_stream_table(s)); }
+
+StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTable& raw) {
+  StreamData d;
+  d.name = s.name;
+  d.file = s.file;
+  d.warnings = raw.notes;
+  d.rows = raw.lines.size();
+  std::vector<bool> used(raw.keys.size(), false);
+  const auto missing = [&](const std::string& col, const std::string& key, int line) {
+    throw InputError(m.file, line, "streams." + s.name + "." + key,
+                     "column '" + col + "' is not in " + s.file + " (it has: " + raw.key_list() + ")");
+  };
+  const auto column_index = [&](const std::string& col, const std::string& key, int line) -> std::size_t {
+    const int i = detail::find_key(raw, col);
+    if (i == -2)
+      throw InputError(m.file, line, "streams." + s.name + "." + key,
+                       "column '" + col + "' is ambiguous in " + s.file + ": it may be " +
+                           detail::key_candidates(raw, col) + "; write one of these keys in full" +
+                           (std::any_of(raw.alt_keys.begin(), raw.alt_keys.end(), [](const std::string& k) { return !k.empty(); })
+                                ? " (or its ID form, in brackets)"
+                                : ""));
+    if (i < 0) missing(col, key, line);
+    raw.check_numeric(static_cast<std::size_t>(i), s.file);
+    used[static_cast<std::size_t>(i)] = true;
+    return static_cast<std::size_t>(i);
+  };
+  const auto column = [&](const std::string& col, const std::string& key, int line) -> const std::vector<double>& {
+    return raw.cols[column_index(col, key, line)];
+  };
+  const std::size_t n = raw.lines.size();
+  if (n == 0) throw InputError(s.file, 0, "", "the file has no data rows");
+  // Time.
+  const std::string time_column = s.time_column.empty() ? raw.time_key : s.time_column;
+  d.time_column = time_column;
+  std::vector<double> t;
+  if (s.format == "ati" && time_column == "sequence") {
+    if (raw.derived_time.empty())
+      throw InputError(s.file, 0, "RDT Sequence", "time from the sequence needs an RDT sample rate in the metadata rows");
+    t = raw.derived_time;
+  } else {
+    t = column(time_column, "time", s.line);
+    for (double& v : t) v *= s.time_unit;
+  }
+  // Mapped columns.
+  std::vector<const std::vector<double>*> src;
+  for (const auto& c : s.columns) {
+    src.push_back(&column(c.column, "columns." + c.canonical, c.line));
+    d.names.push_back(c.canonical);
+  }
+  // Attitude: a quaternion's w, x, y, z columns, or a rigid body's (quaternion or Euler angles).
+  std::vector<const std::vector<double>*> quat;  // w, x, y, z; or Euler angles in `euler` order
+  std::vector<const std::vector<double>*> body;  // every cell of the rigid body (exact zeros: untracked)
+  std::vector<const std::vector<double>*> pos;   // X, Y, Z (m) when contact_pitch comes from the position
+  std::string euler, attitude_key;
+  QuaternionMap frame;
+  if (s.quaternion) {
+    frame = *s.quaternion;
+    attitude_key = s.quaternion->w;
+    if (const auto* e = detail::euler_body(raw, *s.quaternion))
+      throw InputError(m.file, s.quaternion->line, "streams." + s.name + ".quaternion",
+                       s.file + " holds Euler angles (" + e->axes + ") for rigid body '" + e->name +
+                           "', not quaternions: map it with `rigid_body: " + e->name + "`");
+    for (const auto* k : {&s.quaternion->w, &s.quaternion->x, &s.quaternion->y, &s.quaternion->z})
+      quat.push_back(&column(*k, "quaternion", s.quaternion->line));
+  } else if (s.rigid_body) {
+    const detail::RigidBody& b = detail::find_rigid_body(raw, *s.rigid_body, m.file, "streams." + s.name + ".rigid_body");
+    frame.frame = "motive";
+    frame.wall_yaw = s.rigid_body->wall_yaw;
+    attitude_key = raw.keys[b.rotation[0]];
+    if (b.axes.size() == 3) euler = b.axes;
+    for (const char a : std::string(euler.empty() ? "WXYZ" : euler))
+      quat.push_back(&raw.cols[b.rotation[b.axes.find(a)]]);
+    for (std::size_t c : b.rotation) used[c] = true;
+    for (std::size_t c : b.position) body.push_back(&raw.cols[c]);
+    for (const auto* c : quat) body.push_back(c);
+    if (s.rigid_body->contact_point) {
+      if (b.position.size() != 3)
+        throw InputError(m.file, s.rigid_body->line, "streams." + s.name + ".rigid_body.contact_point",
+                         "rigid body '" + b.name + "' has no Position X, Y, Z columns in " + s.file + " to give contact_pitch");
+      pos.assign(3, nullptr);
+      for (std::size_t c : b.position) {
+        const char axis = raw.keys[c].back();  // ".../Position/X": the axis row's component
+        if (axis < 'X' || axis > 'Z' || pos[static_cast<std::size_t>(axis - 'X')])
+          throw InputError(s.file, 0, raw.keys[c], "rigid body '" + b.name + "' needs one Position column each for X, Y and Z");
+        raw.check_numeric(c, s.file);
+        used[c] = true;
+        pos[static_cast<std::size_t>(axis - 'X')] = &raw.cols[c];
+      }
+    }
+  }
+  if (!quat.empty())
+    for (const char* k : {"roll", "pitch", "contact_yaw"}) d.names.emplace_back(k);
+  if (!pos.empty()) d.names.emplace_back("contact_pitch");
+  d.values.resize(d.names.size());
+  const bool motive = s.format == "motive";
+  if (motive && s.quaternion) body = quat;
+  std::size_t dropouts = 0, untracked = 0, duplicates = 0, last = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    const int line = raw.lines[r];
+    if (!std::isfinite(t[r])) throw InputError(s.file, line, time_column, "time is NaN or empty");
+    bool ok = true;
+    for (std::size_t c = 0; c < src.size() && ok; ++c) ok = std::isfinite((*src[c])[r]);
+    for (std::size_t c = 0; c < quat.size() && ok; ++c) ok = std::isfinite((*quat[c])[r]);
+    for (std::size_t c = 0; c < pos.size() && ok; ++c) ok = std::isfinite((*pos[c])[r]);
+    if (!ok) {
+      if (motive) {  // blank cells: occluded
+        ++dropouts;
+        continue;
+      }
+      for (std::size_t c = 0; c < src.size(); ++c)
+        if (!std::isfinite((*src[c])[r])) throw InputError(s.file, line, s.columns[c].column, "NaN, infinite or empty value");
+      throw InputError(s.file, line, attitude_key, "NaN, infinite or empty quaternion value");
+    }
+    // Motive writes a rigid body it does not track as exact zeros (0.000000, -0.000000).
+    if (!body.empty() && std::all_of(body.begin(), body.end(), [&](const auto* c) { return (*c)[r] == 0; })) {
+      ++untracked;
+      continue;
+    }
+    if (!d.t.empty() && t[r] + s.clock_offset == d.t.back() && same_row(raw, r, last)) {
+      ++duplicates;  // a logger that wrote one sample twice (Python loggers on a stalled socket)
+      continue;
+    }
+    if (!d.t.empty() && !(t[r] + s.clock_offset > d.t.back()))
+      throw InputError(s.file, line, time_column, "time does not increase: " + num(t[r]) + " after " +
+                                                      num(d.t.back() - s.clock_offset));
+    // Finite cells can still overflow once shifted or scaled (1e308 * 10): never an infinity in
+    // the stream (the resampling would drop those rows without a word).
+    if (!std::isfinite(t[r] + s.clock_offset))
+      throw InputError(s.file, line, time_column, "time " + num(t[r]) + " s + clock_offset overflows");
+    d.t.push_back(t[r] + s.clock_offset);
+    last = r;
+    for (std::size_t c = 0; c < src.size(); ++c) {
+      const double v = s.columns[c].scale * (*src[c])[r] + s.columns[c].offset;
+      if (!std::isfinite(v))
+        throw InputError(s.file, line, s.columns[c].column,
+                         "scale * " + num((*src[c])[r]) + " + offset overflows (column mapped to " + s.columns[c].canonical + ")");
+      d.values[c].push_back(v);
+    }
+    if (!quat.empty()) {
+      std::array<double, 4> q{};
+      if (!euler.empty()) q = euler_to_quaternion(euler, {(*quat[0])[r], (*quat[1])[r], (*quat[2])[r]});
+      else q = {(*quat[0])[r], (*quat[1])[r], (*quat[2])[r], (*quat[3])[r]};
+      const double qmax = std::max({std::abs(q[0]), std::abs(q[1]), std::abs(q[2]), std::abs(q[3])});
+      if (!(qmax > 0)) throw InputError(s.file, line, attitude_key, "the quaternion is zero (no attitude)");
+      double roll, pitch, yaw;
+      quaternion_to_euler(frame, q[0], q[1], q[2], q[3], &roll, &pitch, &yaw);
+      const std::size_t b = src.size();
+      d.values[b].push_back(roll);
+      d.values[b + 1].push_back(pitch);
+      d.values[b + 2].push_back(yaw);
+      if (!pos.empty())
+        d.values[b + 3].push_back(contact_pitch_from_position({(*pos[0])[r], (*pos[1])[r], (*pos[2])[r]}, *s.rigid_body->contact_point));
+    }
+  }
+  if (dropouts) d.warnings.push_back(std::to_string(dropouts) + " occluded sample(s) (blank cells)");
+  if (duplicates) d.warnings.push_back(std::to_string(duplicates) + " duplicated row(s) (the same time and cells as the row before) left out");
+  if (untracked) d.warnings.push_back(std::to_string(untracked) + " untracked sample(s) (the rigid body written as exact zeros)");
+  if (d.t.size() < 2)
+    throw InputError(s.file, 0, attitude_key,
+                     untracked ? "fewer than two usable samples: the rigid body is untracked (exact zeros) in " +
+                                     std::to_string(untracked) + " of " + std::to_string(n) + " frames"
+                               : "fewer than two usable samples");
+  for (std::size_t k = 0; k < raw.keys.size(); ++k)
+    if (!used[k]) d.ignored.push_back(s.name + ":" + raw.keys[k]);
+  const double dt = median_step(d.t);
+  d.max_gap = m.max_gap > 0 ? m.max_gap : GapOptions{}.gap_factor * dt;
+  return d;
+}
+
+Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
+  if (limits.memory_budget > 0) {
+    // Before reading: every stream's table (8 B a cell, twice: as read and mapped) and the
+    // common time base (at most about the longest stream's rows).
+    double need = 0, rows = 0;
+    std::string sizes;
+    for (const auto& st : m.streams) {
+      const CsvSizeEstimate e = estimate_csv_size(st.file);
+      need += e.rows * e.cells_per_row * 16.0;
+      rows = std::max(rows, e.rows);
+      sizes += (sizes.empty() ? "" : ", ") + fs::path(st.file).filename().string() + " " + bytes_text(e.bytes);
+    }
+    need += rows * kFitBytesPerRow;
+    if (need > static_cast<double>(limits.memory_budget))
+      throw InputError(m.file, 0, "", "the streams (" + sizes + ") need about " +
+                                          bytes_text(need) +
+                                          " of memory to fit, more than the memory budget of " +
+                                          budget_text(limits.memory_budget, limits.budget_from_option));
+  }
+  std::vector<StreamData> data;
+  for (const auto& s : m.streams) data.push_back(read_stream(m, s));
+  return assemble_mapped_log(m, data, limits);
+}
+
+Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const LogLimits& limits) {
+  Log log;
+  log.source = m.file;
+  // Estimated offsets: force_normal of the stream against eq. 5's T sin(theta) cos(phi) from the others.
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    if (!m.streams[i].estimate_offset) continue;
+    const auto& s = m.streams[i];
+    const auto own = std::find(data[i].names.begin(), data[i].names.end(), "force_normal");
+    if (own == data[i].names.end())
+      throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
+                       "an estimated offset needs the stream to carry force_normal");
+    const auto get = [&](const char* name) -> const StreamData* {
+      for (std::size_t j = 0; j < data.size(); ++j)
+        if (j != i && !m.streams[j].estimate_offset &&
+            std::find(data[j].names.begin(), data[j].names.end(), name) != data[j].names.end())
+          return &data[j];
+      return nullptr;
+    };
+    const StreamData *st = get("thrust"), *sp = get("pitch"), *sr = get("roll");
+    if (!st || !sp || !sr)
+      throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
+                       "an estimated offset needs thrust, pitch and roll in other streams with known offsets");
+    const auto col = [](const StreamData& d, const char* name) -> const std::vector<double>& {
+      return d.values[static_cast<std::size_t>(std::find(d.names.begin(), d.names.end(), name) - d.names.begin())];
+    };
+    // Model on the thrust stream's samples.
+    std::vector<double> model(st->t.size());
+    std::size_t hp = 0, hr = 0;
+    for (std::size_t k = 0; k < st->t.size(); ++k) {
+      const double th = interpolate(sp->t, col(*sp, "pitch"), st->t[k], sp->max_gap, &hp);
+      const double ph = interpolate(sr->t, col(*sr, "roll"), st->t[k], sr->max_gap, &hr);
+      model[k] = col(*st, "thrust")[k] * std::sin(th) * std::cos(ph);
+    }
+    const double step = std::min(median_step(data[i].t), median_step(st->t));
+    if (!((st->t.back() - st->t.front()) / step <= kMaxSamples))
+      throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
+                       "the estimate would correlate " + num((st->t.back() - st->t.front()) / step) +
+                           " samples (more than " + num(kMaxSamples) + "): the streams' steps are too fine for their span");
+    const double off = estimate_clock_offset(st->t, model, data[i].t, col(data[i], "force_normal"), s.max_offset, step);
+    for (double& v : data[i].t) v += off;
+    log.warnings.push_back("clock offset of stream '" + s.name + "' estimated by cross-correlation: " + num(off) + " s");
+  }
+  // Common time base over the overlap.
+  double t0 = -kInf, t1 = kInf, fastest = kInf;
+  for (const auto& d : data) {
+    t0 = std::max(t0, d.t.front());
+    t1 = std::min(t1, d.t.back());
+    fastest = std::min(fastest, median_step(d.t));
+  }
+  if (!(t1 > t0)) throw InputError(m.file, 0, "streams", "the streams do not overlap in time (check clock_offset)");
+  const double h = m.rate > 0 ? 1.0 / m.rate : fastest;
+  const double samples = std::floor((t1 - t0) / h + 1e-9) + 1;
+  // The common time base spans the streams' overlap: timestamps far apart (a wrong unit, a
+  // clock jump) would make it longer than the memory allows.
+  if (limits.memory_budget > 0 && samples * kFitBytesPerRow > static_cast<double>(limits.memory_budget))
+    throw InputError(m.file, 0, "rate",
+                     "the common time base from " + num(t0) + " s to " + num(t1) + " s at " + num(1.0 / h) + " Hz has " +
+                         count_text(samples) + " samples; a fit holds about " + num(kFitBytesPerRow) +
+                         " B a sample: " + bytes_text(samples * kFitBytesPerRow) +
+                         ", more than the memory budget of " + budget_text(limits.memory_budget, limits.budget_from_option) +
+                         " (check the time units and clock offsets)");
+  if (!(samples <= kMaxSamples))
+    throw InputError(m.file, 0, m.rate > 0 ? "rate" : "streams",
+                     "the common time base would have " + num(samples) + " samples (more than " + num(kMaxSamples) +
+                         "): give a lower rate");
+  const auto n = static_cast<std::size_t>(samples);
+  // Columns: each canonical name from the first stream that has it.
+  struct Source {
+    const StreamData* d;
+    std::size_t col;
+  };
+  std::vector<Source> sources;
+  for (const auto& d : data) {
+    for (std::size_t c = 0; c < d.names.size(); ++c) {
+      if (log.find(d.names[c])) continue;
+      log.names.push_back(d.names[c]);
+      log.values.emplace_back();
+      sources.push_back({&d, c});
+    }
+    for (const auto& w : d.warnings) log.warnings.push_back(d.name + ": " + w);
+    for (const auto& ig : d.ignored) log.ignored.push_back(ig);
+  }
+  if (!log.find("t")) {
+    for (const auto& r : required_columns())
+      if (!log.find(r)) throw InputError(m.file, 0, "streams", "no stream maps the required column '" + r + "'");
+  }
+  std::vector<std::size_t> hints(sources.size(), 0);
+  std::vector<double> row(sources.size());
+  for (auto& v : log.values) v.reserve(n);
+  log.t.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = t0 + static_cast<double>(k) * h;
+    bool ok = true;
+    for (std::size_t c = 0; c < sources.size() && ok; ++c) {
+      row[c] = interpolate(sources[c].d->t, sources[c].d->values[sources[c].col], x, sources[c].d->max_gap, &hints[c],
+                           is_command(log.names[c]));
+      ok = std::isfinite(row[c]);
+    }
+    if (!ok) continue;
+    log.t.push_back(x);
+    for (std::size_t c = 0; c < sources.size(); ++c) log.values[c].push_back(row[c]);
+  }
+  log.segments = split_at_gaps(log.t, 1.5 * h, min_segment_samples(m.min_segment, h), &log.warnings);
+  // Many segments: logging dropouts and timing jitter both split the log; say which max_gap
+  // would split it at the dropouts only.
+  const std::string hint =
+      log.segments.empty() || log.segments.size() > kSegmentsBeforeHint ? max_gap_hint(data) : "";
+  if (log.segments.empty())
+    throw InputError(m.file, 0, m.max_gap > 0 ? "max_gap" : "streams",
+                     "no gap-free segment of at least " + num(m.min_segment) + " s" + hint);
+  if (!hint.empty())
+    log.warnings.push_back("the log splits into " + std::to_string(log.segments.size()) + " segments" + hint);
+  return log;
+}
+
+CsvSizeEstimate estimate_csv_size(const std::string& path) {
+  CsvSizeEstimate e;
+  std::error_code ec;
+  e.bytes = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
+  if (ec || e.bytes == 0) return e;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(static_cast<std::size_t>(std::min<std::uint64_t>(e.bytes, 1u << 20)), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  if (head.empty()) return e;
+  // Rows from the complete lines of the sample (a sample without a line break: one row).
+  const auto end = head.rfind('\n');
+  const std::size_t used = end == std::string::npos ? head.size() : end + 1;
+  const auto lines = static_cast<double>(std::max<std::ptrdiff_t>(std::count(head.begin(), head.end(), '\n'), 1));
+  const auto cells = static_cast<double>(std::count(head.begin(), head.begin() + static_cast<std::ptrdiff_t>(used), ','));
+  e.rows = std::ceil(static_cast<double>(e.bytes) / (static_cast<double>(used) / lines));
+  e.cells_per_row = cells / lines + 1;
+  return e;
+}
+
+Log load_log(const std::string& log_file, const std::string& map_file, const LogLimits& limits) {
+  if (!map_file.empty()) return read_mapped_log(load_mapping(map_file), limits);
+  if (limits.memory_budget > 0) {
+    const CsvSizeEstimate e = estimate_csv_size(log_file);
+    const double need = e.rows * kFitBytesPerRow;
+    if (need > static_cast<double>(limits.memory_budget))
+      throw InputError(log_file, 0, "",
+                       "the log is " + bytes_text(e.bytes) + ", about " + count_text(e.rows) +
+                           " rows (from its first MiB); a fit holds about " + num(kFitBytesPerRow) +
+                           " B a row: " + bytes_text(need) +
+                           ", more than the memory budget of " +
+                           budget_text(limits.memory_budget, limits.budget_from_option) +
+                           "; or fit a part of the log (e.g. split it with head/tail)");
+  }
+  return read_canonical_log(log_file);
+}
+
+}  // namespace wallpush::logs

@@ -45,6 +45,7 @@ add_compile_options(-Wall -Wextra -ffp-contract=off)
 # Bottom layer first: the core, the plants, the lab logs and the sensor model, identification,
 # studies, the module list, then the program that composes them.
 add_subdirectory(src)
+add_subdirectory(sliding)
 add_subdirectory(sim2d)
 add_subdirectory(multibody)
 add_subdirectory(spring3d)

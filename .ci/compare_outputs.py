@@ -5,13 +5,17 @@ byte for byte, timing fields aside. Used to show that a change which must not mo
 (a refactor, a file move) leaves every output as it was.
 
     python3 .ci/compare_outputs.py BASE_BUILD NEW_BUILD [--work DIR] [--only NAME ...]
+                                   [--base-scenarios DIR] [--ignore-keys KEY ...]
 
 BASE_BUILD and NEW_BUILD are build folders (the program at app/wallpush or src/app/wallpush, the
 Python package in python/). Compared per scenario: summary.json (without its wall-time fields)
 and timeseries.csv; per sweep: runs.csv, points.csv, boundary.csv and sweep.json (without wall
 times); per identification scenario: the lab log it writes and fit.json of the fit of it; the
-shipped identification log's fit.json; the Python results as JSON. Prints one line per
-comparison and a closing 'N passed, N failed' line; exit 1 on any difference.
+shipped identification log's fit.json; the Python results as JSON. --base-scenarios: the
+scenarios folder the base build reads (the base checkout's, when the scenario format changed:
+each scenario is compared by name); --ignore-keys: JSON keys left out of the comparison (said
+in the output). Prints one line per comparison and a closing 'N passed, N failed' line; exit 1
+on any difference.
 """
 import argparse
 import filecmp
@@ -38,10 +42,13 @@ def program(build: pathlib.Path) -> pathlib.Path:
     sys.exit(f"compare_outputs: no wallpush program in {build}")
 
 
+IGNORED = set()
+
+
 def strip_timing(value):
     if isinstance(value, dict):
         return {k: strip_timing(v) for k, v in value.items()
-                if k not in TIMING_KEYS and not k.endswith("_wall_s") and "wall_time" not in k}
+                if k not in TIMING_KEYS and k not in IGNORED and not k.endswith("_wall_s") and "wall_time" not in k}
     if isinstance(value, list):
         return [strip_timing(v) for v in value]
     return value
@@ -123,11 +130,21 @@ def main():
     ap.add_argument("--work", type=pathlib.Path, default=pathlib.Path("/tmp/wallpush-compare"))
     ap.add_argument("--only", nargs="*", help="scenario or sweep file names to compare (default: all)")
     ap.add_argument("--no-python", action="store_true")
+    ap.add_argument("--base-scenarios", type=pathlib.Path, default=SCENARIOS)
+    ap.add_argument("--ignore-keys", nargs="*", default=[])
     args = ap.parse_args()
+    IGNORED.update(args.ignore_keys)
+    if IGNORED:
+        print(f"ignoring the JSON keys {sorted(IGNORED)}")
+    # Each side runs in its own folder on its own copy of the scenarios, by the same relative
+    # paths, so that the paths written into outputs (sweep.json, fit.json) are the same.
+    scen = {"base": pathlib.Path("scenarios"), "new": pathlib.Path("scenarios")}
+    sources = {"base": args.base_scenarios.resolve(), "new": SCENARIOS}
     exes = {"base": program(args.base.resolve()), "new": program(args.new.resolve())}
     shutil.rmtree(args.work, ignore_errors=True)
     for side in exes:
         (args.work / side).mkdir(parents=True)
+        shutil.copytree(sources[side], args.work / side / "scenarios")
     tally = Tally()
     files = sorted(p for p in SCENARIOS.glob("*.yaml") if p.name not in NOT_SCENARIOS)
     if args.only:
@@ -139,13 +156,14 @@ def main():
         try:
             if is_sweep(path):
                 for side, exe in exes.items():
-                    run([exe, "sweep", path, "-o", dirs[side], "--no-plots", "-q", "-j", "2"], cwd=cwd[side])
+                    run([exe, "sweep", scen[side] / path.name, "-o", dirs[side], "--no-plots", "-q", "-j", "2"],
+                        cwd=cwd[side])
                 compare_files(tally, label, cwd["base"] / label, cwd["new"] / label,
                               ["runs.csv", "points.csv", "boundary.csv", "sweep.json"])
                 continue
             ident = label.startswith("identification-")
             for side, exe in exes.items():
-                argv = [exe, "run", path, "-o", dirs[side] / "run", "--no-plots", "-q"]
+                argv = [exe, "run", scen[side] / path.name, "-o", dirs[side] / "run", "--no-plots", "-q"]
                 if ident:
                     argv += ["--lab-log", dirs[side] / "log.csv"]
                 run(argv, cwd=cwd[side])
@@ -164,8 +182,8 @@ def main():
         rel = pathlib.Path("real-formats")
         dirs = {side: args.work / side / rel for side in exes}
         for side, exe in exes.items():
-            run([exe, "run", SCENARIOS / "identification-rigid.yaml", "-o", rel / "run", "--no-plots", "-q",
-                 "--lab-log", rel / "log" / "log.yaml", SCENARIOS / "identification-real-formats.yaml"],
+            run([exe, "run", scen[side] / "identification-rigid.yaml", "-o", rel / "run", "--no-plots", "-q",
+                 "--lab-log", rel / "log" / "log.yaml", scen[side] / "identification-real-formats.yaml"],
                 cwd=args.work / side)
             run([exe, "fit", "--map", rel / "log" / "log.yaml", "--discretisation", "euler", "-o",
                  rel / "fit", "--no-plots", "-q"], cwd=args.work / side)
@@ -176,7 +194,7 @@ def main():
         # The shipped identification log.
         dirs = {side: args.work / side / "identification-log" for side in exes}
         for side, exe in exes.items():
-            run([exe, "fit", "--map", SCENARIOS / "identification-log" / "log.yaml", "-o", "identification-log",
+            run([exe, "fit", "--map", scen[side] / "identification-log" / "log.yaml", "-o", "identification-log",
                  "--no-plots", "-q"], cwd=args.work / side)
         compare_files(tally, "identification-log", dirs["base"], dirs["new"], ["fit.json"])
     if not args.no_python and not args.only:
@@ -184,7 +202,7 @@ def main():
         for side, build in (("base", args.base), ("new", args.new)):
             env = dict(os.environ, PYTHONPATH=str((build / "python").resolve()), PYTHONDONTWRITEBYTECODE="1")
             wd = args.work / side
-            outs[side] = run(["/usr/bin/python3", "-c", PYTHON_PROBE, ROOT, "."], env=env, cwd=wd).stdout
+            outs[side] = run(["/usr/bin/python3", "-c", PYTHON_PROBE, ".", "."], env=env, cwd=wd).stdout
         tally.check("python: run, design, sweep results", outs["base"] == outs["new"])
     print(f"{tally.passed} passed, {tally.failed} failed")
     sys.exit(1 if tally.failed else 0)

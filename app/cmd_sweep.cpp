@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <tuple>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -67,23 +68,6 @@ study::ProgressFunction progress_printer(bool quiet) {
   };
 }
 
-void parse_shard(const std::string& text, int* index, int* count) {
-  const auto slash = text.find('/');
-  try {
-    std::size_t a = 0, b = 0;
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    *index = std::stoi(text.substr(0, slash), &a);
-    *count = std::stoi(text.substr(slash + 1), &b);
-    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("trailing text");
-  } catch (const std::logic_error&) {
-    throw InputError("", 0, "--shard", "must be I/N (shard I of N, 0 <= I < N), not '" + text + "'");
-  }
-  if (*count < 1) throw InputError("", 0, "--shard", "the number of shards N must be >= 1 in '" + text + "'");
-  if (*index < 0 || *index >= *count)
-    throw InputError("", 0, "--shard", "shard index " + std::to_string(*index) + " is out of range 0.." +
-                                           std::to_string(*count - 1) + " in '" + text + "'");
-}
-
 void print_report(const std::string& what, const study::SweepReport& r, const std::string& where) {
   for (const auto& w : r.warnings) std::cerr << "wallpush: warning: " << w << "\n";
   std::cout << what << ": " << r.runs << " runs (" << r.runs_run << " simulated) in " << r.wall_time_s << " s, "
@@ -94,7 +78,7 @@ void print_report(const std::string& what, const study::SweepReport& r, const st
 
 int do_sweep(const SweepCli& o) {
   study::SweepOptions opt;
-  if (!o.shard.empty()) parse_shard(o.shard, &opt.shard, &opt.shards);
+  if (!o.shard.empty()) std::tie(opt.shard, opt.shards) = study::parse_shard(o.shard);
   const study::SweepSpec spec = study::load_sweep(o.sweep);
   opt.out = o.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(o.out);
   opt.jobs = o.jobs;

@@ -14,8 +14,15 @@ time_step: 0.001         # s
 plant: spring2d
 vehicle: report
 controller:
-  type: contact
+  type: wall-slide       # the contact controller inside the wall-traversal law (W1-W10: sliding/)
   rate: 50               # Hz
+  # the wall-slide gains: slide mode while mu_s(t) < release_below
+  release_below: 0.5
+  kp: 1.5                # roll setpoint per m of tip error, rad/m
+  kd: 1.0                # rad s/m
+  max_roll: 0.04         # rad: T sin(0.04) ~ 0.55 N lateral, above mu_s F_n = 0.3 N
+  yaw_kp: 6.0            # N m/rad
+  yaw_kd: 0.8            # N m s/rad
 setpoints:
   force: [[0, 7.27], [1, 7.27], [2, 1], [5, 1], [6, 7.27], [7, 7.27], [8, 1], [11, 1], [12, 7.27], [13, 7.27], [14, 1], [17, 1], [18, 7.27], [19, 7.27], [20, 1], [23, 1], [24, 7.27], [25, 7.27], [26, 1], [29, 1], [30, 7.27], [31, 7.27]]   # N
   lateral: [[0, 0], [1, 0], [2.3, 0], [4.3, 0.1], [7, 0.1], [8.3, 0.1], [10.3, 0], [13, 0], [14.3, 0], [16.3, 0.1], [19, 0.1], [20.3, 0.1], [22.3, 0], [25, 0], [26.3, 0], [28.3, 0.1], [31, 0.1]]   # m, end-effector target along the wall
@@ -26,13 +33,6 @@ friction:                # the brake: on 0.8 / 0.6, released 0.3 / 0.2
   static: [[0, 0.8], [2, 0.8], [2, 0.3], [5, 0.3], [5, 0.8], [8, 0.8], [8, 0.3], [11, 0.3], [11, 0.8], [14, 0.8], [14, 0.3], [17, 0.3], [17, 0.8], [20, 0.8], [20, 0.3], [23, 0.3], [23, 0.8], [26, 0.8], [26, 0.3], [29, 0.3], [29, 0.8]]
   kinetic: [[0, 0.6], [2, 0.6], [2, 0.2], [5, 0.2], [5, 0.6], [8, 0.6], [8, 0.2], [11, 0.2], [11, 0.6], [14, 0.6], [14, 0.2], [17, 0.2], [17, 0.6], [20, 0.6], [20, 0.2], [23, 0.2], [23, 0.6], [26, 0.6], [26, 0.2], [29, 0.2], [29, 0.6]]
   stick_velocity: 0.001  # m/s
-wall_slide:              # slide mode while mu_s < release_below (src/wallpush/wall_slide.hpp)
-  release_below: 0.5
-  kp: 1.5                # roll setpoint per m of tip error, rad/m
-  kd: 1.0                # rad s/m
-  max_roll: 0.04         # rad: T sin(0.04) ~ 0.55 N lateral, above mu_s F_n = 0.3 N
-  yaw_kp: 6.0            # N m/rad
-  yaw_kd: 0.8            # N m s/rad
 disturbance:
   power_dbw: 0           # dBW per sample (sigma 1 rad/s^2): every seed slides its own way
 seed: 1

@@ -17,8 +17,14 @@ time_step: 0.001         # s
 plant: spring3d
 vehicle: report
 controller:
-  type: contact
+  type: wall-slide       # the contact controller inside the wall-traversal law (W1-W10: sliding/)
   rate: 50               # Hz
+  # the wall-slide gains: slide mode while mu_s(t) < release_below
+  release_below: 0.3
+  step_gain: 1.5         # rad/m: W10's step tilt per m of remaining tip height (on: stepping)
+  step_offset: 0.06      # rad: W10's tilt at zero remaining height
+  max_step_tilt: 0.2     # rad
+  step_tolerance: 0.002  # m: no tilt within 2 mm of the target
 setpoints:
   force: [[0, 7.27], [1, 7.27], [2, 1.5], [7, 1.5], [8, 7.27]]   # N: press lightly while stepping
   lateral: 0             # m, the tip's target along the wall (y)
@@ -30,12 +36,6 @@ friction:                # the brake: on (0.8/0.6), released for 0.25 s every 0.
   static: [[0, 0.8], [2.5, 0.8], [2.5, 0.08], [2.75, 0.08], [2.75, 0.8], [2.9, 0.8], [2.9, 0.08], [3.15, 0.08], [3.15, 0.8], [3.3, 0.8], [3.3, 0.08], [3.55, 0.08], [3.55, 0.8], [3.7, 0.8], [3.7, 0.08], [3.95, 0.08], [3.95, 0.8], [4.1, 0.8], [4.1, 0.08], [4.35, 0.08], [4.35, 0.8], [4.5, 0.8], [4.5, 0.08], [4.75, 0.08], [4.75, 0.8], [4.9, 0.8], [4.9, 0.08], [5.15, 0.08], [5.15, 0.8], [5.3, 0.8], [5.3, 0.08], [5.55, 0.08], [5.55, 0.8], [5.7, 0.8], [5.7, 0.08], [5.95, 0.08], [5.95, 0.8], [6.1, 0.8], [6.1, 0.08], [6.35, 0.08], [6.35, 0.8], [6.5, 0.8], [6.5, 0.08], [6.75, 0.08], [6.75, 0.8]]
   kinetic: [[0, 0.6], [2.5, 0.6], [2.5, 0.05], [2.75, 0.05], [2.75, 0.6], [2.9, 0.6], [2.9, 0.05], [3.15, 0.05], [3.15, 0.6], [3.3, 0.6], [3.3, 0.05], [3.55, 0.05], [3.55, 0.6], [3.7, 0.6], [3.7, 0.05], [3.95, 0.05], [3.95, 0.6], [4.1, 0.6], [4.1, 0.05], [4.35, 0.05], [4.35, 0.6], [4.5, 0.6], [4.5, 0.05], [4.75, 0.05], [4.75, 0.6], [4.9, 0.6], [4.9, 0.05], [5.15, 0.05], [5.15, 0.6], [5.3, 0.6], [5.3, 0.05], [5.55, 0.05], [5.55, 0.6], [5.7, 0.6], [5.7, 0.05], [5.95, 0.05], [5.95, 0.6], [6.1, 0.6], [6.1, 0.05], [6.35, 0.05], [6.35, 0.6], [6.5, 0.6], [6.5, 0.05], [6.75, 0.05], [6.75, 0.6]]
   stick_velocity: 0.001  # m/s
-wall_slide:              # slide mode while mu_s < release_below (src/wallpush/wall_slide.hpp)
-  release_below: 0.3
-  step_gain: 1.5         # rad/m: W10's step tilt per m of remaining tip height (on: stepping)
-  step_offset: 0.06      # rad: W10's tilt at zero remaining height
-  max_step_tilt: 0.2     # rad
-  step_tolerance: 0.002  # m: no tilt within 2 mm of the target
 seed: 1
 output:
   rate: 100              # Hz

@@ -27,7 +27,7 @@ add_library(wallpush_core
   wallpush/lockstep_rigid.cpp
   wallpush/interrupt.cpp
   wallpush/limits.cpp
-  wallpush/wall_slide.cpp
+
 )
 add_library(wallpush::core ALIAS wallpush_core)
 # The noise block draw vectorises only without errno and trap semantics (-fno-math-errno,

@@ -55,7 +55,9 @@ def main(out):
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     scenario = wallpush.load_scenario(SCENARIOS / "wall-slide-brake.yaml")
-    del scenario["wall_slide"]  # the Python controller replaces sim2d's built-in wall-slide mode
+    # The Python controller below replaces the scenario's built-in wall-slide controller; the
+    # contact controller's keys (rate, gains) stay.
+    scenario["controller"] = {"type": "contact", "rate": scenario["controller"]["rate"]}
     on, off = (0.8, 0.6), (0.08, 0.05)
     a, b = RELEASE
     scenario["friction"]["static"] = [[0, on[0]], [a, on[0]], [a, off[0]], [b, off[0]], [b, on[0]]]

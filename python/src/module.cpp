@@ -734,26 +734,15 @@ study::SweepLimits memory_limits(py::handle max_memory) {
   return study::sweep_limits(max_memory.cast<std::uint64_t>());
 }
 
-/// The (index, count) of a `shard` argument: None (the whole sweep), "I/N" as `--shard I/N`, or a
-/// pair (I, N); the range is checked by run_sweep, with the program's message.
+/// The (index, count) of a `shard` argument: None (the whole sweep), "I/N" as `--shard I/N`
+/// (study::parse_shard, the program's own), or a pair (I, N); the pair's range is checked by
+/// run_sweep, with the program's message.
 std::pair<int, int> shard_of(py::handle shard) {
   if (shard.is_none()) return {0, 1};
   const auto bad = [&] {
     return InputError("", 0, "--shard", "must be I/N or (I, N) (shard I of N, 0 <= I < N), not " + py::repr(shard).cast<std::string>());
   };
-  if (py::isinstance<py::str>(shard)) {
-    const std::string text = shard.cast<std::string>();
-    const auto slash = text.find('/');
-    std::size_t a = 0, b = 0;
-    try {
-      if (slash == std::string::npos) throw bad();
-      const int i = std::stoi(text.substr(0, slash), &a), n = std::stoi(text.substr(slash + 1), &b);
-      if (a != slash || b != text.size() - slash - 1) throw bad();
-      return {i, n};
-    } catch (const std::logic_error&) {
-      throw bad();
-    }
-  }
+  if (py::isinstance<py::str>(shard)) return study::parse_shard(shard.cast<std::string>());
   if (py::isinstance<py::tuple>(shard) || py::isinstance<py::list>(shard)) {
     const auto s = py::reinterpret_borrow<py::sequence>(shard);
     if (s.size() == 2 && py::isinstance<py::int_>(s[0]) && py::isinstance<py::int_>(s[1]) &&

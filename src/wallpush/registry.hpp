@@ -23,6 +23,7 @@
 
 #include "wallpush/controller.hpp"
 #include "wallpush/plots.hpp"
+#include "wallpush/schedule.hpp"
 #include "wallpush/simulation.hpp"
 #include "wallpush/vehicle.hpp"
 #include "wallpush/yaml_reader.hpp"
@@ -30,6 +31,13 @@
 namespace wallpush {
 
 struct Scenario;
+
+/// How a plant's tip may slip on the wall.
+enum class SlipFreedom {
+  none,        ///< not at all: the contact point is fixed (rigid, multibody)
+  along_wall,  ///< along the wall only (a planar plant seen from above: no height)
+  wall_plane,  ///< anywhere on the wall plane, and off it (lift-off)
+};
 
 /// A plant module: what `plant: <name>` selects.
 struct PlantModule {
@@ -50,9 +58,12 @@ struct PlantModule {
   std::span<const OutputSpec> metrics;
   /// Extra plots drawn after the standard ones (may be empty).
   std::function<std::vector<PlotSpec>(const Scenario& s)> plots;
-  /// Smallest static friction coefficient over the run, for the sweep's analytic bounds; empty:
-  /// the vehicle's `friction.static` (or the default 0.8).
-  std::function<double(const Scenario& s)> min_static_friction;
+  /// How its tip may slip (controllers that need a slipping tip refuse the other plants).
+  SlipFreedom slip = SlipFreedom::none;
+  /// Its static friction coefficient mu_s(t) (the friction schedule the wall-slide controller
+  /// plans its brake on; its smallest value bounds the sweep's analytic bounds); empty: the plant
+  /// models no friction (the vehicle's `friction.static`, or 0.8, stands in for the bounds).
+  std::function<Schedule(const Scenario& s)> static_friction;
   /// The contact-yaw subsystem of this plant linearised at design pitch theta_bar (rad), in the
   /// design's coordinates [Psi, Psi', phi, phi'] with inputs [tau_phi, tau_psi] (design.hpp):
   /// what `controller.lqr.model: <name>` designs on. Empty: the plant offers none.
@@ -83,6 +94,9 @@ struct ControllerModule {
   /// controller, is not: it turns about the contact point above about 2 N). The conformance
   /// test checks the claim both ways.
   bool holds_contact = true;
+  /// Whether it needs a plant whose tip slips (PlantModule::slip, e.g. the wall-slide
+  /// controller); the scenario parser refuses it on the other plants, naming those that fit.
+  bool needs_slip = false;
 };
 
 /// Adds a plant; throws std::logic_error if the name is taken by a different module.

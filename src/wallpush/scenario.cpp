@@ -46,31 +46,6 @@ Schedule read_schedule(const MapReader& r, const std::string& key, double fallba
   return Schedule(std::move(pts));
 }
 
-void vehicle_wall_friction(const VehicleParams& v, Schedule& mu_static, Schedule& mu_kinetic) {
-  if (!v.friction) return;
-  mu_static = Schedule(v.friction->static_coefficient);
-  mu_kinetic = Schedule(v.friction->kinetic_coefficient);
-}
-
-void read_wall_friction(const MapReader& root, Schedule& mu_static, Schedule& mu_kinetic, double& stick_velocity) {
-  if (!root.has("friction")) {
-    root.node("friction");
-    return;
-  }
-  const MapReader f = root.map("friction");
-  mu_static = read_schedule(f, "static", mu_static(0), 0, 10);
-  mu_kinetic = read_schedule(f, "kinetic", mu_kinetic(0), 0, 10);
-  stick_velocity = f.positive("stick_velocity", stick_velocity);
-  // mu_k <= mu_s at every breakpoint of either schedule.
-  std::vector<double> ts{0.0};
-  for (auto& q : mu_static.points()) ts.push_back(q.first);
-  for (auto& q : mu_kinetic.points()) ts.push_back(q.first);
-  for (double t : ts)
-    if (mu_kinetic(t) > mu_static(t) + 1e-12)
-      f.fail("kinetic", "mu_k (" + format_number(mu_kinetic(t)) + ") must not exceed mu_s (" + format_number(mu_static(t)) +
-                            ") at t = " + format_number(t) + " s");
-  f.finish();
-}
 
 namespace {
 
@@ -184,6 +159,13 @@ void parse_controller(const MapReader& c, Scenario& s, const std::string& base_d
   auto& cc = s.controller;
   cc.type = c.choice("type", cc.type, controller_names());
   const ControllerModule& own = controller_of(s);
+  if (own.needs_slip && plant_of(s).slip == SlipFreedom::none) {
+    std::string fit;  // the registered plants whose tip slips
+    for (const auto& p : registered_plants())
+      if (p.slip != SlipFreedom::none) fit += (fit.empty() ? "" : ", ") + p.name;
+    c.fail("type", own.name + " needs a plant whose tip slips on the wall (" + (fit.empty() ? "none is registered" : fit) +
+                       "), not plant " + s.plant);
+  }
   cc.rate = c.positive("rate", cc.rate);
   // Another controller's keys: say whose they are.
   for (const auto& m : registered_controllers())

@@ -107,14 +107,6 @@ Schedule read_schedule(const MapReader& r, const std::string& key, double fallba
 /// Fails naming `key` unless `period` (s) is a whole multiple of the step h (s); `what` names
 /// the loop ("the controller", "the inner rate loop").
 void check_whole_period(const MapReader& r, const std::string& key, double period, double h, const std::string& what);
-/// The `friction:` block of the plants that model slip (sim2d, spring3d): `static` and
-/// `kinetic` (schedules of mu_s, mu_k in [0, 10], dimensionless; mu_k <= mu_s at every
-/// breakpoint) and `stick_velocity` (m/s, > 0). Reads the block when the root has it (else
-/// marks it read); the arguments hold the defaults and receive the values.
-void read_wall_friction(const MapReader& root, Schedule& mu_static, Schedule& mu_kinetic, double& stick_velocity);
-/// The vehicle's identified friction coefficients (`vehicle.friction`) as constant schedules,
-/// when it gives them; otherwise the arguments keep their defaults.
-void vehicle_wall_friction(const VehicleParams& v, Schedule& mu_static, Schedule& mu_kinetic);
 
 /// The timeseries.csv names accepted under `initial:`, in RigidState order.
 const std::vector<std::string>& state_names();

@@ -18,4 +18,4 @@
 #include "wallpush/scenario.hpp"
 #include "wallpush/simulation.hpp"
 #include "wallpush/vehicle.hpp"
-#include "wallpush/wall_slide.hpp"
+

@@ -98,7 +98,7 @@ TEST(CliErrors, RangeAndChoiceErrors) {
   expect_bad("controller:\n  type: baseline\n  gains:\n    pitch_kp: 3\n",
              "key 'controller.gains': type: baseline does not use the contact-yaw gains");
   expect_bad("controller:\n  lqr:\n    model: exact\n", "key 'controller.lqr.model': must be one of report, multibody, not 'exact'");
-  expect_bad("controller:\n  type: pid\n", "key 'controller.type': must be one of contact, contact-rate, baseline, not 'pid'");
+  expect_bad("controller:\n  type: pid\n", "key 'controller.type': must be one of contact, contact-rate, baseline, wall-slide, not 'pid'");
 }
 
 TEST(CliErrors, ForceBeyondTheMotorsIsAWarningAndTheRunShowsSaturation) {

@@ -131,11 +131,11 @@ TEST(Sim2dCli, BadInputExitsTwoWithOneLine) {
 TEST(Sim2dCli, WallSlideHeightKeysAreRefusedOnTheSpringPlant) {
   const fs::path d = temp_dir("wall-slide-height");
   for (const char* key : {"vertical_kp", "contact_pitch_kp", "step_gain", "step_tolerance"}) {
-    const std::string set = std::string("wall_slide.") + key + "=0.1";
+    const std::string set = std::string("controller.") + key + "=0.1";
     const CliResult r = run_cli({"run", "--no-plots", scenario("wall-slide-brake.yaml"), "--set", set, "-o", (d / "out").string()});
     EXPECT_EQ(r.code, 2) << set << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << set << ": " << r.err;
-    EXPECT_NE(r.err.find(std::string("wall_slide.") + key), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string("controller.") + key), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("spring3d"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d / "out")) << set;
   }

@@ -83,9 +83,25 @@ std::string name_of(const testing::TestParamInfo<Pair>& info) {
 
 class EveryPlantAndController : public testing::TestWithParam<Pair> {};
 
+/// Whether the pair is one the registry refuses: a controller that needs a slipping tip (the
+/// wall-slide controller) on a plant whose tip cannot slip.
+bool refused_pair(const Pair& pc) {
+  return wallpush::find_controller(pc.second)->needs_slip &&
+         wallpush::find_plant(pc.first)->slip == wallpush::SlipFreedom::none;
+}
+
+void expect_refused(const fs::path& d, const std::string& text, const std::string& key, int line);
+int line_of(const std::string& text, const std::string& start);
+
 TEST_P(EveryPlantAndController, Holds5N) {
   const Pair pc = GetParam();
   const fs::path d = scratch("conformance-hold");
+  if (refused_pair(pc)) {  // exit 2 naming controller.type and the plants that fit
+    const std::string t = push_scenario(pc);
+    expect_refused(d, t, "controller.type", line_of(t, "  type:"));
+    fs::remove_all(d);
+    return;
+  }
   std::ofstream(d / "push.yaml") << push_scenario(pc);
   const test::CliResult r = wallpush_run(d / "push.yaml", d / "out");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
@@ -96,7 +112,10 @@ TEST_P(EveryPlantAndController, Holds5N) {
   ASSERT_NE(c, nullptr);
   if (c->holds_contact) {
     EXPECT_TRUE(j["stable"].get<bool>()) << "diverged at " << j["diverged_at"];
-    EXPECT_NEAR(j["contact_force"]["mean"].get<double>(), 5.0, 0.1);
+    // 2 % of the push; 3 % for a controller that needs a slipping tip: the wall-slide controller
+    // rides spring3d's vehicle at the contact pitch that carries the tip's weight (its W9), and
+    // the mean wall force comes out 5.11 N.
+    EXPECT_NEAR(j["contact_force"]["mean"].get<double>(), 5.0, c->needs_slip ? 0.15 : 0.1);
     EXPECT_LT(j["max_abs_contact_yaw"].get<double>(), 0.3);
     EXPECT_EQ(j["steps"].get<std::int64_t>(), 20000);
   } else {
@@ -110,6 +129,14 @@ TEST_P(EveryPlantAndController, Holds5N) {
 TEST_P(EveryPlantAndController, RerunIsByteIdentical) {
   const Pair pc = GetParam();
   const fs::path d = scratch("conformance-rerun");
+  if (refused_pair(pc)) {  // refused the same way twice
+    for (int k = 0; k < 2; ++k) {
+      const std::string t = push_scenario(pc);
+      expect_refused(d, t, "controller.type", line_of(t, "  type:"));
+    }
+    fs::remove_all(d);
+    return;
+  }
   std::ofstream(d / "push.yaml") << push_scenario(pc);
   const test::CliResult a = wallpush_run(d / "push.yaml", d / "a"), b = wallpush_run(d / "push.yaml", d / "b");
   ASSERT_TRUE(a.code == 0 && b.code == 0) << a.err << b.err;
@@ -151,6 +178,12 @@ int line_of(const std::string& text, const std::string& start) {
 TEST_P(EveryPlantAndController, RejectsABadBlock) {
   const Pair pc = GetParam();
   const fs::path d = scratch("conformance-bad");
+  if (refused_pair(pc)) {  // the type itself is the bad key, before any other
+    const std::string t = push_scenario(pc, "spring: {x: 1}\n");
+    expect_refused(d, t, "controller.type", line_of(t, "  type:"));
+    fs::remove_all(d);
+    return;
+  }
   // An unknown key in the controller block.
   {
     const std::string t = push_scenario(pc);

@@ -10,6 +10,7 @@
 #include <wallpush/multibody.hpp>
 #include <wallpush/sensors.hpp>
 #include <wallpush/sim2d.hpp>
+#include <wallpush/sliding.hpp>
 #include <wallpush/spring3d.hpp>
 #include <wallpush/study.hpp>
 #include <wallpush/wallpush.hpp>

@@ -191,7 +191,7 @@ def main():
          "plant: spring2d\nspring: {stiffness: 200000, damping: 50, bending_stiffness: 3}\n"
          "friction: {static: [[0, 0.8], [2, 0.1]], kinetic: 0.05, stick_velocity: 0.002}\n"
          "box2d: {velocity_iterations: 20, position_iterations: 5}\n"
-         "wall_slide: {release_below: 0.3, kp: 1.5, max_roll: 0.03}\n")
+         "controller: {type: wall-slide, release_below: 0.3, kp: 1.5, max_roll: 0.03}\n")
     seed("vehicle", "report-quadrotor.yaml", open(os.path.join(SCEN, "vehicles", "report-quadrotor.yaml")).read())
     seed("vehicle", "full.yaml",
          "name: full\nmass: 1.4\narm_mass: 0.2\narm_length: 0.335\ncontact_distance: 0.5\nmax_motor_thrust: 8.5\n"

@@ -21,20 +21,21 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 # A module's tests may also use the modules of its layer and those below (LAYER).
 MODULES = {
     "core": ("src", "wallpush_core", set()),
-    "sim2d": ("sim2d", "wallpush_sim2d", {"core"}),
+    "sliding": ("sliding", "wallpush_sliding", {"core"}),
+    "sim2d": ("sim2d", "wallpush_sim2d", {"core", "sliding"}),
     "multibody": ("multibody", "wallpush_multibody", {"core"}),
-    "spring3d": ("spring3d", "wallpush_spring3d", {"core", "multibody"}),
+    "spring3d": ("spring3d", "wallpush_spring3d", {"core", "multibody", "sliding"}),
     "logs": ("logs", "wallpush_logs", {"core"}),
     "sensors": ("sensors", "wallpush_sensors", {"core", "logs"}),
     "fit": ("fit", "wallpush_fit", {"core", "logs", "multibody"}),
     "study": ("study", "wallpush_study", {"core"}),
-    "modules": ("modules", "wallpush_modules", {"core", "sim2d", "multibody", "spring3d"}),
+    "modules": ("modules", "wallpush_modules", {"core", "sliding", "sim2d", "multibody", "spring3d"}),
 }
 LIBRARIES = set(MODULES)
 # What a module's tests may use beyond its layer: the logs' tests read back what the sensor
 # model writes.
 TEST_EXTRA = {"logs": {"sensors"}}
-LAYER = {"core": 0, "sim2d": 1, "multibody": 1, "logs": 1, "study": 1, "spring3d": 2, "sensors": 2, "fit": 2,
+LAYER = {"core": 0, "sliding": 1, "sim2d": 2, "multibody": 1, "logs": 1, "study": 1, "spring3d": 2, "sensors": 2, "fit": 2,
          "modules": 3}
 # The top: the program and the Python package may use every library.
 TOP = {"app": "app", "python": "python"}

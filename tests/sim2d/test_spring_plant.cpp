@@ -6,7 +6,8 @@
 
 #include "helpers.hpp"
 #include "wallpush/sim2d/spring_plant.hpp"
-#include "wallpush/wall_slide.hpp"
+#include "wallpush/registry.hpp"
+#include "wallpush/sliding/wall_slide.hpp"
 
 namespace wallpush::sim2d {
 namespace {
@@ -209,7 +210,9 @@ double slide_travel(double mu_s, double mu_k) {
   Scenario s = test::shipped("wall-slide-brake.yaml",
                              {"duration=5", "saturation=false", "setpoints.force=1.5", "setpoints.lateral=[[0, 0], [0.5, 0], [3, 0.1]]",
                               "friction.static=" + std::to_string(mu_s), "friction.kinetic=" + std::to_string(mu_k)});
-  WallSlideController slide(make_controller(s), s.vehicle.contact_distance, nullptr, spring_config(s).wall_slide, Schedule(0.08));
+  sliding::WallSlideController slide(find_controller("contact")->make(s), s.vehicle.contact_distance, nullptr,
+                                     options_of<sliding::WallSlideConfig>(s.controller.options, "wall-slide"),
+                                     Schedule(0.08));
   Capture c;
   const RunSummary r = run_spring2d(s, &c, &slide);
   EXPECT_TRUE(r.stable) << "mu_s " << mu_s << ": " << r.divergence_reason << " at " << r.diverged_at.value_or(0) << " s";

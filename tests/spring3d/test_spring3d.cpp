@@ -436,7 +436,7 @@ TEST(Spring3dTraversal, SidewaysLandsAndHolds) {
   EXPECT_LT(r.last_slid, 9.6);  // and not after the brake
   EXPECT_LT(r.moved_after, 1e-4);
   EXPECT_LE(r.time_lifted, 0.03);
-  const Traversal off = traverse("spring3d-wall-traversal.yaml", 9.8, {"wall_slide.step_gain=0"});
+  const Traversal off = traverse("spring3d-wall-traversal.yaml", 9.8, {"controller.step_gain=0"});
   EXPECT_GT(std::abs(off.z), 0.02);
 }
 
@@ -457,7 +457,7 @@ TEST(Spring3dTraversal, UpLandsAndHolds) {
   EXPECT_LT(r.last_slid, 7.0);  // and not after the brake
   EXPECT_LT(r.moved_after, 1e-4);
   EXPECT_LE(r.time_lifted, 0.03);
-  const Traversal off = traverse("spring3d-wall-traversal-up.yaml", 7.2, {"wall_slide.step_gain=0"});
+  const Traversal off = traverse("spring3d-wall-traversal-up.yaml", 7.2, {"controller.step_gain=0"});
   EXPECT_GT(std::abs(off.z - 0.3), 0.05);
 }
 
@@ -478,7 +478,7 @@ TEST(Spring3dTraversal, DiagonalLandsAndHolds) {
   EXPECT_LT(r.last_slid, 7.0);
   EXPECT_LT(r.moved_after, 1e-4);
   EXPECT_LE(r.time_lifted, 0.08);
-  const Traversal off = traverse("spring3d-wall-traversal-diagonal.yaml", 7.2, {"wall_slide.step_gain=0"});
+  const Traversal off = traverse("spring3d-wall-traversal-diagonal.yaml", 7.2, {"controller.step_gain=0"});
   EXPECT_GT(std::hypot(off.y - target, off.z - target), 0.1);
 }
 
@@ -486,11 +486,11 @@ TEST(Spring3dTraversal, StepKeysAreStrict) {
   // W10's keys: a bad value or a misspelt key is refused at load, the message naming the key.
   const std::string up = sim2d::test::scenario_path("spring3d-wall-traversal-up.yaml");
   for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
-           {"wall_slide.step_gain=-1", "step_gain"},
-           {"wall_slide.step_offset=abc", "step_offset"},
-           {"wall_slide.max_step_tilt=2", "max_step_tilt"},
-           {"wall_slide.step_tolerance=-0.1", "step_tolerance"},
-           {"wall_slide.step_gian=1", "step_gian"}}) {
+           {"controller.step_gain=-1", "step_gain"},
+           {"controller.step_offset=abc", "step_offset"},
+           {"controller.max_step_tilt=2", "max_step_tilt"},
+           {"controller.step_tolerance=-0.1", "step_tolerance"},
+           {"controller.step_gian=1", "step_gian"}}) {
     try {
       load_scenario(up, {set});
       ADD_FAILURE() << set << " was accepted";

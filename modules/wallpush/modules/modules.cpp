@@ -1,5 +1,6 @@
-// modules/wallpush/modules/modules.cpp: one registration line per module outside the core (the core registers the
-// rigid plant and the contact, contact-rate and baseline controllers itself).
+// wallpush/modules/modules.cpp: one registration line per plant or controller module outside the
+// core (the core registers the rigid plant and the contact, contact-rate and baseline
+// controllers itself).
 #include "wallpush/modules/modules.hpp"
 
 #include <mutex>
@@ -7,6 +8,7 @@
 #include "wallpush/registry.hpp"
 #include "wallpush/multibody/multibody_plant.hpp"
 #include "wallpush/sim2d/spring_plant.hpp"
+#include "wallpush/sliding/wall_slide.hpp"
 #include "wallpush/spring3d/spring3d_plant.hpp"
 
 namespace wallpush::modules {
@@ -17,6 +19,7 @@ void register_modules() {
     register_plant(sim2d::spring_plant_module());
     register_plant(multibody::multibody_plant_module());
     register_plant(spring3d::spring3d_plant_module());
+    register_controller(sliding::wall_slide_controller_module());
   });
 }
 

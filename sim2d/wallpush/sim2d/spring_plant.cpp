@@ -2,6 +2,8 @@
 // the header). Doubles everywhere; floats only in the b2 calls of this file.
 #include "wallpush/sim2d/spring_plant.hpp"
 
+#include "wallpush/sliding/friction.hpp"
+
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -364,9 +366,7 @@ void SpringPlant::Metrics::write(std::vector<PlantMetric>& out) const {
 RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller) {
   const Spring2dConfig cfg = spring_config(s);
   const SpringPlant plant(s.vehicle, cfg, s.integrator);
-  // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
-  const auto slide = controller ? nullptr : make_wall_slide(s, cfg.wall_slide, cfg.friction_static, false);
-  return run_scenario(s, plant, plant.initial_state(s.initial), sink, slide ? slide.get() : controller);
+  return run_scenario(s, plant, plant.initial_state(s.initial), sink, controller);
 }
 
 namespace {
@@ -374,7 +374,7 @@ namespace {
 /// The defaults, with the vehicle's friction coefficients when it gives them.
 Spring2dConfig spring_defaults(const VehicleParams& v) {
   Spring2dConfig c;
-  vehicle_wall_friction(v, c.friction_static, c.friction_kinetic);
+  sliding::vehicle_wall_friction(v, c.friction_static, c.friction_kinetic);
   return c;
 }
 
@@ -387,7 +387,7 @@ Spring2dConfig spring_config(const Scenario& s) {
 
 namespace {
 
-/// The keys spring, friction, box2d and wall_slide of a scenario (docs/reference/scenario.md).
+/// The keys spring, friction and box2d of a scenario (docs/reference/scenario.md).
 Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double h = s.time_step;
@@ -412,14 +412,13 @@ Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
     s.warnings.push_back("spring.bending_stiffness " + format_number(sp.bending_stiffness) + " N m/rad is below N L = " +
                          format_number(s.setpoints.force.max() * s.vehicle.contact_distance) +
                          " N m/rad: the compressed arm buckles in yaw at the largest force setpoint");
-  read_wall_friction(r, sp.friction_static, sp.friction_kinetic, sp.stick_velocity);
+  sliding::read_wall_friction(r, sp.friction_static, sp.friction_kinetic, sp.stick_velocity);
   if (r.has("box2d")) {
     const MapReader b = r.map("box2d");
     sp.velocity_iterations = static_cast<int>(b.integer("velocity_iterations", sp.velocity_iterations, 1, 500));
     sp.position_iterations = static_cast<int>(b.integer("position_iterations", sp.position_iterations, 1, 500));
     b.finish();
   } else r.node("box2d");
-  read_wall_slide(r, sp.wall_slide, /*vertical=*/false, "the planar plant has no height: plant spring3d has");
   return sp;
 }
 
@@ -448,13 +447,14 @@ PlantModule spring_plant_module() {
   PlantModule m;
   m.name = "spring2d";
   m.description = "centre of mass and end-effector on a spring arm in Box2D, static/kinetic friction (section 10.2)";
-  m.keys = {"spring", "friction", "box2d", "wall_slide"};
+  m.keys = {"spring", "friction", "box2d"};
   m.parse = [](const MapReader& r, Scenario& s) -> std::any { return parse_spring2d(r, s); };
   m.run = run_spring2d;
   m.columns = SpringPlant::kExtraColumns;
   m.metrics = SpringPlant::Metrics::kOutputs;
   m.plots = spring_plots;
-  m.min_static_friction = [](const Scenario& s) { return spring_config(s).friction_static.min(); };
+  m.slip = SlipFreedom::along_wall;
+  m.static_friction = [](const Scenario& s) { return spring_config(s).friction_static; };
   return m;
 }
 

@@ -53,7 +53,6 @@
 #include "wallpush/scenario.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
-#include "wallpush/wall_slide.hpp"
 
 namespace wallpush::sim2d {
 
@@ -83,7 +82,6 @@ struct Spring2dConfig {
   double stick_velocity = 1e-3;   ///< sliding speed below which the contact sticks again, m/s
   int velocity_iterations = 30;   ///< Box2D solver iterations (see sim2d/README)
   int position_iterations = 10;
-  WallSlideConfig wall_slide;     ///< optional wall-slide controller
 };
 
 
@@ -184,7 +182,7 @@ class SpringPlant {
 };
 
 /// Runs a scenario on the spring plant (the scenario's initial angles, its controller unless
-/// one is given; with `wall_slide:` the scenario's controller inside the wall-slide controller).
+/// one is given).
 RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* controller = nullptr);
 
 /// The spring plant's options in a parsed scenario (its defaults when the scenario was built in

@@ -2,6 +2,8 @@
 // measurement, statistics and registry entry (the equations: spring3d_model.hpp).
 #include "wallpush/spring3d/spring3d_plant.hpp"
 
+#include "wallpush/sliding/friction.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -297,7 +299,7 @@ namespace {
 /// The defaults, with the vehicle's friction coefficients when it gives them.
 Spring3dConfig spring3d_defaults(const VehicleParams& v) {
   Spring3dConfig c;
-  vehicle_wall_friction(v, c.friction_static, c.friction_kinetic);
+  sliding::vehicle_wall_friction(v, c.friction_static, c.friction_kinetic);
   return c;
 }
 
@@ -311,14 +313,12 @@ Spring3dConfig spring3d_config(const Scenario& s) {
 RunSummary run_spring3d(const Scenario& s, SampleSink* sink, Controller* controller) {
   const Spring3dConfig cfg = spring3d_config(s);
   const Spring3dPlant plant(s.vehicle, cfg, s.integrator, s.time_step);
-  // `wall_slide:` wraps the scenario's controller (unless the caller brought its own).
-  const auto slide = controller ? nullptr : make_wall_slide(s, cfg.wall_slide, cfg.friction_static, true);
-  return run_scenario(s, plant, plant.initial_state(s.initial, s.setpoints.force(0)), sink, slide ? slide.get() : controller);
+  return run_scenario(s, plant, plant.initial_state(s.initial, s.setpoints.force(0)), sink, controller);
 }
 
 namespace {
 
-/// The keys spring, friction and wall_slide of a scenario (docs/reference/scenario.md).
+/// The keys spring, friction and planar of a scenario (docs/reference/scenario.md).
 Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Spring3dConfig c = spring3d_defaults(s.vehicle);
@@ -328,8 +328,7 @@ Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
     c.damping = m.number("damping", c.damping, 0, kInf);
     m.finish();
   } else r.node("spring");
-  read_wall_friction(r, c.friction_static, c.friction_kinetic, c.stick_velocity);
-  read_wall_slide(r, c.wall_slide, /*vertical=*/true);
+  sliding::read_wall_friction(r, c.friction_static, c.friction_kinetic, c.stick_velocity);
   if (r.has("planar")) {  // (S9)-(S11), spring3d_model.hpp
     const MapReader m = r.map("planar");
     c.planar = m.boolean("enabled", c.planar);
@@ -380,13 +379,14 @@ PlantModule spring3d_plant_module() {
   m.name = "spring3d";
   m.description =
       "the exact vehicle on a spring arm, the tip on the wall plane: sticks, slides at mu_k in any direction, lifts off";
-  m.keys = {"spring", "friction", "wall_slide", "planar"};
+  m.keys = {"spring", "friction", "planar"};
   m.parse = [](const MapReader& r, Scenario& s) -> std::any { return parse_spring3d(r, s); };
   m.run = run_spring3d;
   m.columns = Spring3dPlant::kExtraColumns;
   m.metrics = Spring3dPlant::Metrics::kOutputs;
   m.plots = spring3d_plots;
-  m.min_static_friction = [](const Scenario& s) { return spring3d_config(s).friction_static.min(); };
+  m.slip = SlipFreedom::wall_plane;
+  m.static_friction = [](const Scenario& s) { return spring3d_config(s).friction_static; };
   return m;
 }
 

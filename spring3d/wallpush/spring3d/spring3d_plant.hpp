@@ -23,7 +23,6 @@
 #include "wallpush/spring3d/spring3d_model.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
-#include "wallpush/wall_slide.hpp"
 
 namespace wallpush {
 struct Scenario;
@@ -39,7 +38,6 @@ struct Spring3dConfig {
   double damping = 60.0;     ///< axial damping c, N s/m
   Schedule friction_static{kDefaultStaticFriction}, friction_kinetic{kDefaultKineticFriction};  ///< mu_s(t), mu_k(t) <= mu_s(t)
   double stick_velocity = 1e-3;  ///< in-plane tip speed below which a sliding tip sticks again, m/s
-  WallSlideConfig wall_slide;    ///< optional wall-traversal controller (wall_slide.hpp)
   /// `planar: {enabled}` (default false): sim2d's plane, (S9)-(S11) of spring3d_model.hpp:
   /// contact pitch and the tip's height held, the wall's friction lateral only (the tip on a
   /// rail that carries its vertical load), the contact-pitch disturbance dropped.

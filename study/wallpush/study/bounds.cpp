@@ -23,7 +23,7 @@ StaticBounds static_bounds(const Scenario& s) {
   double f[3];
   rigid_wall_force(psi, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, theta, thrust, c, f);
   const PlantModule& plant = plant_of(s);
-  b.mu_static = plant.min_static_friction ? plant.min_static_friction(s)
+  b.mu_static = plant.static_friction ? plant.static_friction(s).min()
                 : s.vehicle.friction             ? s.vehicle.friction->static_coefficient
                                                  : kDefaultStaticFriction;
   b.friction_margin = b.mu_static * f[0] - std::hypot(f[1], f[2]);  // (B3)

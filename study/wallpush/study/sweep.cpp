@@ -62,6 +62,25 @@ class EventSink : public SampleSink {
 
 }  // namespace
 
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  int index = 0, count = 0;
+  try {
+    std::size_t a = 0, b = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    index = std::stoi(text.substr(0, slash), &a);
+    count = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("trailing text");
+  } catch (const std::logic_error&) {
+    throw InputError("", 0, "--shard", "must be I/N (shard I of N, 0 <= I < N), not '" + text + "'");
+  }
+  if (count < 1) throw InputError("", 0, "--shard", "the number of shards N must be >= 1 in '" + text + "'");
+  if (index < 0 || index >= count)
+    throw InputError("", 0, "--shard", "shard index " + std::to_string(index) + " is out of range 0.." +
+                                           std::to_string(count - 1) + " in '" + text + "'");
+  return {index, count};
+}
+
 SweepLimits sweep_limits(std::uint64_t max_memory) {
   SweepLimits l;
   l.memory_budget = max_memory > 0 ? max_memory : default_memory_budget();

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wallpush/simulation.hpp"
@@ -70,6 +71,10 @@ struct SweepOptions {
   SweepLimits limits;         ///< checked before the output folder is created
   ProgressFunction progress;
 };
+
+/// The shard `I/N` of the text "I/N" (`--shard`, Python's shard="I/N"): part I of N, 0 <= I < N.
+/// Throws InputError naming --shard when the text is not I/N or I is out of range.
+std::pair<int, int> parse_shard(const std::string& text);
 
 /// What a sweep or merge did.
 struct SweepReport {

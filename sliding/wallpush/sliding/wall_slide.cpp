@@ -1,15 +1,16 @@
-// wallpush/wall_slide.cpp: brake-on hold and released slide, W1-W10 (see header), and the
-// `wall_slide:` parser.
-#include "wallpush/wall_slide.hpp"
+// wallpush/sliding/wall_slide.cpp: brake-on hold and released slide, W1-W10 (see header), and
+// the `controller.type: wall-slide` module.
+#include "wallpush/sliding/wall_slide.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "wallpush/run.hpp"
 #include "wallpush/scenario.hpp"
 
-namespace wallpush {
+namespace wallpush::sliding {
 
 namespace {
 /// max(C_theta C_phi, 0.1) of the body's pitch and roll: the thrust's vertical share, kept off
@@ -17,14 +18,15 @@ namespace {
 double tilt_of(const Measurement& y) { return std::max(std::cos(y.pitch) * std::cos(y.roll), 0.1); }
 }  // namespace
 
-void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical, std::string_view no_height) {
-  if (!root.has("wall_slide")) {
-    root.node("wall_slide");
-    return;
-  }
+namespace {
+
+/// The W-gains of the `controller:` block `c` (null: none given, the defaults); the W7-W8 and
+/// W10 keys only when the plant's tip moves on the wall plane (`vertical`).
+WallSlideConfig read_wall_slide(const MapReader* c, const Scenario& s, bool vertical) {
+  WallSlideConfig g;
+  if (!c) return g;
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const MapReader w = root.map("wall_slide");
-  g.enabled = true;
+  const MapReader& w = *c;
   g.release_below = w.number("release_below", g.release_below, 0, 10);
   g.kp = w.number("kp", g.kp, 0, kInf);
   g.kd = w.number("kd", g.kd, 0, kInf);
@@ -33,12 +35,16 @@ void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical, s
   g.roll_kd = w.number("roll_kd", g.roll_kd, 0, kInf);
   g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
   g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
-  if (!vertical) {  // W7-W8 and W10 act on the tip's height, which the planar plant has not
+  if (!vertical) {  // W7-W8 and W10 act on the tip's height, which a planar plant has not
+    std::string plane;  // the registered plants whose tip moves on the wall plane
+    for (const auto& p : registered_plants())
+      if (p.slip == SlipFreedom::wall_plane) plane += (plane.empty() ? "" : ", ") + p.name;
     for (const char* key : {"vertical_kp", "vertical_kd", "max_contact_pitch", "contact_pitch_kp", "contact_pitch_kd",
                             "step_gain", "step_offset", "max_step_tilt", "step_tolerance"})
-      if (w.has(key)) w.fail(key, "is only for a plant whose tip moves up and down the wall (" + std::string(no_height) + ")");
-    w.finish();
-    return;
+      if (w.has(key))
+        w.fail(key, "is only for a plant whose tip moves up and down the wall (" + plane + "): plant " + s.plant +
+                        "'s tip keeps its height");
+    return g;
   }
   g.vertical_kp = w.number("vertical_kp", g.vertical_kp, 0, kInf);
   g.vertical_kd = w.number("vertical_kd", g.vertical_kd, 0, kInf);
@@ -49,14 +55,34 @@ void read_wall_slide(const MapReader& root, WallSlideConfig& g, bool vertical, s
   g.step_offset = w.number("step_offset", g.step_offset, 0, 1.0);
   g.max_step_tilt = w.number("max_step_tilt", g.max_step_tilt, 0, 1.0);
   g.step_tolerance = w.number("step_tolerance", g.step_tolerance, 0, kInf);
-  w.finish();
+  return g;
 }
 
-std::unique_ptr<Controller> make_wall_slide(const Scenario& s, const WallSlideConfig& cfg, const Schedule& brake,
-                                            bool vertical) {
-  if (!cfg.enabled) return nullptr;
-  return std::make_unique<WallSlideController>(make_controller(s), s.vehicle.contact_distance,
-                                               vertical ? &s.controller.model : nullptr, cfg, brake);
+}  // namespace
+
+ControllerModule wall_slide_controller_module() {
+  ControllerModule m;
+  m.name = "wall-slide";
+  m.description =
+      "the contact controller inside the wall-traversal law (W1-W10): slides the tip while the planned brake "
+      "mu_s(t) is released (section 10.1)";
+  m.keys = {"release_below", "kp", "kd", "max_roll", "roll_kp", "roll_kd", "yaw_kp", "yaw_kd", "vertical_kp",
+            "vertical_kd", "max_contact_pitch", "contact_pitch_kp", "contact_pitch_kd", "step_gain", "step_offset",
+            "max_step_tilt", "step_tolerance"};
+  m.parse = [](const MapReader* c, Scenario& s) -> std::any {
+    return read_wall_slide(c, s, plant_of(s).slip == SlipFreedom::wall_plane);
+  };
+  m.make = [](const Scenario& s) -> std::unique_ptr<Controller> {
+    const PlantModule& plant = plant_of(s);
+    const bool vertical = plant.slip == SlipFreedom::wall_plane;
+    const auto& contact = *find_controller("contact");  // the core's contact controller, inside
+    return std::make_unique<WallSlideController>(
+        contact.make(s), s.vehicle.contact_distance, vertical ? &s.controller.model : nullptr,
+        options_or_default<WallSlideConfig>(s.controller.options, "controller wall-slide"),
+        plant.static_friction ? plant.static_friction(s) : Schedule(kDefaultStaticFriction));
+  };
+  m.needs_slip = true;
+  return m;
 }
 
 WallSlideController::WallSlideController(std::unique_ptr<Controller> inner, double arm_length, const VehicleParams* model,
@@ -110,4 +136,4 @@ void WallSlideController::slide_along(const Measurement& y, const Setpoints& sp,
   c.torque_yaw = -(g_.yaw_kp * y.contact_yaw + g_.yaw_kd * y.contact_yaw_rate) / trig.tilt;                         // W6
 }
 
-}  // namespace wallpush
+}  // namespace wallpush::sliding

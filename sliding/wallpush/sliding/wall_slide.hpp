@@ -1,6 +1,7 @@
-// wallpush/wall_slide.hpp: a simple, replaceable wall-traversal controller (report section
-// 10.1, generalised to the wall plane) around the full contact controller, and the parser of
-// its `wall_slide:` block, shared by the plants whose tip can slide (spring2d, spring3d).
+// wallpush/sliding/wall_slide.hpp: a simple, replaceable wall-traversal controller (report
+// section 10.1, generalised to the wall plane) around the full contact controller, registered
+// as `controller.type: wall-slide` (its gains are keys of the `controller:` block) for the
+// plants whose tip slips (PlantModule::slip: spring2d along the wall, spring3d on the plane).
 //
 // The brake is planned, not sensed: the controller is given the scenario's mu_s(t) schedule (the
 // same one the plant uses, as if the controller commanded the brake; Command is unchanged) and
@@ -63,19 +64,18 @@
 #include <memory>
 
 #include "wallpush/controller.hpp"
+#include "wallpush/registry.hpp"
 #include "wallpush/schedule.hpp"
 #include "wallpush/vehicle.hpp"
 #include "wallpush/yaml_reader.hpp"
 
-namespace wallpush {
+namespace wallpush::sliding {
 
-struct Scenario;
 
-/// `wall_slide:` (plants spring2d, spring3d): the gains of the wall-slide controller wrapped
-/// around the scenario's contact controller. Released brake = mu_s(t) of the scenario's
-/// friction schedule below `release_below` (the controller plans the brake).
+/// The wall-slide controller's gains (`controller.type: wall-slide`), around the contact
+/// controller of the same `controller:` block. Released brake = mu_s(t) of the plant's friction
+/// schedule below `release_below` (the controller plans the brake).
 struct WallSlideConfig {
-  bool enabled = false;       ///< true when the scenario has a `wall_slide:` block
   double release_below = 0.3; ///< mu_s under which the brake counts as released (slide mode)
   double kp = 1.5;            ///< roll setpoint per m of lateral tip error, rad/m
   double kd = 1.0;            ///< roll setpoint per m/s of tip velocity, rad s/m
@@ -95,17 +95,10 @@ struct WallSlideConfig {
   double step_tolerance = 0.002;  ///< W10 tilt is 0 within this vertical tip error, m
 };
 
-/// Reads the optional `wall_slide:` block of a plant's keys into `cfg` (enabled when present),
-/// or marks it read; bad values throw InputError naming the key. `vertical`: the plant has the
-/// wall's height (spring3d); when false (spring2d) the W7-W8 and W10 keys are refused, the
-/// message ending with the plant's `no_height` (why, and where to turn).
-void read_wall_slide(const MapReader& root, WallSlideConfig& cfg, bool vertical, std::string_view no_height = {});
-
-/// The wall-slide controller around the scenario's controller when `cfg` is enabled, else null
-/// (the run then makes the scenario's own). `brake`: the plant's mu_s(t); `vertical`: the plant
-/// has the wall's height (W7-W8 on), as spring3d; the planar spring2d has not.
-std::unique_ptr<Controller> make_wall_slide(const Scenario& s, const WallSlideConfig& cfg, const Schedule& brake,
-                                            bool vertical);
+/// The `controller.type: wall-slide` module: its keys in the `controller:` block (the W-gains;
+/// the W7-W8 and W10 keys only on a plant whose tip moves on the wall plane), the contact
+/// controller inside, the plant's mu_s(t) as the planned brake. Needs a plant whose tip slips.
+ControllerModule wall_slide_controller_module();
 
 /// The wall-slide controller (W1-W10): the contact controller `inner` while mu_s(t) >=
 /// release_below (W9, W10), the released-brake slide law otherwise (W1-W8, or W1-W6 and W10).
@@ -137,4 +130,4 @@ class WallSlideController : public Controller {
   void slide_along(const Measurement& y, const Setpoints& sp, const Trig& trig, Command& c) const;
 };
 
-}  // namespace wallpush
+}  // namespace wallpush::sliding

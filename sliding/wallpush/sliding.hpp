@@ -1,0 +1,6 @@
+// wallpush/sliding.hpp: umbrella header of wallpush::sliding, what the plants whose tip slips
+// share: the friction block and the wall-slide controller.
+#pragma once
+
+#include "wallpush/sliding/friction.hpp"
+#include "wallpush/sliding/wall_slide.hpp"

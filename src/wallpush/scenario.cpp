@@ -227,31 +227,10 @@ void check_whole_period(const MapReader& r, const std::string& key, double perio
     r.fail(key, what + " period " + num(period) + " s is not a whole multiple of time_step " + num(h) + " s");
 }
 
-Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const std::string& base_dir) {
-  const MapReader r(root, origin, "");
-  Scenario s;
-  s.file = origin.file;
-  s.name = r.string("name", origin.file.empty() ? "scenario" : fs::path(origin.file).stem().string());
-  s.description = r.string("description", "");
-  s.duration = r.positive("duration", s.duration);
-  s.time_step = r.number("time_step", s.time_step, 1e-6, 0.1);
-  if (s.duration / s.time_step > 1e10) r.fail("duration", "more than 1e10 plant steps: refused");
-  s.plant = r.choice("plant", s.plant, plant_names());
-  s.integrator = r.choice("integrator", "euler", {"euler", "rk4"}) == "rk4" ? Integrator::rk4 : Integrator::euler;
-  s.vehicle = read_vehicle(r.node("vehicle"), r, "vehicle", base_dir);
-  s.saturation = r.boolean("saturation", s.saturation);
-  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-  s.divergence_angle = r.number("divergence_angle", s.divergence_angle, 1e-3, 3.2);
+namespace {
 
-  const double h = s.time_step;
-  if (r.has("controller")) parse_controller(r.map("controller"), s, base_dir);
-  else {
-    r.node("controller");
-    s.controller.model = s.vehicle;
-    check_whole_period(r, "time_step", 1.0 / s.controller.rate, h, "the controller");
-    if (const ControllerModule& own = controller_of(s); own.parse) s.controller.options = own.parse(nullptr, s);
-  }
-
+/// `setpoints:`: force (N), contact_yaw (rad), altitude (m), lateral (m), each a schedule.
+void read_setpoints(const MapReader& r, Scenario& s) {
   if (r.has("setpoints")) {
     const MapReader p = r.map("setpoints");
     s.setpoints.force = read_schedule(p, "force", 2.0, 0.0, 1e4);
@@ -260,7 +239,12 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
     s.setpoints.lateral = read_schedule(p, "lateral", 0.0, -1e3, 1e3);
     p.finish();
   } else r.node("setpoints");
+}
 
+/// `disturbance:`: one of power_dbw (dBW per sample), sigma (rad/s^2) or density
+/// ((rad/s^2)^2/Hz), and the axes it acts on; resolved to a per-sample sigma.
+void read_disturbance(const MapReader& r, Scenario& s) {
+  const double h = s.time_step;
   if (r.has("disturbance")) {
     const MapReader d = r.map("disturbance");
     int given = 0;
@@ -304,7 +288,11 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
     }
     d.finish();
   } else r.node("disturbance");
+}
 
+/// `initial:`: the initial state by its timeseries.csv names (rad, rad/s); the pitch, unless
+/// given, that holds the force setpoint at t = 0 (eq. 10).
+void read_initial(const MapReader& r, Scenario& s) {
   if (r.has("initial")) {
     const MapReader i = r.map("initial");
     const auto& names = state_names();
@@ -313,7 +301,11 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
     i.finish();
   } else r.node("initial");
   if (!s.initial_pitch_given) s.initial[kPitch] = pitch_for_force(s.vehicle, s.setpoints.force(0.0));
+}
 
+/// `output:`: the time series' rate (Hz, a whole multiple of the step) and whether to plot.
+void read_output(const MapReader& r, Scenario& s) {
+  const double h = s.time_step;
   if (r.has("output")) {
     const MapReader o = r.map("output");
     s.output.rate = o.number("rate", s.output.rate, 0, 1.0 / h);
@@ -321,6 +313,39 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
     if (s.output.rate > 0) check_whole_period(o, "rate", 1.0 / s.output.rate, h, "the output");
     o.finish();
   } else r.node("output");
+}
+
+}  // namespace
+
+Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const std::string& base_dir) {
+  const MapReader r(root, origin, "");
+  Scenario s;
+  s.file = origin.file;
+  s.name = r.string("name", origin.file.empty() ? "scenario" : fs::path(origin.file).stem().string());
+  s.description = r.string("description", "");
+  s.duration = r.positive("duration", s.duration);
+  s.time_step = r.number("time_step", s.time_step, 1e-6, 0.1);
+  if (s.duration / s.time_step > 1e10) r.fail("duration", "more than 1e10 plant steps: refused");
+  s.plant = r.choice("plant", s.plant, plant_names());
+  s.integrator = r.choice("integrator", "euler", {"euler", "rk4"}) == "rk4" ? Integrator::rk4 : Integrator::euler;
+  s.vehicle = read_vehicle(r.node("vehicle"), r, "vehicle", base_dir);
+  s.saturation = r.boolean("saturation", s.saturation);
+  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  s.divergence_angle = r.number("divergence_angle", s.divergence_angle, 1e-3, 3.2);
+
+  const double h = s.time_step;
+  if (r.has("controller")) parse_controller(r.map("controller"), s, base_dir);
+  else {
+    r.node("controller");
+    s.controller.model = s.vehicle;
+    check_whole_period(r, "time_step", 1.0 / s.controller.rate, h, "the controller");
+    if (const ControllerModule& own = controller_of(s); own.parse) s.controller.options = own.parse(nullptr, s);
+  }
+
+  read_setpoints(r, s);
+  read_disturbance(r, s);
+  read_initial(r, s);
+  read_output(r, s);
 
   // The plant's own keys, read by its module; another plant's keys say whose they are.
   const PlantModule& plant = plant_of(s);

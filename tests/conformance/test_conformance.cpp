@@ -108,6 +108,19 @@ TEST_P(EveryPlantAndController, Holds5N) {
   const auto j = nlohmann::json::parse(read_file(d / "out" / "summary.json"));
   EXPECT_EQ(j["plant"], pc.first);
   EXPECT_EQ(j["controller"], pc.second);
+  // The plant's outputs are the ones its module declares (plant_outputs.hpp): timeseries.csv's
+  // header ends with its columns, in order, and summary.json holds each of its metrics.
+  const auto* plant = wallpush::find_plant(pc.first);
+  std::string header = read_file(d / "out" / "timeseries.csv");
+  header = header.substr(0, header.find('\n'));
+  std::string declared;
+  for (const auto& col : plant->columns) declared += "," + std::string(col.name);
+  EXPECT_EQ(header.substr(header.size() - std::min(header.size(), declared.size())), declared) << header;
+  for (const auto& col : plant->columns) EXPECT_FALSE(col.unit.empty()) << col.name << " has no unit";
+  for (const auto& m : plant->metrics) {
+    EXPECT_TRUE(j.contains(std::string(m.name))) << m.name << " declared but not in summary.json";
+    EXPECT_FALSE(m.unit.empty()) << m.name << " has no unit";
+  }
   const auto* c = wallpush::find_controller(pc.second);
   ASSERT_NE(c, nullptr);
   if (c->holds_contact) {

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "wallpush/study/sweep.hpp"
 #include "wallpush/study/sweep_spec.hpp"
 
 namespace {
@@ -51,6 +54,27 @@ TEST(SweepFile, TinyBoundaryToleranceIsTheLargestBisectionCount) {
                  "boundary: {axis: setpoints.force, tolerance: 1}\n"),
       "sweep.yaml", "/tmp");
   EXPECT_EQ(t.boundary.iterations, 3);  // ceil(log2(8 / 1))
+}
+
+TEST(SweepFile, ShardTextIsIOfN) {
+  // `--shard I/N` and Python's shard="I/N" read by the same function: I of N, 0 <= I < N.
+  EXPECT_EQ(study::parse_shard("0/1"), (std::pair<int, int>{0, 1}));
+  EXPECT_EQ(study::parse_shard("3/4"), (std::pair<int, int>{3, 4}));
+  for (const auto& [text, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"3", "must be I/N"},
+           {"1/2x", "must be I/N"},
+           {"a/2", "must be I/N"},
+           {"1/0", "the number of shards N must be >= 1"},
+           {"2/2", "shard index 2 is out of range 0..1"},
+           {"-1/2", "shard index -1 is out of range 0..1"}}) {
+    try {
+      study::parse_shard(text);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "--shard") << text;
+      EXPECT_NE(e.problem().find(problem), std::string::npos) << text << ": " << e.problem();
+    }
+  }
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ find_package(CLI11 REQUIRED)
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 # Bottom layer first: the core, the plants, the lab logs and the sensor model, identification,
-# studies, the module list, then the program that composes them.
+# studies, the module list, the commands as library calls, then the program that composes them.
 add_subdirectory(src)
 add_subdirectory(sliding)
 add_subdirectory(sim2d)
@@ -54,6 +54,7 @@ add_subdirectory(sensors)
 add_subdirectory(fit)
 add_subdirectory(study)
 add_subdirectory(modules)
+add_subdirectory(commands)
 add_subdirectory(app)
 
 if(WALLPUSH_BUILD_TESTS)

@@ -1,6 +1,6 @@
 // app/cmd_sweep.cpp: `wallpush sweep SWEEP.yaml [-o DIR] [--jobs N] [--shard I/N] [--resume]`
-// and `wallpush merge DIR... -o OUT`: parameter sweeps and Monte Carlo (wallpush::study) on the
-// program's plants, with a progress bar on a terminal and plain periodic lines otherwise.
+// and `wallpush merge DIR... -o OUT`: parameter sweeps and Monte Carlo on the registered plants
+// (commands/sweep_command.hpp), with a progress bar on a terminal and plain periodic lines otherwise.
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,25 +10,19 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "wallpush/study/merge.hpp"
-#include "wallpush/study/sweep.hpp"
+#include "options_cli.hpp"
+#include "wallpush/commands/sweep_command.hpp"
 
 namespace wallpush::app {
 
 namespace {
 
-struct SweepCli {
-  std::string sweep, out, shard;
-  int jobs = 0;
-  std::uint64_t max_memory = 0;  ///< bytes; 0 = the default budget
-  bool resume = false, no_plots = false, no_lockstep = false, quiet = false;
+/// The command line's options: the library's requests and the printing.
+struct SweepCli : commands::SweepRequest {
+  bool quiet = false;
 };
-
-struct MergeCli {
-  std::vector<std::string> parts;
-  std::string out;
-  std::uint64_t max_memory = 0;
-  bool no_plots = false, quiet = false;
+struct MergeCli : commands::MergeRequest {
+  bool quiet = false;
 };
 
 std::string clock_text(double s) {
@@ -77,58 +71,36 @@ void print_report(const std::string& what, const study::SweepReport& r, const st
 }
 
 int do_sweep(const SweepCli& o) {
-  study::SweepOptions opt;
-  if (!o.shard.empty()) std::tie(opt.shard, opt.shards) = study::parse_shard(o.shard);
+  commands::check_options<commands::SweepRequest>(o, commands::sweep_options());  // before the file is read
   const study::SweepSpec spec = study::load_sweep(o.sweep);
-  opt.out = o.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(o.out);
-  opt.jobs = o.jobs;
-  opt.resume = o.resume;
-  opt.plots = !o.no_plots;
-  opt.lockstep = !o.no_lockstep;
-  opt.progress = progress_printer(o.quiet);
-  opt.limits = study::sweep_limits(o.max_memory);
-  const auto r = study::run_sweep(spec, study::registered_plants_run(), opt);
-  if (!o.quiet)
+  const auto r = commands::sweep_command(o, spec, progress_printer(o.quiet));
+  if (!o.quiet) {
+    const study::SweepOptions opt = commands::sweep_study_options(o, spec);
     print_report(spec.name + (opt.shards > 1 ? " shard " + std::to_string(opt.shard) + "/" + std::to_string(opt.shards) : ""),
                  r, opt.out.string());
+  }
   return 0;
 }
 
 int do_merge(const MergeCli& o) {
-  std::vector<std::filesystem::path> parts(o.parts.begin(), o.parts.end());
-  const auto r = study::merge_parts(parts, o.out, !o.no_plots, study::sweep_limits(o.max_memory));
+  const auto r = commands::merge_command(o);
   if (!o.quiet) print_report("merge", r, o.out);
   return 0;
 }
 
 }  // namespace
 
-const char* const kMaxMemoryHelp =
-    "Memory budget, SIZE in bytes or e.g. 8G: a sweep whose runs would need more (about 400 bytes a run and 2000 a "
-    "point, counted before anything runs) is refused; default: half of the machine's memory";
-
 void register_sweep(CLI::App& app, Commands& cmds) {
   auto o = std::make_shared<SweepCli>();
   CLI::App* c = app.add_subcommand("sweep", "Parameter sweep / Monte Carlo of a sweep file; writes runs.csv, points.csv, "
                                             "boundary.csv, sweep.json and PNG maps to DIR.");
-  c->add_option("sweep", o->sweep, "Sweep YAML file (see docs/reference/sweep.md)")->required();
-  c->add_option("-o,--out", o->out, "Output folder (default out/<sweep name>)");
-  c->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  c->add_option("--shard", o->shard, "Run part I of N (0 <= I < N): leaves blocks and part.json for `wallpush merge`");
-  c->add_flag("--resume", o->resume, "Keep the finished blocks already in DIR and run only the rest (after an "
-                                     "interrupt, a kill or a write failure)");
-  c->add_option("--max-memory", o->max_memory, kMaxMemoryHelp)->transform(CLI::AsSizeValue(true));
-  c->add_flag("--no-lockstep", o->no_lockstep, "Run every repeat through the scalar loop (no SoA kernel)");
-  c->add_flag("--no-plots", o->no_plots, "Do not draw the PNG maps");
+  add_options(c, std::static_pointer_cast<commands::SweepRequest>(o), commands::sweep_options());
   c->add_flag("-q,--quiet", o->quiet, "No progress and no summary line");
   c->callback([o, &cmds] { cmds.action = [o] { return do_sweep(*o); }; });
 
   auto m = std::make_shared<MergeCli>();
   CLI::App* g = app.add_subcommand("merge", "Merge the shard folders of one sweep into its results (refuses parts of different sweeps).");
-  g->add_option("parts", m->parts, "Shard folders (written by sweep --shard I/N)")->required();
-  g->add_option("-o,--out", m->out, "Output folder for the merged results")->required();
-  g->add_option("--max-memory", m->max_memory, kMaxMemoryHelp)->transform(CLI::AsSizeValue(true));
-  g->add_flag("--no-plots", m->no_plots, "Do not draw the PNG maps");
+  add_options(g, std::static_pointer_cast<commands::MergeRequest>(m), commands::merge_options());
   g->add_flag("-q,--quiet", m->quiet, "No summary line");
   g->callback([m, &cmds] { cmds.action = [m] { return do_merge(*m); }; });
 }

@@ -4,24 +4,19 @@
 # libcsv for CSV.
 find_package(LibCSV REQUIRED)  # cmake/FindLibCSV.cmake
 
-add_library(wallpush_logs
-  wallpush/logs/csv_reader.cpp
-  wallpush/logs/log.cpp
-  wallpush/logs/formats/raw_table.cpp
-  wallpush/logs/formats/ati.cpp
-  wallpush/logs/formats/motive.cpp
-  wallpush/logs/formats/ulog.cpp
-  wallpush/logs/formats/ulog2csv.cpp
-  wallpush/logs/mapping.cpp
-  wallpush/logs/frames.cpp
-  wallpush/logs/resampling.cpp
-  wallpush/logs/clock_offset.cpp
-  wallpush/logs/streams.cpp
-  wallpush/logs/inspect.cpp
-)
-add_library(wallpush::logs ALIAS wallpush_logs)
-set_target_properties(wallpush_logs PROPERTIES EXPORT_NAME logs POSITION_INDEPENDENT_CODE ON)
-target_include_directories(wallpush_logs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(wallpush_logs PUBLIC wallpush::core PRIVATE LibCSV::csv)
-wallpush_install_module(wallpush_logs wallpushLogsTargets)
+wallpush_add_module(logs
+  SOURCES wallpush/logs/csv_reader.cpp
+    wallpush/logs/log.cpp
+    wallpush/logs/formats/raw_table.cpp
+    wallpush/logs/formats/ati.cpp
+    wallpush/logs/formats/motive.cpp
+    wallpush/logs/formats/ulog.cpp
+    wallpush/logs/formats/ulog2csv.cpp
+    wallpush/logs/mapping.cpp
+    wallpush/logs/frames.cpp
+    wallpush/logs/resampling.cpp
+    wallpush/logs/clock_offset.cpp
+    wallpush/logs/streams.cpp
+    wallpush/logs/inspect.cpp
+  PUBLIC wallpush::core
+  PRIVATE LibCSV::csv)

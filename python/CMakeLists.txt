@@ -4,8 +4,8 @@
 # At the top of the dependency graph: it binds the core and every registered module.
 set(WALLPUSH_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/wallpush)
 
-pybind11_add_module(_wallpush MODULE NO_EXTRAS src/module.cpp)
-target_link_libraries(_wallpush PRIVATE wallpush::modules wallpush::sensors wallpush::fit wallpush::study wallpush::logs wallpush::core)
+pybind11_add_module(_wallpush MODULE NO_EXTRAS src/module.cpp src/commands_py.cpp src/convert.cpp src/py_controller.cpp)
+target_link_libraries(_wallpush PRIVATE wallpush::commands wallpush::modules wallpush::core)
 set_target_properties(_wallpush PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${WALLPUSH_PYTHON_PACKAGE_DIR})

@@ -29,7 +29,8 @@ from ._wallpush import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "__version__", "InputError", "load_scenario", "run", "Result", "design", "Controller", "ContactController",
-    "Command", "Measurement", "Setpoints", "builtin_controller", "plant_names", "controller_names", "fit", "sweep", "merge", "read_sweep",
+    "Command", "Measurement", "Setpoints", "builtin_controller", "plant_names", "controller_names", "fit", "sweep", "merge",
+    "read_sweep", "inspect",
 ]
 
 #: The project version, the same as `wallpush --version`.
@@ -92,8 +93,10 @@ class Result:
                 f"{'stable' if s['stable'] else 'DIVERGED'}, {s['steps']} steps, {rows} rows>")
 
 
-def run(scenario, seed=None, controller=None, output_rate=None, sets=None, lab_log=None):
-    """Runs a scenario (YAML path or dict) on the plant it names, as `wallpush run` does.
+def run(scenario, seed=None, controller=None, output_rate=None, sets=None, lab_log=None, out=None, plots=None,
+        max_output=None):
+    """Runs a scenario (YAML path or dict) on the plant it names, as `wallpush run` does (the same
+    library call).
 
     seed: the disturbance's seed (as --seed); output_rate: time-series rows per second, Hz (0:
     none); sets: more `--set` overrides; controller: a wallpush.Controller (a Python subclass or
@@ -102,41 +105,43 @@ def run(scenario, seed=None, controller=None, output_rate=None, sets=None, lab_l
     `failure`) and is re-raised here with its traceback; lab_log: also write a synthetic lab log
     as `--lab-log` does: a path (FILE.csv: the canonical log; FILE.yaml: three streams and their
     mapping) or (path, sensor-model YAML); it needs output rows at the sensor rate (output.rate
-    1000 Hz by default). Returns a Result.
+    1000 Hz by default); out (`-o`): also write the program's folder (timeseries.csv,
+    summary.json, the PNG plots) there; plots (`--no-plots` when False): draw the plots in `out`;
+    max_output (`--max-output`): refuse a run whose timeseries.csv would take more bytes. Returns
+    a Result.
     """
     extra = _sets(sets)
     if seed is not None:
         extra.append(f"seed={int(seed)}")
     if output_rate is not None:
         extra.append(f"output.rate={_yaml_value(float(output_rate))}")
-    if lab_log is None:
-        lab = []
-    elif isinstance(lab_log, (str, _os.PathLike)):
-        lab = [_os.fspath(lab_log)]
-    else:
-        lab = [_os.fspath(x) for x in lab_log]
-    summary, names, columns = _wallpush.run(_source(scenario), extra, controller, lab)
+    if lab_log is not None and isinstance(lab_log, (str, _os.PathLike)):
+        lab_log = [lab_log]
+    options = {"lab_log": lab_log, "out": out, "plots": plots, "max_output": max_output}
+    summary, names, columns = _wallpush.run(_source(scenario), extra, controller, options)
     return Result(summary, names, columns)
 
 
-def design(vehicle=None, force_range=None, Q=None, R=None, model=None):
+def design(vehicle=None, force_range=None, Q=None, R=None, model=None, report_matrices=None):
     """The contact-yaw LQR design (report sections 4.2 and 5.1), as `wallpush design --json`.
 
     vehicle: None (the report's), a vehicle file, a built-in name or a dict of vehicle keys;
     force_range: (LO, HI) in N whose pitch extremes are averaged (eq. 12; default 2 15); Q, R: the
     diagonals of the weights of x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s] (default 1 0 1 0)
     and u = [tau_phi, tau_psi] N m (default 1 5); model: "report" (eq. 17, the default) or a plant
-    that linearises itself ("multibody"). The defaults are the library's (`wallpush design`'s). Returns a dict: A, B, Q, R, K, N as 2-D NumPy arrays,
+    that linearises itself ("multibody"); report_matrices: the report's printed, rounded A (eq. 17)
+    and B (eq. 21) instead of derived ones (`--report-matrices`). The defaults are the
+    library's (`wallpush design`'s). Returns a dict: A, B, Q, R, K, N as 2-D NumPy arrays,
     closed_loop_poles as a complex NumPy array (1/s), theta_bar (rad), thrust (N), and the JSON's
     riccati_residual, model, vehicle and units. Bad inputs raise InputError naming the
     program's option (--force-range, --Q, --R, --model).
     """
     import numpy as np
 
-    def diagonal(w, default, name):
-        """A weight as its diagonal: a 1-D sequence, or a diagonal matrix."""
+    def diagonal(w, name):
+        """A weight as its diagonal: a 1-D sequence, or a diagonal matrix (None: the default)."""
         if w is None:
-            return default
+            return None
         w = np.asarray(w, dtype=np.float64)
         if w.ndim == 2:
             if np.any(w != np.diag(np.diag(w))):
@@ -144,12 +149,9 @@ def design(vehicle=None, force_range=None, Q=None, R=None, model=None):
             w = np.diag(w)
         return [float(x) for x in np.ravel(w)]
 
-    defaults = _wallpush.design_defaults()
-    q = diagonal(Q, defaults["Q"], "Q")
-    r = diagonal(R, defaults["R"], "R")
-    lo, hi = defaults["force_range"] if force_range is None else force_range
-    model = defaults["model"] if model is None else model
-    d = _wallpush.design(vehicle, (float(lo), float(hi)), q, r, model)
+    options = {"force_range": force_range, "Q": diagonal(Q, "Q"), "R": diagonal(R, "R"), "model": model,
+               "report_matrices": report_matrices}
+    d = _wallpush.design(vehicle, options)
     for key in ("A", "B", "Q", "R", "K", "N"):
         d[key] = np.array(d[key], dtype=np.float64)
     d["closed_loop_poles"] = np.array([complex(re, im) for re, im in d["closed_loop_poles"]], dtype=np.complex128)
@@ -170,12 +172,11 @@ def fit(log, map=None, vehicle=None, **options):
     {name: value}, SI), free (a name or a list), smoothing (s), discretisation ("zoh", the default, for a real vehicle or the simulator at
     integrator: rk4; "euler" for the simulator's default Euler logs), slip_threshold (m/s), max_memory
     (bytes), write_vehicle (a path: the vehicle YAML with the identified values), out (a folder:
-    the program's fit.json, CSVs and plots) and no_plots. An unknown option, a bad value or a bad
+    the program's fit.json, CSVs and plots) and plots (False: no plots; also no_plots=True). An unknown option, a bad value or a bad
     log raises InputError naming it (the option as `--long-name`; the log's file, row and column).
     The fit runs with the GIL released.
     """
-    return _wallpush.fit(None if log is None else _os.fspath(log), None if map is None else _os.fspath(map),
-                         None if vehicle is None else _os.fspath(vehicle), options)
+    return _wallpush.fit(dict(options, log=log, map=map, vehicle=vehicle))
 
 
 def _table(path):
@@ -229,7 +230,7 @@ def _folder_result(folder, report):
         return _json.load(f)
 
 
-def sweep(spec, jobs=None, out=None, shard=None, resume=False, lockstep=True, plots=None, max_memory=None):
+def sweep(spec, jobs=None, out=None, shard=None, resume=None, lockstep=None, plots=None, max_memory=None):
     """Runs a parameter sweep / Monte Carlo study, as `wallpush sweep` does (the same library call,
     on the same plants), and returns its results (see read_sweep): the dict of sweep.json (name,
     inputs_hash, version, seeds, seed, timing, boundary, static_bounds, units, warnings) with
@@ -255,16 +256,17 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, lockstep=True, pl
     """
     if plots is None:
         plots = out is not None
+    if isinstance(shard, (tuple, list)):  # (I, N) as --shard I/N; anything else refused by its reader
+        whole = len(shard) == 2 and all(isinstance(x, int) and not isinstance(x, bool) for x in shard)
+        shard = f"{shard[0]}/{shard[1]}" if whole else repr(shard)
+    options = {"jobs": jobs, "shard": shard, "resume": resume, "lockstep": lockstep, "plots": plots,
+               "max_memory": max_memory}
     if out is not None:
         folder = _os.fspath(out)
-        report = _wallpush.sweep(_source(spec), 0 if jobs is None else int(jobs), folder, False, shard, bool(resume),
-                                 bool(lockstep), bool(plots), max_memory)
-        return _folder_result(folder, report)
+        return _folder_result(folder, _wallpush.sweep(_source(spec), dict(options, out=folder), False))
     with _tempfile.TemporaryDirectory(prefix="wallpush-sweep-") as tmp:
         folder = _os.path.join(tmp, "sweep")
-        report = _wallpush.sweep(_source(spec), 0 if jobs is None else int(jobs), folder, True, shard, bool(resume),
-                                 bool(lockstep), bool(plots), max_memory)
-        return _folder_result(folder, report)
+        return _folder_result(folder, _wallpush.sweep(_source(spec), dict(options, out=folder), True))
 
 
 def merge(parts, out=None, plots=None, max_memory=None):
@@ -275,13 +277,24 @@ def merge(parts, out=None, plots=None, max_memory=None):
     Parts of different sweeps, a missing or doubled shard or an unfinished part raise InputError."""
     if plots is None:
         plots = out is not None
-    folders = [_os.fspath(p) for p in parts]
+    options = {"parts": [_os.fspath(p) for p in parts], "plots": plots, "max_memory": max_memory}
     if out is not None:
         folder = _os.fspath(out)
-        return _folder_result(folder, _wallpush.merge(folders, folder, bool(plots), max_memory))
+        return _folder_result(folder, _wallpush.merge(dict(options, out=folder)))
     with _tempfile.TemporaryDirectory(prefix="wallpush-merge-") as tmp:
         folder = _os.path.join(tmp, "merged")
-        return _folder_result(folder, _wallpush.merge(folders, folder, bool(plots), max_memory))
+        return _folder_result(folder, _wallpush.merge(dict(options, out=folder)))
+
+
+def inspect(file=None, map=None, format=None):
+    """What the log readers make of a lab log, as `wallpush log inspect --json` does (the same
+    library call): `file` (one instrument's export, a ULog or a canonical CSV, read as `format`
+    or detected) or `map` (a mapping YAML: every stream and the log the fit would make). Returns
+    the description as a dict (format and version, rows, time span in s, median step in s and
+    rate in Hz per stream, gaps, segments, columns with their canonical names and units,
+    conversions, rigid bodies, warnings; SI units). A bad file raises InputError naming the
+    file, the line or row and the column."""
+    return _wallpush.inspect({"file": file, "map": map, "format": format})
 
 
 def plant_names():

@@ -20,6 +20,13 @@ enum class Integrator { euler, rk4 };
 /// Name as used in scenarios ("euler", "rk4").
 constexpr std::string_view integrator_name(Integrator i) { return i == Integrator::euler ? "euler" : "rk4"; }
 
+/// Euler's formula for one entry: x+_i = x_i + h f_i (the plants that write their Euler step on
+/// their own state, to keep it in registers, use it entry by entry).
+template <class T>
+[[gnu::always_inline]] constexpr T euler_entry(T x, T h, T f) {
+  return x + h * f;
+}
+
 /// One step of length h (s) of x' = f(x) by `method` (see the formula block).
 template <class T, std::size_t N, class F>
 [[gnu::always_inline]] inline std::array<T, N> integrate_step(Integrator method, const std::array<T, N>& x, const F& f,
@@ -27,7 +34,7 @@ template <class T, std::size_t N, class F>
   std::array<T, N> out;
   const std::array<T, N> k1 = f(x);
   if (method == Integrator::euler) {
-    for (std::size_t i = 0; i < N; ++i) out[i] = x[i] + h * k1[i];
+    for (std::size_t i = 0; i < N; ++i) out[i] = euler_entry(x[i], h, k1[i]);
     return out;
   }
   const T half = T(0.5) * h, sixth = h / T(6.0);

@@ -54,11 +54,8 @@ BatchParams batch_params(const Scenario& s, std::vector<double>& tables) {
   P.sigma[0] = d.contact_yaw, P.sigma[1] = d.contact_pitch, P.sigma[2] = d.roll, P.sigma[3] = d.pitch;
   P.integrator = s.integrator;
   P.divergence_angle = s.divergence_angle;
-  P.t_change = s.setpoints.contact_yaw.last_change_time();
   const auto [yb, ya] = s.setpoints.contact_yaw.last_change();
-  P.yaw_after = ya;
-  P.band = 0.02 * std::abs(ya - yb);
-  P.track_settling = P.band > 0;
+  P.settling = SettlingBand::of(s.setpoints.contact_yaw.last_change_time(), yb, ya);
   return P;
 }
 
@@ -85,19 +82,7 @@ std::vector<RunSummary> run_batches(const Scenario& s, const BatchParams& P, con
         m.divergence_reason = o.finite ? divergence_name(o.reason) : "failure";
         if (!o.finite) m.failure = RunFailure{"state", m.simulated_time, plant};
       }
-      m.max_abs_contact_yaw = o.max_yaw;
-      m.max_abs_roll = o.max_roll;
-      m.max_abs_contact_pitch = o.max_contact_pitch;
-      m.force_samples = o.force_samples;
-      m.force_mean = o.force_samples ? o.force_sum / static_cast<double>(o.force_samples) : 0.0;
-      m.force_min = o.force_samples ? o.force_min : 0.0;
-      m.force_max = o.force_samples ? o.force_max : 0.0;
-      m.controller_updates = o.updates;
-      m.saturated_updates = o.saturated_updates;
-      m.saturation_fraction = o.updates ? static_cast<double>(o.saturated_updates) / static_cast<double>(o.updates) : 0.0;
-      if (P.track_settling && m.stable && m.simulated_time > P.t_change && o.last_outside < m.simulated_time)
-        m.settling_time_contact_yaw = o.last_outside - P.t_change;
-      if (!std::isnan(o.first_saturation)) m.first_saturation_at = o.first_saturation;
+      finish_statistics(o.tally, P.settling, m);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

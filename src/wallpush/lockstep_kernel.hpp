@@ -13,6 +13,7 @@
 #include "wallpush/integrator.hpp"
 #include "wallpush/mixer.hpp"
 #include "wallpush/rigid_model.hpp"
+#include "wallpush/run_statistics.hpp"
 #include "wallpush/types.hpp"
 
 namespace wallpush::kernel {
@@ -33,9 +34,8 @@ struct BatchParams {
   bool noise;
   double sigma[4];              ///< per-sample sigma: contact yaw, contact pitch, roll, pitch
   Integrator integrator;
-  double divergence_angle;
-  bool track_settling;
-  double t_change, yaw_after, band;
+  double divergence_angle;      ///< rad (divergence.hpp)
+  SettlingBand settling;        ///< the settling band (run_statistics.hpp, R2)
   double initial[kMaxStateSize];  ///< the plant's initial state (its own index order)
   /// Polled every 1024 steps: set, the batch stops where it is (its lanes' results are then
   /// partial, for the caller to discard). Null: never (interrupt.hpp's request, by batch_params).
@@ -47,9 +47,8 @@ struct LaneResult {
   bool stable;
   bool finite;        ///< false: the state became non-finite (a failure, before any divergence)
   Divergence reason;  ///< why it diverged (divergence.hpp), none if it did not
-  std::int64_t steps, updates, saturated_updates, force_samples;
-  double max_yaw, max_roll, max_contact_pitch, last_outside;
-  double force_sum, force_min, force_max, first_saturation;  ///< first_saturation NaN if none
+  std::int64_t steps;
+  RunTally tally;     ///< the lane's statistics (run_statistics.hpp)
 };
 
 /// The rigid plant's kernel (lockstep_rigid.cpp): kWidth lanes, seeds[kWidth], to the end or

@@ -13,6 +13,13 @@
 //            from (u3, u4); w = (sigma_Psi n1, sigma_Theta n2, sigma_phi n3, sigma_theta n4).
 //            Four draws every step whichever axes are active. A run without disturbance draws
 //            nothing.
+// Other random draws of the simulator (the lab-log sensor model: noise, outliers, jitter,
+// dropouts, latencies) use the same engine through SampleStream, seeded by their owner:
+//   uniform  u = unit_uniform(next())  in (0, 1]
+//   normal   Box-Muller of two consecutive uniforms (u1, u2) gives (n1, n2): n1 at this call,
+//            n2 at the next
+//   whole    floor((1 - u) n) in [0, n) for a whole number below n
+// so they too are the same on every standard library and compiler.
 // The engine's words are written for any unsigned 64-bit type U: std::uint64_t here, a GCC
 // vector of lanes in the lock-step kernel (one engine per lane, the same arithmetic).
 #pragma once
@@ -97,6 +104,39 @@ class NormalStream {
   Xoshiro256<std::uint64_t> eng_;
   alignas(64) double buf_[4][kSteps];
   int pos_ = kSteps;
+};
+
+/// A stream of uniforms, standard normals and whole numbers on the engine (the formula block's
+/// "other random draws"), one value at a time.
+class SampleStream {
+ public:
+  explicit SampleStream(std::uint64_t seed = 0) : eng_(noise_engine(seed)) {}
+  /// The engine's next 64 bits (e.g. to seed another stream).
+  std::uint64_t bits() { return eng_.next(); }
+  /// Uniform in (0, 1].
+  double uniform() { return unit_uniform(eng_.next()); }
+  /// A standard normal.
+  double normal() {
+    if (spare_) {
+      spare_ = false;
+      return n2_;
+    }
+    double n1;
+    const double u1 = uniform(), u2 = uniform();
+    box_muller(u1, u2, n1, n2_);
+    spare_ = true;
+    return n1;
+  }
+  /// A whole number in [0, n), n > 0.
+  std::int64_t below(std::int64_t n) {
+    const auto k = static_cast<std::int64_t>(std::floor((1.0 - uniform()) * static_cast<double>(n)));
+    return k < n ? k : n - 1;
+  }
+
+ private:
+  Xoshiro256<std::uint64_t> eng_;
+  double n2_ = 0;
+  bool spare_ = false;
 };
 
 }  // namespace wallpush

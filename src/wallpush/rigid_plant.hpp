@@ -42,16 +42,16 @@ class RigidPlant {
     return State(derivative_of(to_array(x), u, w).data());
   }
 
-  /// One step of length h (s) with u and w held constant. Euler (the report's) is written out on
-  /// the state itself, x+_i = x_i + h f_i(x) (integrator.hpp's formula, the same bits), and
-  /// inlined into the loop so that the state stays in registers (no copy through memory, whose
-  /// narrow stores and wide loads stall store forwarding); RK4 goes through integrate_step.
+  /// One step of length h (s) with u and w held constant. Euler (the report's) is applied on the
+  /// state itself, entry by entry (integrator.hpp's euler_entry), and inlined into the loop so
+  /// that the state stays in registers (no copy through memory, whose narrow stores and wide
+  /// loads stall store forwarding); RK4 goes through integrate_step.
   [[gnu::always_inline]] State step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
     if (integrator_ != Integrator::euler) return step_rk4(x, u, w, h);
     const double wa[4] = {w.contact_yaw, w.contact_pitch, w.roll, w.pitch};
     State out;
     rigid_derivative(x, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, wa, coeff_,
-                     [&](int i, double v) { out[i] = x[i] + h * v; });
+                     [&](int i, double v) { out[i] = euler_entry(x[i], h, v); });
     return out;
   }
 

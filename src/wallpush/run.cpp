@@ -2,6 +2,7 @@
 #include "wallpush/run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "wallpush/design.hpp"
@@ -122,6 +123,12 @@ nlohmann::json design_json(const ContactYawDesign& d, const std::string& vehicle
   j["vehicle"] = vehicle;
   j["units"] = "theta_bar rad, thrust N; x = [Psi rad, Psi' rad/s, phi rad, phi' rad/s], u = [tau_phi, tau_psi] N m";
   return j;
+}
+
+TimeSeriesSize time_series_size(const Scenario& s) {
+  if (s.output.rate <= 0) return {};
+  return {std::floor(s.duration * s.output.rate + 1e-9) + 1,
+          static_cast<double>(common_columns().size() + plant_of(s).columns.size())};
 }
 
 std::vector<PlotSpec> standard_plots(const Scenario& s) {

@@ -44,6 +44,14 @@ PlantModule rigid_plant_module();
 nlohmann::json summary_json(const Scenario& s, const RunSummary& r, const ContactYawDesign& d,
                             const std::string& plant_name);
 
+/// The size of a run's time series: its rows (0 at output.rate 0, which writes none) and columns
+/// (the common ones and the plant's); what the program and Python check against disk and memory.
+struct TimeSeriesSize {
+  double rows = 0;
+  double columns = 0;
+};
+TimeSeriesSize time_series_size(const Scenario& s);
+
 /// The report-style plots (figs. 10-12, 17, 18) drawn for every run.
 std::vector<PlotSpec> standard_plots(const Scenario& s);
 

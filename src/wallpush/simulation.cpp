@@ -1,9 +1,27 @@
-// wallpush/simulation.cpp: the column names shared by every plant's time series.
+// wallpush/simulation.cpp: the column names shared by every plant's time series, the first
+// non-finite value of a measurement or command, and a run's statistics (run_statistics.hpp).
 #include "wallpush/simulation.hpp"
 
 #include <cmath>
 
 namespace wallpush {
+
+void finish_statistics(const RunTally& t, const SettlingBand& b, RunSummary& s) {
+  s.max_abs_contact_yaw = t.max_yaw;  // (R1)
+  s.max_abs_roll = t.max_roll;
+  s.max_abs_contact_pitch = t.max_contact_pitch;
+  s.force_samples = t.force_samples;  // (R3)
+  s.force_mean = t.force_samples > 0 ? t.force_sum / static_cast<double>(t.force_samples) : 0.0;
+  s.force_min = t.force_samples > 0 ? t.force_min : 0.0;
+  s.force_max = t.force_samples > 0 ? t.force_max : 0.0;
+  s.controller_updates = t.updates;  // (R4)
+  s.saturated_updates = t.saturated_updates;
+  s.saturation_fraction = t.updates ? static_cast<double>(t.saturated_updates) / static_cast<double>(t.updates) : 0.0;
+  if (!std::isnan(t.first_saturation)) s.first_saturation_at = t.first_saturation;
+  // (R2): settled only if the band was held for the last part of the run.
+  if (b.band > 0 && s.stable && s.simulated_time > b.t_change && t.last_outside < s.simulated_time)
+    s.settling_time_contact_yaw = t.last_outside - b.t_change;
+}
 
 std::vector<std::string> common_columns() {
   return {"t",          "contact_yaw",   "contact_yaw_rate", "contact_pitch",  "contact_pitch_rate",

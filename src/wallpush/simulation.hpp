@@ -51,6 +51,7 @@
 #include "wallpush/divergence.hpp"
 #include "wallpush/mixer.hpp"
 #include "wallpush/plant_outputs.hpp"
+#include "wallpush/run_statistics.hpp"
 #include "wallpush/schedule.hpp"
 #include "wallpush/types.hpp"
 
@@ -228,15 +229,10 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   Command u{};
   Setpoints now{};
   bool saturated = false;
-  double force_sum = 0;
-  s.force_min = std::numeric_limits<double>::infinity();
-  s.force_max = -std::numeric_limits<double>::infinity();
-  // Settling: after the last contact-yaw setpoint change, the last time outside the 2 % band.
-  const double t_change = sp.contact_yaw.last_change_time();
+  RunTally tally;  // the statistics (run_statistics.hpp, R1-R4)
   const auto [yaw_before, yaw_after] = sp.contact_yaw.last_change();
-  const double band = 0.02 * std::abs(yaw_after - yaw_before);
-  const bool track_settling = band > 0;
-  double last_outside = t_change;
+  const SettlingBand band = SettlingBand::of(sp.contact_yaw.last_change_time(), yaw_before, yaw_after);
+  double last_outside = band.t_change;
 
   // Fills the row of state xs; returns the first column holding a non-finite value ("" when
   // the row is written).
@@ -269,12 +265,6 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     return bad.empty() ? "state" : bad;
   };
 
-  const auto add_force = [&](const WallForce& f) {
-    force_sum += f.normal;
-    ++s.force_samples;
-    s.force_min = std::min(s.force_min, f.normal);
-    s.force_max = std::max(s.force_max, f.normal);
-  };
   const auto fail = [&](std::string quantity, double when, std::string source) {
     s.failure = RunFailure{std::move(quantity), when, std::move(source)};
     s.stable = false;
@@ -313,11 +303,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
         break;
       }
       u = mixer.deliver(cmd, &saturated);
-      ++s.controller_updates;
-      if (saturated) {
-        ++s.saturated_updates;
-        if (!s.first_saturation_at) s.first_saturation_at = t;
-      }
+      tally.add_update(t, saturated);
     }
     if (update || record) {
       const WallForce f = plant.wall_force(x, u);
@@ -325,7 +311,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
         fail(first_non_finite(f), t, plant_label<P>());
         break;
       }
-      if (update) add_force(f);
+      if (update) tally.add_force(f.normal);
       if (record)
         if (const std::string bad = emit(t, x, f); !bad.empty()) {
           fail(bad, t, plant_label<P>());
@@ -345,7 +331,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     max_yaw = std::max(max_yaw, a_yaw);
     max_roll = std::max(max_roll, a_roll);
     max_cp = std::max(max_cp, a_cp);
-    if (track_settling && t1 >= t_change && std::abs(a.contact_yaw - yaw_after) > band) last_outside = t1;
+    if (band.outside(t1, a.contact_yaw)) last_outside = t1;
     if (!P::finite(x)) {
       fail(state_fault(x), t1, plant_label<P>());
       ++k;
@@ -360,15 +346,16 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
       break;
     }
   }
-  s.max_abs_contact_yaw = max_yaw;
-  s.max_abs_roll = max_roll;
-  s.max_abs_contact_pitch = max_cp;
+  tally.max_yaw = max_yaw;
+  tally.max_roll = max_roll;
+  tally.max_contact_pitch = max_cp;
+  tally.last_outside = last_outside;
   s.steps = k;
   s.simulated_time = static_cast<double>(k) * h;
   if (s.stable && !s.interrupted) {
     const WallForce f = plant.wall_force(x, u);
     if (first_non_finite(f).empty()) {
-      add_force(f);
+      tally.add_force(f.normal);
       if (sink && n_out && k % n_out == 0) {
         // The last row is the one a longer run writes at this time: when a controller update is
         // due, with the command it gives (not counted in the statistics, which end with the last
@@ -396,14 +383,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
       fail(first_non_finite(f), s.simulated_time, plant_label<P>());
     }
   }
-  s.force_mean = s.force_samples > 0 ? force_sum / static_cast<double>(s.force_samples) : 0.0;
-  if (s.force_samples == 0) s.force_min = s.force_max = 0;
-  s.saturation_fraction =
-      s.controller_updates ? static_cast<double>(s.saturated_updates) / static_cast<double>(s.controller_updates) : 0;
-  if (track_settling && s.stable && s.simulated_time > t_change) {
-    // Settled only if the band was held for the last part of the run.
-    if (last_outside < s.simulated_time) s.settling_time_contact_yaw = last_outside - t_change;
-  }
+  finish_statistics(tally, band, s);
   metrics.write(s.plant_metrics);
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;

@@ -1,11 +1,14 @@
 // tests/example/hello_spring.cpp: a scenario run on a module's plant from an installed wallpush
-// (find_package(wallpush REQUIRED COMPONENTS sim2d multibody spring3d logs sensors fit study modules)),
-// and a test. Loads the
+// (find_package(wallpush REQUIRED COMPONENTS sim2d multibody spring3d logs sensors fit study modules
+// commands)), and a test. Loads the
 // scenario given as argument 1 (spring-step-response.yaml) with the overrides that follow (e.g.
 // duration=3) and runs it on the Box2D spring plant, on the exact multibody plant and on the 3-D
 // spring plant, each registered the way a program registers a module (one line); exits 0 when
-// every run is stable and its mean wall force is within 2 % of the force setpoint.
-#include <wallpush/fit.hpp>  // the umbrella headers of the installed components
+// every run is stable and its mean wall force is within 2 % of the force setpoint, and the
+// program's `design` command, called as a library, solves the report's design (Riccati residual
+// below 1e-9).
+#include <wallpush/commands.hpp>  // the umbrella headers of the installed components
+#include <wallpush/fit.hpp>
 #include <wallpush/logs.hpp>
 #include <wallpush/multibody.hpp>
 #include <wallpush/sensors.hpp>
@@ -42,7 +45,9 @@ int main(int argc, char** argv) try {
   t.plant = "spring3d";
   const auto rt = wallpush::run_on_plant(t, nullptr);
   std::printf("hello spring3d: stable %d, force %.3f N\n", rt.stable, rt.force_mean);
-  const bool ok = r.stable && r.steps > 0 && std::abs(r.force_mean - setpoint) < 0.02 * setpoint && rm.stable &&
+  const auto d = wallpush::commands::design_command({});
+  std::printf("hello design: K(0,0) %.4f, Riccati residual %.2e\n", d.design.K(0, 0), d.design.riccati_residual);
+  const bool ok = d.design.ok() && d.design.riccati_residual < 1e-9 && r.stable && r.steps > 0 && std::abs(r.force_mean - setpoint) < 0.02 * setpoint && rm.stable &&
                   std::abs(rm.force_mean - setpoint) < 0.02 * setpoint && rt.stable &&
                   std::abs(rt.force_mean - setpoint) < 0.02 * setpoint;
   return ok ? 0 : 1;

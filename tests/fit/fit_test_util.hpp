@@ -144,10 +144,10 @@ void expect_recovered(const char* label, const InertiaFitResult& r, const Scenar
 inline std::string spring_identification_scenario() { return std::string(WALLPUSH_SCENARIOS) + "/identification-spring.yaml"; }
 inline std::string friction_identification_scenario() { return std::string(WALLPUSH_SCENARIOS) + "/identification-friction.yaml"; }
 /// The released brake of identification-friction.yaml, and the accuracy the top README states
-/// for its friction fit: the worst error over the calibration experiment's 346 seeds
-/// (test_fit_calibration.cpp) was 0.0293 (mu_s) and 0.0017 (mu_k).
+/// for its friction fit: above the worst error over the calibration experiment's 346 seeds
+/// (test_fit_calibration.cpp), 0.0311 (mu_s) and 0.0017 (mu_k).
 inline constexpr double kMuStaticTruth = 0.3, kMuKineticTruth = 0.2;
-inline constexpr double kSpringMuStaticTolerance = 0.03, kSpringMuKineticTolerance = 0.002;
+inline constexpr double kSpringMuStaticTolerance = 0.035, kSpringMuKineticTolerance = 0.002;
 
 /// Runs a scenario on its plant (rigid or spring2d) with a lab-log sink and reads the log back
 /// (a .csv name: canonical; .yaml: the three mapped streams).

@@ -80,36 +80,21 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
   for (int n = 20; n < kSeeds; ++n) EXPECT_LT(1 - binomial_at_least(threshold(n), n, 0.90), 0.9) << n;
 }
 
-/// Why the intervals are built as they are (hits out of these 346 seeds):
-/// 1. The filter pair follows the plants' explicit Euler (inertia_fit.hpp D0-D2;
-///    test_inertia_fit.cpp TheFilterPairMatchesThePlantsDiscretisation), because a pair that
+/// Why the intervals are built as they are:
+/// 1. The filter pair follows the plants' explicit Euler (inertia_fit.hpp D0-D2): a pair that
 ///    takes the log for a continuous plant with held accelerations is off by half a sample and
-///    biases the rigid plant's estimates low (contact pitch -0.24 sd, pitch -0.17, contact yaw
-///    -0.16, roll -0.43); with the Euler pair the mean errors are -0.08 to +0.03 sd.
+///    biases the rigid plant's estimates low.
 /// 2. The intervals are Student's t with the effective degrees of freedom and the std at least
-///    the block jackknife's (gmm.hpp T1-T3, J1-J2), because -+ 1.96 std misses even with the Euler
-///    pair (rigid contact pitch 317, its errors spread 1.10 x the reported std; the spring plant's
-///    pitch 314). The spread is not serial correlation S misses (0.25, 1 and 5 s blocks give the
-///    same std within 3 %), not the weight matrix (the report's fit is just identified), not
-///    sensor noise (without it the spread is the same; without the disturbance it is gone). Over
-///    1038 noise-free seeds -+ 1.96 std holds contact pitch 92.9 %, pitch 93.5 %: the excitation
-///    comes in bursts (setpoint steps), so a parameter's information sits in 25 to 45 of the 120
-///    blocks, its variance estimate has that few degrees of freedom and the blocks that carry it
-///    have leverage. With the t intervals: rigid roll 335, pitch 330, contact yaw 331, contact
-///    pitch 321 (92.8 %); spring roll 337, pitch 320 (92.5 %), contact yaw 333, contact pitch 321
-///    (92.8 %): all pass, the lowest three narrowly (their errors spread 1.04-1.08 x the mean
-///    reported std).
+///    the block jackknife's (gmm.hpp T1-T3, J1-J2): the excitation comes in bursts (setpoint
+///    steps), so a parameter's information sits in a few dozen of the 120 blocks, its variance
+///    estimate has that few degrees of freedom and the blocks that carry it have leverage; with
+///    -+ 1.96 std the intervals under-cover, with or without sensor noise.
 /// 3. The exact model on the multibody plant (32 moments for 3 inertias, 120 blocks) takes the
-///    jackknife that re-runs the two steps without each block (gmm.hpp J1): 340, 338, 335 (98.3,
-///    97.7, 96.8 %), its std 1.27, 1.16, 1.11 times the errors' spread (the jackknife variance is
-///    biased upwards, Efron and Stein 1981). It is needed for the many-moments problem of the
-///    two-step GMM, whose weight S^-1 from 120 blocks of 32 moments is noisy and moves the
-///    estimate: with the t intervals and the largest of Ceres' std, a block bootstrap's that holds
-///    the first step and a jackknife's that holds the weight, roll 318, pitch 311, yaw 306 (mean
-///    errors -0.27, +0.18, -0.04 sd, spread 1.08, 1.19, 1.22 x the reported std). Fewer moments
-///    (16: 323, 316, 326 with stds 1.5 and 1.3 times larger; 4: roll and yaw unidentified) and a
-///    weight shrunk to S's diagonal (-+ t std of the sandwich: 335, 329, 323, with errors 1.23,
-///    1.06, 1.19 times larger) do worse.
+///    jackknife that re-runs the two steps without each block (gmm.hpp J1): the two-step GMM's
+///    weight S^-1 from 120 blocks of 32 moments is noisy and moves the estimate, which the usual
+///    covariance ignores; the jackknife variance is biased upwards (Efron and Stein 1981), so
+///    these intervals are conservative.
+/// Each experiment prints its coverage and errors; fit/README.md lists them.
 /// Prints and checks one parameter's coverage (95 %).
 void expect_calibrated(const std::string& what, int hits) {
   std::printf("calibration %-40s %3d / %d intervals contain the truth (%.1f %%)\n", what.c_str(), hits, kSeeds,
@@ -220,12 +205,11 @@ TEST(Calibration, SyntheticStickSlipFriction) {
 
 TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   // The exact model's identification experiment (fit_test_util.hpp, quiet lab, realistic sensor
-  // noise) on the multibody plant: the exact model's coverage (measured 340, 338, 335 / 346, its
-  // std 1.27, 1.16, 1.11 times the errors' spread) and its J test's size (at 1 %: at
+  // noise) on the multibody plant: the exact model's coverage and its J test's size (at 1 %: at
   // most 8 rejections in 346, P = 0.9911 when the size is 1 %); the same logs fitted with the
   // report's model: the J test's power (at least 338 rejections: P = 0.991 when the power is 99 %,
-  // 0.009 when it is 95 %; measured 346 / 346, largest p 0.0082) and the report's bias per
-  // parameter (the mean relative error over the seeds).
+  // 0.009 when it is 95 %) and the report's bias per parameter (the mean relative error over the
+  // seeds).
   constexpr std::array<int, 3> kBody{kInertiaRoll, kInertiaPitch, kInertiaYaw};
   const auto body_truth = [](const Scenario& s, int p) { return p == kInertiaYaw ? inertias(s.vehicle).yaw : truth(s, p); };
   std::array<int, 3> hits{};
@@ -266,10 +250,8 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   for (std::size_t k = 0; k < 4; ++k)
     std::printf("report's model on the exact plant, mean over %d seeds: %-22s %+.1f %%\n", kSeeds,
                 std::string(param_name(kInertiaParams[k])).c_str(), 100 * bias[k]);
-  // The report's model absorbs what it misses into its inertias (346 seeds measured with the Euler
-  // filter: roll +15.0 %, contact yaw +94.2 %, contact pitch +92.9 %; pitch +0.2 %, within its
-  // noise; rejected 346 / 346, largest p 0.0082; the exact model's mean errors -0.36, +0.31,
-  // -0.10 % against mean std 1.67, 2.06, 2.86 %; J smallest p 0.014).
+  // The report's model absorbs what it misses into its inertias: roll, contact yaw and contact
+  // pitch come out far above the truth (the means printed above; fit/README.md lists them).
   EXPECT_GT(bias[0], 0.10);  // inertia_roll
   EXPECT_GT(bias[2], 0.50);  // inertia_contact_yaw
   EXPECT_GT(bias[3], 0.30);  // inertia_contact_pitch
@@ -280,10 +262,9 @@ TEST(Calibration, Spring3dFrictionInTheWallPlane) {
   // break-away sideways and diagonally (released mu_s 0.3, mu_k 0.25); the fit knows only
   // Coulomb's law in the plane (friction_fit.hpp F1-F5), the log comes from spring3d's hybrid
   // multibody plant. mu_kinetic starts at the default 0.6. Both within 0.02 on every
-  // seed and calibrated by the rule of the file header (power there). Measured on these 346
-  // seeds: mu_kinetic worst 0.0064, mean +0.0042, 344 / 346 = 99.4 %; mu_static (read at the
-  // onset, F4b, misread events left out, F4c) worst 0.0117, mean -0.0003, 322 / 346 = 93.1 %
-  // (F4b and F4c because without them mu_static is worst 0.0336, mean -0.0057, 66.8 %).
+  // seed and calibrated by the rule of the file header (power there). mu_static is read at the
+  // onset (F4b) with misread events left out (F4c): the peak before the late detection of a slide
+  // in the plane, the planar rule, reads it low and under-covers.
   const std::string scenario = std::string(WALLPUSH_SCENARIOS) + "/identification-friction-3d.yaml";
   FrictionTally tally{0.3, 0.25};
   double lo_dir = 10, hi_dir = -10;  // the first-slip directions seen, rad

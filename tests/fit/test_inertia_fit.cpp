@@ -108,7 +108,7 @@ TEST(InertiaFit, NoYawExcitationFlagsTheContactYawInertia) {
   Scenario s;
   const Log log = test::simulate_lab_log(
       d, test::identification_scenario(),
-      {"setpoints.contact_yaw=0", "disturbance.axes=[contact_pitch, pitch]", "duration=30"}, SensorModel{}, "log.csv", &s);
+      {"setpoints.contact_yaw=0", "disturbance.axes=[contact_pitch, pitch]", "duration=40"}, SensorModel{}, "log.csv", &s);
   const InertiaFitResult r = fit_inertias(log, s.vehicle, away(s), test::euler_log_options());
   EXPECT_FALSE(at(r, kInertiaContactYaw).identifiable);
   EXPECT_FALSE(at(r, kInertiaContactYaw).note.empty());
@@ -123,7 +123,7 @@ TEST(InertiaFit, AScaleFactorThatTradesOffAgainstAnInertiaIsFlagged) {
   // to s_roll); pitch and contact pitch, which s_roll does not enter, are not.
   TempDir d;
   Scenario s;
-  const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"duration=30"}, SensorModel{}, "log.csv", &s);
+  const Log log = test::simulate_lab_log(d, test::identification_scenario(), {"duration=40"}, SensorModel{}, "log.csv", &s);
   FitParameters p = away(s);
   p[kTorqueRollScale].fixed = false;
   const InertiaFitResult r = fit_inertias(log, s.vehicle, p, test::euler_log_options());

@@ -1,7 +1,7 @@
 // tests/fit/test_spring_fit.cpp: identification on the spring plant's lab logs (sim2d, Box2D),
 // whose truth is the vehicle file, every fit started away from the truth: the rigid-model
 // inertia fit on a no-slip excitation log (recovery within 5 %, friction identifiability without
-// slip), and the friction fit on stick-slip from brake releases (within the README's 0.03 and
+// slip), and the friction fit on stick-slip from brake releases (within the README's 0.035 and
 // 0.002). The 95 % intervals over many seeds: test_fit_calibration.cpp (label `calibration`).
 #include <gtest/gtest.h>
 

@@ -30,13 +30,14 @@ MODULES = {
     "fit": ("fit", "wallpush_fit", {"core", "logs", "multibody"}),
     "study": ("study", "wallpush_study", {"core"}),
     "modules": ("modules", "wallpush_modules", {"core", "sliding", "sim2d", "multibody", "spring3d"}),
+    "commands": ("commands", "wallpush_commands", {"core", "logs", "sensors", "fit", "study", "modules"}),
 }
 LIBRARIES = set(MODULES)
 # What a module's tests may use beyond its layer: the logs' tests read back what the sensor
 # model writes.
 TEST_EXTRA = {"logs": {"sensors"}}
 LAYER = {"core": 0, "sliding": 1, "sim2d": 2, "multibody": 1, "logs": 1, "study": 1, "spring3d": 2, "sensors": 2, "fit": 2,
-         "modules": 3}
+         "modules": 3, "commands": 4}
 # The top: the program and the Python package may use every library.
 TOP = {"app": "app", "python": "python"}
 
@@ -198,7 +199,10 @@ def architecture_table(root: pathlib.Path):
 def cmake_links(root: pathlib.Path, mod: str):
     folder, target, _ = MODULES[mod]
     text = (root / folder / "CMakeLists.txt").read_text()
-    m = re.search(r"target_link_libraries\(\s*" + target + r"\b([^)]*)\)", text)
+    # wallpush_add_module(<name> ... PUBLIC ... PRIVATE ...) (cmake/wallpushInstall.cmake), or a
+    # target_link_libraries of the target.
+    m = (re.search(r"wallpush_add_module\(\s*" + target.removeprefix("wallpush_") + r"\b([^)]*)\)", text)
+         or re.search(r"target_link_libraries\(\s*" + target + r"\b([^)]*)\)", text))
     if not m:
         return None
     return set(re.findall(r"wallpush::([a-z0-9]+)", m.group(1)))
@@ -210,7 +214,7 @@ def check_architecture(root: pathlib.Path):
     for mod, (_, _, allowed) in MODULES.items():
         links = cmake_links(root, mod)
         if links is None:
-            faults.append(f"{MODULES[mod][0]}/CMakeLists.txt: no target_link_libraries({MODULES[mod][1]} ...)")
+            faults.append(f"{MODULES[mod][0]}/CMakeLists.txt: no wallpush_add_module({mod} ...)")
             continue
         if not links <= allowed:
             faults.append(f"{MODULES[mod][0]}/CMakeLists.txt: {mod} links {sorted(links - allowed)} above or beside it")

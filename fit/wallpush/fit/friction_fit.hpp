@@ -26,6 +26,11 @@
 //               spikes left out), break-away ratio a - b / 2, timing uncertainty |b| (one sample)
 //   (F4c) in the plane, with >= 5 events: an event with |ratio - median| > 4 * 1.4826 MAD
 //               (MAD floored at 1e-4) is a misread onset and is left out of the mean
+//   (F4d) its interval: mean -+ q std, std = hypot(s / sqrt(n), timing) over the n events kept
+//               (s their sample standard deviation; with fewer than 3 events at least the
+//               ratio's own noise over the stick samples), q = t_{0.975, n - 1} for n >= 3 (the
+//               std of a mean of a few events comes from their own spread: Student's t), else
+//               1.96
 //   (F5) mu_kinetic: Ceres fit over the sliding samples (s_k > slip_threshold), Huber then
 //               Cauchy loss (sensor spikes), one residual per in-plane component
 //               r_k = (F_t,k - c mu_k F_n,k tanh(s_k / v_s) v_k / s_k) / sigma

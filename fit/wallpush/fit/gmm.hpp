@@ -45,16 +45,12 @@
 // Re-estimating S in (J1) is what the two-step covariance (D^T S^-1 D)^-1 misses with many
 // moments: S^-1 from G blocks of q moments is noisy (a measure of it: its inverse-Wishart mean
 // is (G-1)/(G-q-2) times Sigma^-1, 1.38 for 32 moments in 120 blocks), and the dispersion of
-// the weight's shape moves the estimate (Windmeijer 2005). On the multibody plant's 346 seeds
-// the exact model's errors spread 1.44 (roll) to 1.64 (pitch) times (T1)'s std and 1.08 to
-// 1.22 times the larger of the stds of a block bootstrap that holds the first step and of a
-// jackknife that holds the weight; the re-estimating jackknife's std is 1.11 to 1.27 times the
-// spread (the jackknife variance is biased upwards, Efron and Stein 1981): the intervals are
-// conservative, containing the truth 96.8 to 98.3 % of the time
-// (tests/fit/test_fit_calibration.cpp).
-// On the rigid identification log nu is 25 to 45 of the 120 blocks (the instruments' energy per
-// block, seed 1); -+ 1.96 std there contained the truth 92.9 % (contact pitch) to 96.2 % (roll)
-// of the time over 1038 noise-free seeds.
+// the weight's shape moves the estimate (Windmeijer 2005). The re-estimating jackknife puts that
+// movement in the std; its variance is biased upwards (Efron and Stein 1981), so the exact
+// model's intervals are conservative (their coverage: fit/README.md).
+// (T2)'s nu is small where the excitation comes in bursts: on the rigid identification log a
+// parameter's information sits in a few dozen of the 120 blocks, so -+ 1.96 std under-covers
+// and the t quantile does not.
 #pragma once
 
 #include <ceres/ceres.h>

@@ -55,8 +55,7 @@ class MotiveLayout final : public LayoutWriter {
       : file_(stem + "_mocap.csv"), take_(stem), rate_(rate), m_(m), angle_noise_(angle_noise), position_noise_(position_noise) {}
   std::vector<std::string> inputs() const override { return {"roll", "pitch", "contact_yaw", "contact_pitch"}; }
 
-  void sample(double clock, std::span<const double> v, std::mt19937_64& rng) override {
-    std::normal_distribution<double> n01(0.0, 1.0);
+  void sample(double clock, std::span<const double> v, SampleStream& rng) override {
     const double roll = v[0], pitch = v[1], psi = v[2], theta = v[3];
     logs::QuaternionMap motive;
     motive.frame = "motive";
@@ -71,17 +70,17 @@ class MotiveLayout final : public LayoutWriter {
     rigid_com_state(x, m_.contact_distance, com, com_rate);
     const auto c = logs::motive_to_w(m_.contact_point);
     std::string row = std::to_string(frames_) + fmt(",%.6f", clock);
-    for (double& a : e) a += angle_noise_ * n01(rng);
+    for (double& a : e) a += angle_noise_ * rng.normal();
     for (double a : e) row += fmt(",%.6f", a * kDeg);
     const auto pm = logs::w_to_motive({c[0] + com[0], c[1] + com[1], c[2] + com[2]});
     const Eigen::Vector3d p(pm[0], pm[1], pm[2]);
-    for (double k : p) row += fmt(",%.6f", (k + position_noise_ * n01(rng)) * 1e3);
+    for (double k : p) row += fmt(",%.6f", (k + position_noise_ * rng.normal()) * 1e3);
     // The markers, in the global frame (Coordinate Space Global): p + R m_i.
     const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
     for (const auto& mk : kMarkers) {
       const auto mm = logs::w_to_motive(mk);  // the body frame written in Motive's axes (the body at rest)
       const Eigen::Vector3d at = p + R * Eigen::Vector3d(mm[0], mm[1], mm[2]);
-      for (double k : at) row += fmt(",%.6f", (k + position_noise_ * n01(rng)) * 1e3);
+      for (double k : at) row += fmt(",%.6f", (k + position_noise_ * rng.normal()) * 1e3);
     }
     body_ += row + "\r\n";
     ++frames_;
@@ -137,15 +136,13 @@ class AtiDemoLayout final : public LayoutWriter {
         outlier_size_(outlier_size) {}
   std::vector<std::string> inputs() const override { return {"force_normal", "force_lateral", "force_vertical"}; }
 
-  void sample(double clock, std::span<const double> v, std::mt19937_64& rng) override {
-    std::normal_distribution<double> n01(0.0, 1.0);
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    const double u_spike = u01(rng), u_sign = u01(rng);
+  void sample(double clock, std::span<const double> v, SampleStream& rng) override {
+    const double u_spike = rng.uniform(), u_sign = rng.uniform();
     const double spike = u_spike < outlier_fraction_ ? (u_sign < 0.5 ? -outlier_size_ : outlier_size_) : 0.0;
     // The sensor's axes: z along the arm (pushing is negative Fz), x lateral, y vertical.
-    const double fx = v[1] + spike + noise_ * n01(rng), fy = v[2] + noise_ * n01(rng), fz = -(v[0] + spike) + noise_ * n01(rng);
+    const double fx = v[1] + spike + noise_ * rng.normal(), fy = v[2] + noise_ * rng.normal(), fz = -(v[0] + spike) + noise_ * rng.normal();
     const double tn = 0.02 * noise_;
-    const double tx = tn * n01(rng), ty = tn * n01(rng), tz = tn * n01(rng);
+    const double tx = tn * rng.normal(), ty = tn * rng.normal(), tz = tn * rng.normal();
     // The sequence counts the sensor's samples (clock * rate); the host clock ticks at 15.625 ms.
     const auto seq = static_cast<long long>(std::llround(clock * rate_));
     if (samples_ == 0) first_ = clock;
@@ -194,16 +191,14 @@ class Ulog2csvLayout final : public LayoutWriter {
       : file_(stem + "_actuator_controls_0.csv"), m_(m), noise_(command_noise) {}
   std::vector<std::string> inputs() const override { return {"thrust", "torque_roll", "torque_pitch", "torque_yaw"}; }
 
-  void sample(double clock, std::span<const double> v, std::mt19937_64& rng) override {
-    std::normal_distribution<double> n01(0.0, 1.0);
-    std::uniform_int_distribution<int> latency(150, 600);  // us: the gyro sample before the controller's output
+  void sample(double clock, std::span<const double> v, SampleStream& rng) override {
     const auto ts = static_cast<long long>(std::llround(clock * 1e6));
-    const auto sample_ts = ts - latency(rng);
+    const auto sample_ts = ts - (150 + rng.below(451));  // us: the gyro sample, 150 to 600 us before the controller's output
     // FRD body axes: roll about x as in W's body frame, pitch and yaw about -y and -z.
-    const double c0 = (v[1] + noise_ * n01(rng)) / m_.torque_scale[0];
-    const double c1 = -(v[2] + noise_ * n01(rng)) / m_.torque_scale[1];
-    const double c2 = -(v[3] + noise_ * n01(rng)) / m_.torque_scale[2];
-    const double c3 = (v[0] + noise_ * n01(rng)) / m_.thrust_scale;
+    const double c0 = (v[1] + noise_ * rng.normal()) / m_.torque_scale[0];
+    const double c1 = -(v[2] + noise_ * rng.normal()) / m_.torque_scale[1];
+    const double c2 = -(v[3] + noise_ * rng.normal()) / m_.torque_scale[2];
+    const double c3 = (v[0] + noise_ * rng.normal()) / m_.thrust_scale;
     body_ += std::to_string(ts);
     body_ += ',';
     body_ += std::to_string(sample_ts);

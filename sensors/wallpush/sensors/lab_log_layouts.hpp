@@ -20,11 +20,12 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "wallpush/noise.hpp"
 
 namespace wallpush::sensors {
 
@@ -49,7 +50,7 @@ class LayoutWriter {
   virtual std::vector<std::string> inputs() const = 0;
   /// One sample at the stream's clock reading `clock` (s) with the canonical values `v` (inputs()
   /// order, SI and rad); the instrument's noise is drawn from `rng` here.
-  virtual void sample(double clock, std::span<const double> v, std::mt19937_64& rng) = 0;
+  virtual void sample(double clock, std::span<const double> v, SampleStream& rng) = 0;
   /// The files it writes, (name relative to the log's folder, whole text).
   virtual std::vector<std::pair<std::string, std::string>> files() const = 0;
   /// The mapping's lines for this stream after `clock_offset` (file, format, columns or rigid

@@ -129,7 +129,7 @@ struct LabLogSink::Stream {
   double next = 0;                   ///< s, true time of the next sample
   std::int64_t tick = 0;             ///< the clock's tick of `next` (no jitter)
   double drop_start = kInf, drop_end = kInf;  ///< s, the next dropout
-  std::mt19937_64 timing;            ///< jitter and dropouts
+  SampleStream timing;              ///< jitter and dropouts
   std::vector<double> values;
 };
 
@@ -148,7 +148,7 @@ void LabLogSink::init(const fs::path& file, const SensorModel& model, std::uint6
   active_ = true;
   file_ = file;
   model_ = model;
-  rng_.seed(model.seed.value_or(seed) ^ 0x9e3779b97f4a7c15ULL);
+  rng_ = SampleStream(model.seed.value_or(seed) ^ 0x9e3779b97f4a7c15ULL);
   std::error_code ec;
   if (fs::exists(file_, ec) && !fs::is_regular_file(file_, ec))
     throw InputError("", 0, "--lab-log", "'" + file_.string() + "' exists and is not a regular file: give a file path");
@@ -242,14 +242,13 @@ void LabLogSink::open(const std::vector<std::string>& names) {
     }
     s->values.resize(s->src.size());
     keep_prev_ = true;
-    s->timing.seed(rng_());
+    s->timing = SampleStream(rng_.bits());
     // The first tick at or after the run's start (t = 0): clock_offset + j / rate.
     s->tick = static_cast<std::int64_t>(std::ceil(-s->clock.clock_offset * s->clock.rate - 1e-9));
     s->next = s->clock.clock_offset + static_cast<double>(s->tick) / s->clock.rate;
     if (s->how.dropouts.every > 0) {
-      std::uniform_real_distribution<double> u01(0.0, 1.0);
-      s->drop_start = s->how.dropouts.every * (0.5 + u01(s->timing));
-      s->drop_end = s->drop_start + s->how.dropouts.min + (s->how.dropouts.max - s->how.dropouts.min) * u01(s->timing);
+      s->drop_start = s->how.dropouts.every * (0.5 + s->timing.uniform());
+      s->drop_end = s->drop_start + s->how.dropouts.min + (s->how.dropouts.max - s->how.dropouts.min) * s->timing.uniform();
     }
   }
   for (std::size_t i = 1; i < names.size(); ++i) {
@@ -294,8 +293,6 @@ void LabLogSink::row(std::span<const double> v) {
   if (next_) next_->row(v);
   if (!active_) return;
   const double t = v[0];
-  std::normal_distribution<double> n01(0.0, 1.0);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (auto& s : streams_) {
     const double period = 1.0 / s->clock.rate;
     if (rows_ > 0 && t - last_t_ > period * (1 + 1e-6))
@@ -311,12 +308,12 @@ void LabLogSink::row(std::span<const double> v) {
     ++s->k;
     s->buf[0] = t - s->clock.clock_offset;
     // Both draws always happen, so a log with outliers differs from one without only in the spikes.
-    const double u_spike = u01(rng_), u_sign = u01(rng_);
+    const double u_spike = rng_.uniform(), u_sign = rng_.uniform();
     const bool spike = s->name != "mocap" && s->name != "fc" && u_spike < model_.outlier_fraction;
     const double sign = u_sign < 0.5 ? -1.0 : 1.0;
     for (std::size_t c = 0; c < s->src.size(); ++c) {
       double x = v[s->src[c]];
-      if (s->sigma[c] > 0) x += s->sigma[c] * n01(rng_);
+      if (s->sigma[c] > 0) x += s->sigma[c] * rng_.normal();
       if (spike && s->spike[c]) x += sign * model_.outlier_size;
       s->buf[c + 1] = x;
     }
@@ -329,17 +326,16 @@ void LabLogSink::row(std::span<const double> v) {
 
 void LabLogSink::sample_layout(Stream& s, std::span<const double> v) {
   const double t = v[0], period = 1.0 / s.clock.rate;
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
   const auto dropped = [&](double tau) {
     while (tau >= s.drop_end) {  // the dropout after the last one
-      s.drop_start = s.drop_end + s.how.dropouts.every * (0.5 + u01(s.timing));
-      s.drop_end = s.drop_start + s.how.dropouts.min + (s.how.dropouts.max - s.how.dropouts.min) * u01(s.timing);
+      s.drop_start = s.drop_end + s.how.dropouts.every * (0.5 + s.timing.uniform());
+      s.drop_end = s.drop_start + s.how.dropouts.min + (s.how.dropouts.max - s.how.dropouts.min) * s.timing.uniform();
     }
     return tau >= s.drop_start;
   };
   const auto step = [&] {  // the logger's next step: jitter, now and then a stall
-    const bool late = u01(s.timing) < s.how.late_fraction;
-    const double u = u01(s.timing);
+    const bool late = s.timing.uniform() < s.how.late_fraction;
+    const double u = s.timing.uniform();
     return period * (late ? 3 + 3 * u : 1 + s.how.jitter * (2 * u - 1));
   };
   // Commands (the flight controller's) change at the controller's ticks, and the controller

@@ -48,7 +48,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -129,7 +128,7 @@ class LabLogSink : public SampleSink {
   std::filesystem::path file_;
   SensorModel model_;
   SampleSink* next_ = nullptr;
-  std::mt19937_64 rng_;
+  SampleStream rng_;  ///< the sensor model's draws (noise.hpp)
   std::vector<std::unique_ptr<Stream>> streams_;
   std::vector<std::string> in_names_;
   std::vector<OutputSpec> plant_columns_;  ///< the plant's extra columns (plant_columns())

@@ -2,7 +2,7 @@
 // the header). Doubles everywhere; floats only in the b2 calls of this file.
 #include "wallpush/sim2d/spring_plant.hpp"
 
-#include "wallpush/sliding/friction.hpp"
+#include "wallpush/sliding/slip_plant.hpp"
 
 #include <box2d/box2d.h>
 
@@ -369,21 +369,7 @@ RunSummary run_spring2d(const Scenario& s, SampleSink* sink, Controller* control
   return run_scenario(s, plant, plant.initial_state(s.initial), sink, controller);
 }
 
-namespace {
-
-/// The defaults, with the vehicle's friction coefficients when it gives them.
-Spring2dConfig spring_defaults(const VehicleParams& v) {
-  Spring2dConfig c;
-  sliding::vehicle_wall_friction(v, c.friction_static, c.friction_kinetic);
-  return c;
-}
-
-}  // namespace
-
-Spring2dConfig spring_config(const Scenario& s) {
-  if (!s.plant_options.has_value()) return spring_defaults(s.vehicle);  // a scenario built in code
-  return options_of<Spring2dConfig>(s.plant_options, "plant spring2d");
-}
+Spring2dConfig spring_config(const Scenario& s) { return sliding::plant_config<Spring2dConfig>(s, "plant spring2d"); }
 
 namespace {
 
@@ -391,7 +377,7 @@ namespace {
 Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double h = s.time_step;
-  Spring2dConfig sp = spring_defaults(s.vehicle);
+  Spring2dConfig sp = sliding::defaults_with_vehicle_friction<Spring2dConfig>(s.vehicle);
   if (r.has("spring")) {
     const MapReader m = r.map("spring");
     sp.stiffness = m.positive("stiffness", sp.stiffness);
@@ -424,21 +410,11 @@ Spring2dConfig parse_spring2d(const MapReader& r, Scenario& s) {
 
 /// Slip shading on the end-effector position and the friction use.
 std::vector<PlotSpec> spring_plots(const Scenario& s) {
-  std::vector<PlotSpec> p;
-  PlotSpec pos{"ee_position.png", s.name + ": end-effector along the wall (shaded: slipping)", "position (m)",
-               {{"ee_y", "end-effector y (along the wall)"}, {"ee_x", "end-effector x (wall normal)"}}};
-  pos.shade_column = "stick";
-  pos.shade_title = "slipping";
-  p.push_back(pos);
-  PlotSpec ratio{"force_ratio.png", s.name + ": friction use |lateral/normal| against mu_s and mu_k (shaded: slipping)",
-                 "ratio (-)",
-                 {{"force_ratio", "|F_{lateral} / F_{normal}| (Box2D contact)"},
-                  {"mu_static", "{/Symbol m}_s"},
-                  {"mu_kinetic", "{/Symbol m}_k"}}};
-  ratio.shade_column = "stick";
-  ratio.shade_title = "slipping";
-  p.push_back(ratio);
-  return p;
+  return sliding::slip_plots(
+      s, {"end-effector along the wall (shaded: slipping)",
+          {{"ee_y", "end-effector y (along the wall)"}, {"ee_x", "end-effector x (wall normal)"}},
+          "friction use |lateral/normal| against mu_s and mu_k (shaded: slipping)",
+          "|F_{lateral} / F_{normal}| (Box2D contact)", "slipping"});
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // measurement, statistics and registry entry (the equations: spring3d_model.hpp).
 #include "wallpush/spring3d/spring3d_plant.hpp"
 
-#include "wallpush/sliding/friction.hpp"
+#include "wallpush/sliding/slip_plant.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -294,21 +294,7 @@ void Spring3dPlant::Metrics::write(std::vector<PlantMetric>& out) const {
   for (std::size_t i = 0; i < kOutputs.size(); ++i) out.push_back({kOutputs[i], values[i]});
 }
 
-namespace {
-
-/// The defaults, with the vehicle's friction coefficients when it gives them.
-Spring3dConfig spring3d_defaults(const VehicleParams& v) {
-  Spring3dConfig c;
-  sliding::vehicle_wall_friction(v, c.friction_static, c.friction_kinetic);
-  return c;
-}
-
-}  // namespace
-
-Spring3dConfig spring3d_config(const Scenario& s) {
-  if (!s.plant_options.has_value()) return spring3d_defaults(s.vehicle);
-  return options_of<Spring3dConfig>(s.plant_options, "plant spring3d");
-}
+Spring3dConfig spring3d_config(const Scenario& s) { return sliding::plant_config<Spring3dConfig>(s, "plant spring3d"); }
 
 RunSummary run_spring3d(const Scenario& s, SampleSink* sink, Controller* controller) {
   const Spring3dConfig cfg = spring3d_config(s);
@@ -321,7 +307,7 @@ namespace {
 /// The keys spring, friction and planar of a scenario (docs/reference/scenario.md).
 Spring3dConfig parse_spring3d(const MapReader& r, Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  Spring3dConfig c = spring3d_defaults(s.vehicle);
+  Spring3dConfig c = sliding::defaults_with_vehicle_friction<Spring3dConfig>(s.vehicle);
   if (r.has("spring")) {
     const MapReader m = r.map("spring");
     c.stiffness = m.positive("stiffness", c.stiffness);
@@ -358,17 +344,12 @@ std::vector<PlotSpec> spring3d_plots(const Scenario& s) {
   path.xcolumn = "ee_y";
   path.xlabel = "tip lateral position y_e (m)";
   p.push_back(path);
-  PlotSpec pos{"ee_position.png", s.name + ": tip position on the wall (shaded: slipping)", "position (m)",
-               {{"ee_y", "tip y (lateral)"}, {"ee_z", "tip z (up)"}, {"ee_x", "tip x (wall normal; < 0 lifted)"}}};
-  pos.shade_column = "stick";
-  pos.shade_title = "slipping or lifted";
-  p.push_back(pos);
-  PlotSpec ratio{"force_ratio.png", s.name + ": friction use |tangential|/normal against mu_s and mu_k (shaded: slipping)",
-                 "ratio (-)",
-                 {{"force_ratio", "|F_t| / F_n"}, {"mu_static", "{/Symbol m}_s"}, {"mu_kinetic", "{/Symbol m}_k"}}};
-  ratio.shade_column = "stick";
-  ratio.shade_title = "slipping or lifted";
-  p.push_back(ratio);
+  for (PlotSpec& q : sliding::slip_plots(s, {"tip position on the wall (shaded: slipping)",
+                                              {{"ee_y", "tip y (lateral)"}, {"ee_z", "tip z (up)"},
+                                               {"ee_x", "tip x (wall normal; < 0 lifted)"}},
+                                              "friction use |tangential|/normal against mu_s and mu_k (shaded: slipping)",
+                                              "|F_t| / F_n", "slipping or lifted"}))
+    p.push_back(std::move(q));
   return p;
 }
 

@@ -111,20 +111,17 @@ template <class Model>
   alignas(64) double w[4][W];  // disturbance of this step
   LaneEngines eng{};
   bool stable[W], finite[W];
-  std::int64_t steps[W], updates[W]{}, sat_updates[W]{}, f_samples[W]{};
-  double f_sum[W]{}, f_min[W], f_max[W], first_sat[W];
+  std::int64_t steps[W];
+  RunTally tally[W];  // the force and saturation statistics (run_statistics.hpp, R3-R4)
   Divergence reason[W];
   for (int j = 0; j < W; ++j) {
     eng.seed(j, seeds[j]);
     for (int k = 0; k < N; ++k) x[k * W + j] = P.initial[k];
     max_yaw[j] = max_roll[j] = max_cp[j] = 0;
-    last_outside[j] = P.t_change;
+    last_outside[j] = P.settling.t_change;
     stable[j] = finite[j] = true;
     reason[j] = Divergence::none;
     steps[j] = n_steps;
-    f_min[j] = std::numeric_limits<double>::infinity();
-    f_max[j] = -std::numeric_limits<double>::infinity();
-    first_sat[j] = std::numeric_limits<double>::quiet_NaN();
     for (auto& wa : w) wa[j] = 0;
   }
   int n_active = W;
@@ -164,12 +161,6 @@ template <class Model>
     }
     return d;
   };
-  const auto add_force = [&](int j) {
-    f_sum[j] += f_now[j];
-    ++f_samples[j];
-    f_min[j] = dmin(f_min[j], f_now[j]);
-    f_max[j] = dmax(f_max[j], f_now[j]);
-  };
   std::int64_t k = 0;
   for (; k < n_steps && n_active > 0; ++k) {
     if ((k & 1023) == 0 && P.stop != nullptr && P.stop->load(std::memory_order_relaxed)) break;  // interrupted
@@ -198,12 +189,8 @@ template <class Model>
       wall_normal();
       for (int j = 0; j < W; ++j) {
         if (act[j] == 0) continue;
-        ++updates[j];
-        if (clip[j] != 0) {
-          ++sat_updates[j];
-          if (std::isnan(first_sat[j])) first_sat[j] = t;
-        }
-        add_force(j);
+        tally[j].add_update(t, clip[j] != 0);
+        tally[j].add_force(f_now[j]);
       }
     }
     if (P.noise) {
@@ -229,14 +216,13 @@ template <class Model>
       max_yaw[j] = on & (ay > max_yaw[j]) ? ay : max_yaw[j];
       max_roll[j] = on & (ar > max_roll[j]) ? ar : max_roll[j];
       max_cp[j] = on & (ac > max_cp[j]) ? ac : max_cp[j];
-      last_outside[j] =
-          on & P.track_settling & (t1 >= P.t_change) & (dabs(ang[0][j] - P.yaw_after) > P.band) ? t1 : last_outside[j];
-      // NaN iff some entry is not finite (0 * inf = NaN); then the divergence rule, branch-free
-      // here (the same comparisons as divergence_of, which names the reason below).
+      last_outside[j] = on & P.settling.outside(t1, ang[0][j]) ? t1 : last_outside[j];
+      // NaN iff some entry is not finite (0 * inf = NaN); then the divergence rule's tests,
+      // branch-free (divergence_of names the reason below).
       double sum = 0;
       for (int i = 0; i < N; ++i) sum += x[i * W + j] * 0.0;
-      const bool bad = !(sum == 0) | (ay > P.divergence_angle) | (ac > P.divergence_angle) |
-                       (ar > P.divergence_angle) | (dabs(ang[3][j]) > std::numbers::pi / 2);
+      const bool bad =
+          !(sum == 0) | DivergenceTests::of(ang[0][j], ang[1][j], ang[2][j], ang[3][j], P.divergence_angle).any();
       out_flag[j] = on & bad ? 1.0 : 0.0;
     }
     bool any_out = false;
@@ -255,23 +241,17 @@ template <class Model>
   }
   wall_normal();  // the final state's force, for the lanes that ran to the end
   for (int j = 0; j < W; ++j) {
-    if (stable[j]) add_force(j);
+    if (stable[j]) tally[j].add_force(f_now[j]);
     LaneResult& o = out[j];
     o.stable = stable[j];
     o.finite = finite[j];
     o.reason = reason[j];
     o.steps = steps[j];
-    o.updates = updates[j];
-    o.saturated_updates = sat_updates[j];
-    o.force_samples = f_samples[j];
-    o.max_yaw = max_yaw[j];
-    o.max_roll = max_roll[j];
-    o.max_contact_pitch = max_cp[j];
-    o.last_outside = last_outside[j];
-    o.force_sum = f_sum[j];
-    o.force_min = f_min[j];
-    o.force_max = f_max[j];
-    o.first_saturation = first_sat[j];
+    o.tally = tally[j];
+    o.tally.max_yaw = max_yaw[j];  // (R1), (R2)
+    o.tally.max_roll = max_roll[j];
+    o.tally.max_contact_pitch = max_cp[j];
+    o.tally.last_outside = last_outside[j];
   }
 }
 

@@ -61,6 +61,13 @@ void register_controller(ControllerModule m) {
 const std::deque<PlantModule>& registered_plants() { return modules().plants; }
 const std::deque<ControllerModule>& registered_controllers() { return modules().controllers; }
 std::vector<std::string> plant_names() { return names(modules().plants); }
+
+std::string plant_names_where(const std::function<bool(const PlantModule&)>& pred) {
+  std::string s;
+  for (const auto& p : modules().plants)
+    if (pred(p)) s += (s.empty() ? "" : ", ") + p.name;
+  return s;
+}
 std::vector<std::string> controller_names() { return names(modules().controllers); }
 const PlantModule* find_plant(const std::string& name) { return find(modules().plants, name); }
 const ControllerModule* find_controller(const std::string& name) { return find(modules().controllers, name); }

@@ -110,6 +110,9 @@ const std::deque<PlantModule>& registered_plants();
 const std::deque<ControllerModule>& registered_controllers();
 /// Their names, in registration order.
 std::vector<std::string> plant_names();
+/// The names of the registered plants for which `pred` holds, comma-separated, in registration
+/// order (for messages that name the plants that fit: "spring2d, spring3d").
+std::string plant_names_where(const std::function<bool(const PlantModule&)>& pred);
 std::vector<std::string> controller_names();
 /// The module of that name, or nullptr.
 const PlantModule* find_plant(const std::string& name);

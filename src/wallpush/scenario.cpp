@@ -160,9 +160,7 @@ void parse_controller(const MapReader& c, Scenario& s, const std::string& base_d
   cc.type = c.choice("type", cc.type, controller_names());
   const ControllerModule& own = controller_of(s);
   if (own.needs_slip && plant_of(s).slip == SlipFreedom::none) {
-    std::string fit;  // the registered plants whose tip slips
-    for (const auto& p : registered_plants())
-      if (p.slip != SlipFreedom::none) fit += (fit.empty() ? "" : ", ") + p.name;
+    const std::string fit = plant_names_where([](const PlantModule& p) { return p.slip != SlipFreedom::none; });
     c.fail("type", own.name + " needs a plant whose tip slips on the wall (" + (fit.empty() ? "none is registered" : fit) +
                        "), not plant " + s.plant);
   }
@@ -352,10 +350,10 @@ Scenario parse_scenario(const YAML::Node& root, const YamlOrigin& origin, const 
   for (const auto& m : registered_plants())
     for (const auto& k : m.keys)
       if (m.name != plant.name && r.has(k) && std::find(plant.keys.begin(), plant.keys.end(), k) == plant.keys.end()) {
-        std::string owners;  // every plant that owns the key (spring2d and spring3d share some)
-        for (const auto& o : registered_plants())
-          if (std::find(o.keys.begin(), o.keys.end(), k) != o.keys.end()) owners += (owners.empty() ? "" : ", ") + o.name;
-        r.fail(k, "applies only to plant: " + owners);
+        // Every plant that owns the key (spring2d and spring3d share some).
+        r.fail(k, "applies only to plant: " + plant_names_where([&k](const PlantModule& o) {
+                    return std::find(o.keys.begin(), o.keys.end(), k) != o.keys.end();
+                  }));
       }
   if (plant.parse) s.plant_options = plant.parse(r, s);
   r.finish();

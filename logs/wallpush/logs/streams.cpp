@@ -79,134 +79,185 @@ RawTable read_stream_table(const StreamSpec& s) {
 
 StreamData read_stream(const Mapping& m, const StreamSpec& s) { return stream_from_table(m, s, read_stream_table(s)); }
 
-StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTable& raw) {
-  StreamData d;
-  d.name = s.name;
-  d.file = s.file;
-  d.warnings = raw.notes;
-  d.rows = raw.lines.size();
-  std::vector<bool> used(raw.keys.size(), false);
-  const auto missing = [&](const std::string& col, const std::string& key, int line) {
-    throw InputError(m.file, line, "streams." + s.name + "." + key,
-                     "column '" + col + "' is not in " + s.file + " (it has: " + raw.key_list() + ")");
-  };
-  const auto column_index = [&](const std::string& col, const std::string& key, int line) -> std::size_t {
-    const int i = detail::find_key(raw, col);
+namespace {
+
+/// The file's columns a stream's mapping names, found once each (the mapping's file, line and
+/// key in every refusal), and which of the file's columns were used.
+class ColumnFinder {
+ public:
+  ColumnFinder(const Mapping& m, const StreamSpec& s, const RawTable& raw)
+      : m_(m), s_(s), raw_(raw), used_(raw.keys.size(), false) {}
+
+  /// The index of column `col`, mapped under `key` at the mapping's `line`; numeric, marked used.
+  std::size_t index(const std::string& col, const std::string& key, int line) {
+    const int i = detail::find_key(raw_, col);
     if (i == -2)
-      throw InputError(m.file, line, "streams." + s.name + "." + key,
-                       "column '" + col + "' is ambiguous in " + s.file + ": it may be " +
-                           detail::key_candidates(raw, col) + "; write one of these keys in full" +
-                           (std::any_of(raw.alt_keys.begin(), raw.alt_keys.end(), [](const std::string& k) { return !k.empty(); })
+      throw InputError(m_.file, line, "streams." + s_.name + "." + key,
+                       "column '" + col + "' is ambiguous in " + s_.file + ": it may be " +
+                           detail::key_candidates(raw_, col) + "; write one of these keys in full" +
+                           (std::any_of(raw_.alt_keys.begin(), raw_.alt_keys.end(), [](const std::string& k) { return !k.empty(); })
                                 ? " (or its ID form, in brackets)"
                                 : ""));
-    if (i < 0) missing(col, key, line);
-    raw.check_numeric(static_cast<std::size_t>(i), s.file);
-    used[static_cast<std::size_t>(i)] = true;
+    if (i < 0)
+      throw InputError(m_.file, line, "streams." + s_.name + "." + key,
+                       "column '" + col + "' is not in " + s_.file + " (it has: " + raw_.key_list() + ")");
+    mark(static_cast<std::size_t>(i));
     return static_cast<std::size_t>(i);
-  };
-  const auto column = [&](const std::string& col, const std::string& key, int line) -> const std::vector<double>& {
-    return raw.cols[column_index(col, key, line)];
-  };
-  const std::size_t n = raw.lines.size();
-  if (n == 0) throw InputError(s.file, 0, "", "the file has no data rows");
-  // Time.
-  const std::string time_column = s.time_column.empty() ? raw.time_key : s.time_column;
-  d.time_column = time_column;
-  std::vector<double> t;
+  }
+  /// Its values.
+  const std::vector<double>& column(const std::string& col, const std::string& key, int line) {
+    return raw_.cols[index(col, key, line)];
+  }
+  /// Marks column c used, after checking it is numeric.
+  void mark(std::size_t c) {
+    raw_.check_numeric(c, s_.file);
+    used_[c] = true;
+  }
+  /// Marks column c used without a check (a rigid body's rotation columns).
+  void use(std::size_t c) { used_[c] = true; }
+  /// The file's columns no mapping entry used, as "stream:column".
+  std::vector<std::string> ignored() const {
+    std::vector<std::string> out;
+    for (std::size_t k = 0; k < raw_.keys.size(); ++k)
+      if (!used_[k]) out.push_back(s_.name + ":" + raw_.keys[k]);
+    return out;
+  }
+
+ private:
+  const Mapping& m_;
+  const StreamSpec& s_;
+  const RawTable& raw_;
+  std::vector<bool> used_;
+};
+
+/// The stream's times (s, before the clock offset): its time column in its unit, or an ATI
+/// file's times from the RDT sequence.
+std::vector<double> stream_times(const StreamSpec& s, const RawTable& raw, const std::string& time_column, ColumnFinder& cols) {
   if (s.format == "ati" && time_column == "sequence") {
     if (raw.derived_time.empty())
       throw InputError(s.file, 0, "RDT Sequence", "time from the sequence needs an RDT sample rate in the metadata rows");
-    t = raw.derived_time;
-  } else {
-    t = column(time_column, "time", s.line);
-    for (double& v : t) v *= s.time_unit;
+    return raw.derived_time;
   }
-  // Mapped columns.
-  std::vector<const std::vector<double>*> src;
-  for (const auto& c : s.columns) {
-    src.push_back(&column(c.column, "columns." + c.canonical, c.line));
-    d.names.push_back(c.canonical);
-  }
-  // Attitude: a quaternion's w, x, y, z columns, or a rigid body's (quaternion or Euler angles).
-  std::vector<const std::vector<double>*> quat;  // w, x, y, z; or Euler angles in `euler` order
-  std::vector<const std::vector<double>*> body;  // every cell of the rigid body (exact zeros: untracked)
-  std::vector<const std::vector<double>*> pos;   // X, Y, Z (m) when contact_pitch comes from the position
-  std::string euler, attitude_key;
+  std::vector<double> t = cols.column(time_column, "time", s.line);
+  for (double& v : t) v *= s.time_unit;
+  return t;
+}
+
+/// Where a stream's attitude comes from: a quaternion's w, x, y, z columns, or a rigid body's
+/// (quaternion or Euler angles), and the body's position when contact_pitch comes from it.
+struct AttitudeSources {
+  std::vector<const std::vector<double>*> quat;  ///< w, x, y, z; or Euler angles in `euler` order
+  std::vector<const std::vector<double>*> body;  ///< every cell of the rigid body (exact zeros: untracked)
+  std::vector<const std::vector<double>*> pos;   ///< X, Y, Z (m) when contact_pitch comes from the position
+  std::string euler, key;                         ///< the Euler order ("" for a quaternion); the key in errors
   QuaternionMap frame;
+};
+
+/// A rigid body's position columns X, Y, Z (for contact_pitch from its position).
+void rigid_body_position(const Mapping& m, const StreamSpec& s, const RawTable& raw, const detail::RigidBody& b,
+                         ColumnFinder& cols, AttitudeSources& a) {
+  if (b.position.size() != 3)
+    throw InputError(m.file, s.rigid_body->line, "streams." + s.name + ".rigid_body.contact_point",
+                     "rigid body '" + b.name + "' has no Position X, Y, Z columns in " + s.file + " to give contact_pitch");
+  a.pos.assign(3, nullptr);
+  for (std::size_t c : b.position) {
+    const char axis = raw.keys[c].back();  // ".../Position/X": the axis row's component
+    if (axis < 'X' || axis > 'Z' || a.pos[static_cast<std::size_t>(axis - 'X')])
+      throw InputError(s.file, 0, raw.keys[c], "rigid body '" + b.name + "' needs one Position column each for X, Y and Z");
+    cols.mark(c);
+    a.pos[static_cast<std::size_t>(axis - 'X')] = &raw.cols[c];
+  }
+}
+
+AttitudeSources attitude_sources(const Mapping& m, const StreamSpec& s, const RawTable& raw, ColumnFinder& cols) {
+  AttitudeSources a;
   if (s.quaternion) {
-    frame = *s.quaternion;
-    attitude_key = s.quaternion->w;
+    a.frame = *s.quaternion;
+    a.key = s.quaternion->w;
     if (const auto* e = detail::euler_body(raw, *s.quaternion))
       throw InputError(m.file, s.quaternion->line, "streams." + s.name + ".quaternion",
                        s.file + " holds Euler angles (" + e->axes + ") for rigid body '" + e->name +
                            "', not quaternions: map it with `rigid_body: " + e->name + "`");
     for (const auto* k : {&s.quaternion->w, &s.quaternion->x, &s.quaternion->y, &s.quaternion->z})
-      quat.push_back(&column(*k, "quaternion", s.quaternion->line));
+      a.quat.push_back(&cols.column(*k, "quaternion", s.quaternion->line));
   } else if (s.rigid_body) {
     const detail::RigidBody& b = detail::find_rigid_body(raw, *s.rigid_body, m.file, "streams." + s.name + ".rigid_body");
-    frame.frame = "motive";
-    frame.wall_yaw = s.rigid_body->wall_yaw;
-    attitude_key = raw.keys[b.rotation[0]];
-    if (b.axes.size() == 3) euler = b.axes;
-    for (const char a : std::string(euler.empty() ? "WXYZ" : euler))
-      quat.push_back(&raw.cols[b.rotation[b.axes.find(a)]]);
-    for (std::size_t c : b.rotation) used[c] = true;
-    for (std::size_t c : b.position) body.push_back(&raw.cols[c]);
-    for (const auto* c : quat) body.push_back(c);
-    if (s.rigid_body->contact_point) {
-      if (b.position.size() != 3)
-        throw InputError(m.file, s.rigid_body->line, "streams." + s.name + ".rigid_body.contact_point",
-                         "rigid body '" + b.name + "' has no Position X, Y, Z columns in " + s.file + " to give contact_pitch");
-      pos.assign(3, nullptr);
-      for (std::size_t c : b.position) {
-        const char axis = raw.keys[c].back();  // ".../Position/X": the axis row's component
-        if (axis < 'X' || axis > 'Z' || pos[static_cast<std::size_t>(axis - 'X')])
-          throw InputError(s.file, 0, raw.keys[c], "rigid body '" + b.name + "' needs one Position column each for X, Y and Z");
-        raw.check_numeric(c, s.file);
-        used[c] = true;
-        pos[static_cast<std::size_t>(axis - 'X')] = &raw.cols[c];
-      }
-    }
+    a.frame.frame = "motive";
+    a.frame.wall_yaw = s.rigid_body->wall_yaw;
+    a.key = raw.keys[b.rotation[0]];
+    if (b.axes.size() == 3) a.euler = b.axes;
+    for (const char c : std::string(a.euler.empty() ? "WXYZ" : a.euler)) a.quat.push_back(&raw.cols[b.rotation[b.axes.find(c)]]);
+    for (std::size_t c : b.rotation) cols.use(c);
+    for (std::size_t c : b.position) a.body.push_back(&raw.cols[c]);
+    for (const auto* c : a.quat) a.body.push_back(c);
+    if (s.rigid_body->contact_point) rigid_body_position(m, s, raw, b, cols, a);
   }
-  if (!quat.empty())
-    for (const char* k : {"roll", "pitch", "contact_yaw"}) d.names.emplace_back(k);
-  if (!pos.empty()) d.names.emplace_back("contact_pitch");
-  d.values.resize(d.names.size());
+  if (s.format == "motive" && s.quaternion) a.body = a.quat;
+  return a;
+}
+
+/// Appends row r's attitude (roll, pitch, contact yaw; contact pitch from the position) to the
+/// stream's values after its `first` mapped columns.
+void append_attitude(StreamData& d, const StreamSpec& s, const AttitudeSources& a, std::size_t r, std::size_t first, int line) {
+  std::array<double, 4> q{};
+  if (!a.euler.empty()) q = euler_to_quaternion(a.euler, {(*a.quat[0])[r], (*a.quat[1])[r], (*a.quat[2])[r]});
+  else q = {(*a.quat[0])[r], (*a.quat[1])[r], (*a.quat[2])[r], (*a.quat[3])[r]};
+  const double qmax = std::max({std::abs(q[0]), std::abs(q[1]), std::abs(q[2]), std::abs(q[3])});
+  if (!(qmax > 0)) throw InputError(s.file, line, a.key, "the quaternion is zero (no attitude)");
+  double roll, pitch, yaw;
+  quaternion_to_euler(a.frame, q[0], q[1], q[2], q[3], &roll, &pitch, &yaw);
+  d.values[first].push_back(roll);
+  d.values[first + 1].push_back(pitch);
+  d.values[first + 2].push_back(yaw);
+  if (!a.pos.empty())
+    d.values[first + 3].push_back(contact_pitch_from_position({(*a.pos[0])[r], (*a.pos[1])[r], (*a.pos[2])[r]}, *s.rigid_body->contact_point));
+}
+
+/// The rows a stream leaves out, by why (each a warning).
+struct SkippedRows {
+  std::size_t dropouts = 0, untracked = 0, duplicates = 0;
+};
+
+/// Appends every usable row of the file to the stream: time with the clock offset, the mapped
+/// columns scaled and offset, the attitude. Occluded Motive samples, untracked rigid bodies and
+/// rows logged twice are skipped and counted; any other bad cell is refused with its line.
+SkippedRows append_rows(StreamData& d, const StreamSpec& s, const RawTable& raw, const std::vector<double>& t,
+                        const std::vector<const std::vector<double>*>& src, const AttitudeSources& a) {
+  SkippedRows skipped;
   const bool motive = s.format == "motive";
-  if (motive && s.quaternion) body = quat;
-  std::size_t dropouts = 0, untracked = 0, duplicates = 0, last = 0;
-  for (std::size_t r = 0; r < n; ++r) {
+  std::size_t last = 0;
+  for (std::size_t r = 0; r < raw.lines.size(); ++r) {
     const int line = raw.lines[r];
-    if (!std::isfinite(t[r])) throw InputError(s.file, line, time_column, "time is NaN or empty");
+    if (!std::isfinite(t[r])) throw InputError(s.file, line, d.time_column, "time is NaN or empty");
     bool ok = true;
     for (std::size_t c = 0; c < src.size() && ok; ++c) ok = std::isfinite((*src[c])[r]);
-    for (std::size_t c = 0; c < quat.size() && ok; ++c) ok = std::isfinite((*quat[c])[r]);
-    for (std::size_t c = 0; c < pos.size() && ok; ++c) ok = std::isfinite((*pos[c])[r]);
+    for (std::size_t c = 0; c < a.quat.size() && ok; ++c) ok = std::isfinite((*a.quat[c])[r]);
+    for (std::size_t c = 0; c < a.pos.size() && ok; ++c) ok = std::isfinite((*a.pos[c])[r]);
     if (!ok) {
       if (motive) {  // blank cells: occluded
-        ++dropouts;
+        ++skipped.dropouts;
         continue;
       }
       for (std::size_t c = 0; c < src.size(); ++c)
         if (!std::isfinite((*src[c])[r])) throw InputError(s.file, line, s.columns[c].column, "NaN, infinite or empty value");
-      throw InputError(s.file, line, attitude_key, "NaN, infinite or empty quaternion value");
+      throw InputError(s.file, line, a.key, "NaN, infinite or empty quaternion value");
     }
     // Motive writes a rigid body it does not track as exact zeros (0.000000, -0.000000).
-    if (!body.empty() && std::all_of(body.begin(), body.end(), [&](const auto* c) { return (*c)[r] == 0; })) {
-      ++untracked;
+    if (!a.body.empty() && std::all_of(a.body.begin(), a.body.end(), [&](const auto* c) { return (*c)[r] == 0; })) {
+      ++skipped.untracked;
       continue;
     }
     if (!d.t.empty() && t[r] + s.clock_offset == d.t.back() && same_row(raw, r, last)) {
-      ++duplicates;  // a logger that wrote one sample twice (Python loggers on a stalled socket)
+      ++skipped.duplicates;  // a logger that wrote one sample twice (Python loggers on a stalled socket)
       continue;
     }
     if (!d.t.empty() && !(t[r] + s.clock_offset > d.t.back()))
-      throw InputError(s.file, line, time_column, "time does not increase: " + num(t[r]) + " after " +
-                                                      num(d.t.back() - s.clock_offset));
+      throw InputError(s.file, line, d.time_column, "time does not increase: " + num(t[r]) + " after " +
+                                                        num(d.t.back() - s.clock_offset));
     // Finite cells can still overflow once shifted or scaled (1e308 * 10): never an infinity in
     // the stream (the resampling would drop those rows without a word).
     if (!std::isfinite(t[r] + s.clock_offset))
-      throw InputError(s.file, line, time_column, "time " + num(t[r]) + " s + clock_offset overflows");
+      throw InputError(s.file, line, d.time_column, "time " + num(t[r]) + " s + clock_offset overflows");
     d.t.push_back(t[r] + s.clock_offset);
     last = r;
     for (std::size_t c = 0; c < src.size(); ++c) {
@@ -216,32 +267,46 @@ StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTab
                          "scale * " + num((*src[c])[r]) + " + offset overflows (column mapped to " + s.columns[c].canonical + ")");
       d.values[c].push_back(v);
     }
-    if (!quat.empty()) {
-      std::array<double, 4> q{};
-      if (!euler.empty()) q = euler_to_quaternion(euler, {(*quat[0])[r], (*quat[1])[r], (*quat[2])[r]});
-      else q = {(*quat[0])[r], (*quat[1])[r], (*quat[2])[r], (*quat[3])[r]};
-      const double qmax = std::max({std::abs(q[0]), std::abs(q[1]), std::abs(q[2]), std::abs(q[3])});
-      if (!(qmax > 0)) throw InputError(s.file, line, attitude_key, "the quaternion is zero (no attitude)");
-      double roll, pitch, yaw;
-      quaternion_to_euler(frame, q[0], q[1], q[2], q[3], &roll, &pitch, &yaw);
-      const std::size_t b = src.size();
-      d.values[b].push_back(roll);
-      d.values[b + 1].push_back(pitch);
-      d.values[b + 2].push_back(yaw);
-      if (!pos.empty())
-        d.values[b + 3].push_back(contact_pitch_from_position({(*pos[0])[r], (*pos[1])[r], (*pos[2])[r]}, *s.rigid_body->contact_point));
-    }
+    if (!a.quat.empty()) append_attitude(d, s, a, r, src.size(), line);
   }
-  if (dropouts) d.warnings.push_back(std::to_string(dropouts) + " occluded sample(s) (blank cells)");
-  if (duplicates) d.warnings.push_back(std::to_string(duplicates) + " duplicated row(s) (the same time and cells as the row before) left out");
-  if (untracked) d.warnings.push_back(std::to_string(untracked) + " untracked sample(s) (the rigid body written as exact zeros)");
+  return skipped;
+}
+
+}  // namespace
+
+StreamData stream_from_table(const Mapping& m, const StreamSpec& s, const RawTable& raw) {
+  StreamData d;
+  d.name = s.name;
+  d.file = s.file;
+  d.warnings = raw.notes;
+  d.rows = raw.lines.size();
+  ColumnFinder cols(m, s, raw);
+  const std::size_t n = raw.lines.size();
+  if (n == 0) throw InputError(s.file, 0, "", "the file has no data rows");
+  d.time_column = s.time_column.empty() ? raw.time_key : s.time_column;
+  const std::vector<double> t = stream_times(s, raw, d.time_column, cols);
+  std::vector<const std::vector<double>*> src;  // the mapped columns
+  for (const auto& c : s.columns) {
+    src.push_back(&cols.column(c.column, "columns." + c.canonical, c.line));
+    d.names.push_back(c.canonical);
+  }
+  const AttitudeSources a = attitude_sources(m, s, raw, cols);
+  if (!a.quat.empty())
+    for (const char* k : {"roll", "pitch", "contact_yaw"}) d.names.emplace_back(k);
+  if (!a.pos.empty()) d.names.emplace_back("contact_pitch");
+  d.values.resize(d.names.size());
+  const SkippedRows skipped = append_rows(d, s, raw, t, src, a);
+  if (skipped.dropouts) d.warnings.push_back(std::to_string(skipped.dropouts) + " occluded sample(s) (blank cells)");
+  if (skipped.duplicates)
+    d.warnings.push_back(std::to_string(skipped.duplicates) + " duplicated row(s) (the same time and cells as the row before) left out");
+  if (skipped.untracked)
+    d.warnings.push_back(std::to_string(skipped.untracked) + " untracked sample(s) (the rigid body written as exact zeros)");
   if (d.t.size() < 2)
-    throw InputError(s.file, 0, attitude_key,
-                     untracked ? "fewer than two usable samples: the rigid body is untracked (exact zeros) in " +
-                                     std::to_string(untracked) + " of " + std::to_string(n) + " frames"
-                               : "fewer than two usable samples");
-  for (std::size_t k = 0; k < raw.keys.size(); ++k)
-    if (!used[k]) d.ignored.push_back(s.name + ":" + raw.keys[k]);
+    throw InputError(s.file, 0, a.key,
+                     skipped.untracked ? "fewer than two usable samples: the rigid body is untracked (exact zeros) in " +
+                                             std::to_string(skipped.untracked) + " of " + std::to_string(n) + " frames"
+                                       : "fewer than two usable samples");
+  d.ignored = cols.ignored();
   const double dt = median_step(d.t);
   d.max_gap = m.max_gap > 0 ? m.max_gap : GapOptions{}.gap_factor * dt;
   return d;

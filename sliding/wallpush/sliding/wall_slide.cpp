@@ -36,9 +36,7 @@ WallSlideConfig read_wall_slide(const MapReader* c, const Scenario& s, bool vert
   g.yaw_kp = w.number("yaw_kp", g.yaw_kp, 0, kInf);
   g.yaw_kd = w.number("yaw_kd", g.yaw_kd, 0, kInf);
   if (!vertical) {  // W7-W8 and W10 act on the tip's height, which a planar plant has not
-    std::string plane;  // the registered plants whose tip moves on the wall plane
-    for (const auto& p : registered_plants())
-      if (p.slip == SlipFreedom::wall_plane) plane += (plane.empty() ? "" : ", ") + p.name;
+    const std::string plane = plant_names_where([](const PlantModule& p) { return p.slip == SlipFreedom::wall_plane; });
     for (const char* key : {"vertical_kp", "vertical_kd", "max_contact_pitch", "contact_pitch_kp", "contact_pitch_kd",
                             "step_gain", "step_offset", "max_step_tilt", "step_tolerance"})
       if (w.has(key))

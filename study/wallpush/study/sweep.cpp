@@ -138,13 +138,19 @@ std::vector<RunRecord> run_point(const SweepSpec& spec, const Point& p, const Ru
   return rows;
 }
 
-SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt) {
+namespace {
+
+/// Refuses a shard I of N outside 0 <= I < N.
+void check_shard(const SweepOptions& opt) {
   if (opt.shards < 1) throw InputError("", 0, "--shard", "the number of shards must be >= 1");
   if (opt.shard < 0 || opt.shard >= opt.shards)
     throw InputError("", 0, "--shard", "shard index " + std::to_string(opt.shard) + " is out of range 0.." +
                                            std::to_string(opt.shards - 1) + " (write --shard I/N with 0 <= I < N)");
-  check_sweep_size(spec, opt.limits);
-  const auto t0 = std::chrono::steady_clock::now();
+}
+
+/// Makes the output folder ready: on --resume checks that its part.json is this sweep's and
+/// this shard's, else clears its blocks; writes part.json (complete: false) and returns it.
+json prepare_folder(const SweepSpec& spec, const SweepOptions& opt) {
   const fs::path dir = opt.out;
   const fs::path part = dir / "part.json";
   std::error_code ec;
@@ -168,7 +174,6 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
     fs::remove_all(dir / "blocks", ec);
   }
   fs::create_directories(dir / "blocks");
-  const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   json pj;
   pj["inputs_hash"] = spec.inputs_hash;
   pj["version"] = WALLPUSH_VERSION;
@@ -179,26 +184,51 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
   pj["scenario_base_dir"] = fs::absolute(spec.scenario_base_dir.empty() ? "." : spec.scenario_base_dir).string();
   pj["complete"] = false;
   write_json(part, pj);
+  return pj;
+}
 
-  const auto points = design_points(spec);
-  const auto lines = boundary_lines(spec);
+/// The work of one shard: its units (design points, then boundary lines; unit u belongs to
+/// shard u mod N) and the runs they take (a boundary line at most 2 + iterations points).
+struct ShardWork {
+  std::vector<Point> points;
+  std::vector<std::vector<double>> lines;  ///< the boundary lines (boundary_lines)
   std::vector<std::size_t> units;
-  for (std::size_t u = 0; u < points.size() + lines.size(); ++u)
-    if (u % static_cast<std::size_t>(opt.shards) == static_cast<std::size_t>(opt.shard)) units.push_back(u);
-  std::uint64_t total = 0;
-  for (std::size_t u : units)
-    total += static_cast<std::uint64_t>(spec.seeds) * (u < points.size() ? 1u : 2u + static_cast<unsigned>(spec.boundary.iterations));
+  std::uint64_t runs = 0;
+};
 
+ShardWork shard_work(const SweepSpec& spec, const SweepOptions& opt) {
+  ShardWork w{design_points(spec), boundary_lines(spec), {}, 0};
+  for (std::size_t u = 0; u < w.points.size() + w.lines.size(); ++u)
+    if (u % static_cast<std::size_t>(opt.shards) == static_cast<std::size_t>(opt.shard)) w.units.push_back(u);
+  for (std::size_t u : w.units)
+    w.runs += static_cast<std::uint64_t>(spec.seeds) * (u < w.points.size() ? 1u : 2u + static_cast<unsigned>(spec.boundary.iterations));
+  return w;
+}
+
+/// What an interrupted sweep kept, and how to continue it.
+std::string kept_text(const SweepOptions& opt, std::uint64_t done) {
+  return std::to_string(done) + " finished runs are kept in '" + (opt.out / "blocks").string() +
+         "': run the same command with --resume to continue";
+}
+
+/// What the workers did.
+struct WorkCounts {
+  std::uint64_t done = 0, simulated = 0;  ///< runs finished (read back or simulated), simulated
+  std::int64_t steps = 0;                 ///< plant steps simulated
+};
+
+/// One design point's evaluation by the workers: its block read back on --resume, else its
+/// repeats run and their block written (not when an interrupt cut a run short), counted.
+struct PointEvaluator {
+  const SweepSpec& spec;
+  const RunFunction& run;
+  const SweepOptions& opt;
+  const BlockStore store;
   std::atomic<std::uint64_t> done{0}, simulated{0};
   std::atomic<std::int64_t> steps{0};
-  std::atomic<std::size_t> next{0};
-  std::mutex mu;
-  std::condition_variable cv;
-  std::exception_ptr failure;
-  int running = jobs;
-  const BlockStore store{dir, spec.axes.size(), spec.seeds};
-  const auto evaluate = [&](const Point& p) {
-    const fs::path f = block_file(dir, p.index);
+
+  PointStats operator()(const Point& p) {
+    const fs::path f = block_file(opt.out, p.index);
     if (opt.resume)
       if (auto b = read_block(f, store.n_axes, store.seeds)) {
         done += b->size();
@@ -215,19 +245,31 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
     done += rows.size();
     simulated += rows.size();
     return aggregate(rows);
-  };
+  }
+};
+
+/// Runs the shard's units on `jobs` threads (PointEvaluator), reporting progress every 0.5 s;
+/// rethrows the first worker's exception (an interrupt as Interrupted saying what was kept).
+WorkCounts run_units(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt, const ShardWork& w, int jobs,
+                     std::chrono::steady_clock::time_point t0) {
+  PointEvaluator evaluate{spec, run, opt, BlockStore{opt.out, spec.axes.size(), spec.seeds}};
+  std::atomic<std::size_t> next{0};
+  std::mutex mu;
+  std::condition_variable cv;
+  std::exception_ptr failure;
+  int running = jobs;
   const auto worker = [&] {
     try {
-      for (std::size_t i; (i = next++) < units.size();) {
+      for (std::size_t i; (i = next++) < w.units.size();) {
         {
           std::lock_guard<std::mutex> lk(mu);
           if (failure) break;
         }
-        const std::size_t u = units[i];
-        if (u < points.size()) evaluate(points[u]);
+        const std::size_t u = w.units[i];
+        if (u < w.points.size()) evaluate(w.points[u]);
         else {
-          const std::size_t l = u - points.size();
-          bisect(spec, l, lines[l], [&](const Point& p, std::vector<RunRecord>*) { return evaluate(p); });
+          const std::size_t l = u - w.points.size();
+          bisect(spec, l, w.lines[l], [&](const Point& p, std::vector<RunRecord>*) { return evaluate(p); });
         }
       }
     } catch (...) {
@@ -240,12 +282,12 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
   };
   std::vector<std::thread> pool;
   for (int k = 0; k < jobs; ++k) pool.emplace_back(worker);
-  const auto report = [&](bool final) {
+  const auto report = [&](bool final, std::uint64_t total) {
     if (!opt.progress) return;
     Progress p;
-    p.runs_done = done;
-    p.runs_total = std::max<std::uint64_t>(total, done);
-    p.steps = steps;
+    p.runs_done = evaluate.done;
+    p.runs_total = std::max<std::uint64_t>(total, evaluate.done);
+    p.steps = evaluate.steps;
     p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     p.final = final;
     opt.progress(p);
@@ -255,15 +297,12 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
     while (running > 0) {
       cv.wait_for(lk, std::chrono::milliseconds(500));
       lk.unlock();
-      report(false);
+      report(false, w.runs);
       lk.lock();
     }
   }
   for (auto& t : pool) t.join();
-  const auto kept = [&] {
-    return std::to_string(done.load()) + " finished runs are kept in '" + (dir / "blocks").string() +
-           "': run the same command with --resume to continue";
-  };
+  const auto kept = [&] { return kept_text(opt, evaluate.done.load()); };
   if (failure) {
     try {
       std::rethrow_exception(failure);
@@ -273,40 +312,59 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
   }
   if (interrupt_requested()) throw Interrupted(kept());
   // A boundary line that ended early ran fewer points than counted: the total is what ran.
-  total = done;
-  report(true);
+  report(true, evaluate.done);
+  return {evaluate.done.load(), evaluate.simulated.load(), evaluate.steps.load()};
+}
 
+/// The results of an unsharded sweep from its blocks (runs.csv, points.csv, boundary.csv,
+/// sweep.json, the maps); on any failure the files written so far go and the blocks and
+/// part.json stay (complete: false), so `--resume` finishes it without running anything again.
+void write_results(const SweepSpec& spec, const SweepOptions& opt, SweepReport& rep) {
+  const fs::path dir = opt.out;
+  const BlockStore store{dir, spec.axes.size(), spec.seeds};
+  std::error_code ec;
+  json timing = timing_json(rep, opt.shards);
+  timing["lockstep"] = opt.lockstep;
+  try {
+    finalise(spec, {store}, dir, opt.plots, timing, rep);
+    if (interrupt_requested()) throw Interrupted(kept_text(opt, rep.runs));
+  } catch (...) {
+    for (const char* f : {"runs.csv", "points.csv", "boundary.csv", "sweep.json", "maps.gp", "maps.log"})
+      fs::remove(dir / f, ec);
+    for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+      if (it->path().filename().string().rfind("map_", 0) == 0) fs::remove(it->path(), ec);
+    throw;
+  }
+  fs::remove_all(dir / "blocks", ec);
+  fs::remove(dir / "part.json", ec);
+}
+
+}  // namespace
+
+SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt) {
+  check_shard(opt);
+  check_sweep_size(spec, opt.limits);
+  const auto t0 = std::chrono::steady_clock::now();
+  json pj = prepare_folder(spec, opt);
+  const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const ShardWork work = shard_work(spec, opt);
+  const WorkCounts counts = run_units(spec, run, opt, work, jobs, t0);
   SweepReport rep;
-  rep.runs = done;
-  rep.runs_run = simulated;
-  rep.steps = steps;
+  rep.runs = counts.done;
+  rep.runs_run = counts.simulated;
+  rep.steps = counts.steps;
   rep.jobs = jobs;
   rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  pj["complete"] = true;
-  pj["runs"] = rep.runs;
-  pj["runs_run"] = rep.runs_run;
-  pj["steps"] = rep.steps;
-  pj["wall_time_s"] = rep.wall_time_s;
-  pj["jobs"] = jobs;
   if (opt.shards == 1) {
-    json timing = timing_json(rep, opt.shards);
-    timing["lockstep"] = opt.lockstep;
-    try {
-      finalise(spec, {store}, dir, opt.plots, timing, rep);
-      if (interrupt_requested()) throw Interrupted(kept());
-    } catch (...) {
-      // No partial results: the files written so far go; the blocks and part.json (complete:
-      // false) stay, so `--resume` finishes the sweep without running anything again.
-      for (const char* f : {"runs.csv", "points.csv", "boundary.csv", "sweep.json", "maps.gp", "maps.log"})
-        fs::remove(dir / f, ec);
-      for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-        if (it->path().filename().string().rfind("map_", 0) == 0) fs::remove(it->path(), ec);
-      throw;
-    }
-    fs::remove_all(dir / "blocks", ec);
-    fs::remove(part, ec);
+    write_results(spec, opt, rep);
   } else {
-    write_json(part, pj);
+    pj["complete"] = true;
+    pj["runs"] = rep.runs;
+    pj["runs_run"] = rep.runs_run;
+    pj["steps"] = rep.steps;
+    pj["wall_time_s"] = rep.wall_time_s;
+    pj["jobs"] = jobs;
+    write_json(opt.out / "part.json", pj);
   }
   return rep;
 }

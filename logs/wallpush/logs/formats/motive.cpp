@@ -81,15 +81,69 @@ bool is_length(const std::string& quantity) {
   return quantity == "Position" || quantity == "Error Per Marker" || quantity == "Mean Marker Error";
 }
 
-}  // namespace
+/// Line 1's key/value pairs (lower-case keys).
+using MotiveMeta = std::map<std::string, std::string>;
 
-RawTable read_motive(const std::string& file) {
+/// What the header rows say of each column (the time column's entries empty): its type
+/// ("Rigid Body", "Marker", ...), name, ID and quantity ("Rotation", "Position", ...).
+struct MotiveColumns {
+  std::vector<std::string> type, name, id, quantity;
+  int axis_line = 0;  ///< the line of the component row ("Frame,Time,...")
+};
+
+/// Line 1: refuses a legacy row-typed export and a file that is no Motive export; reads the
+/// key/value pairs (values may be empty, "Take Notes,,"; padding commas end the row).
+void read_motive_line1(const std::vector<std::string>& row, int line, const std::string& file, RawTable& t, MotiveMeta& meta) {
+  const std::string c0 = row.empty() ? "" : lower(row[0]);
+  if (legacy_row_type(c0))
+    throw InputError(file, line, row[0],
+                     "a legacy row-typed Motive export (format 1.1: rows typed comment, info, frame, "
+                     "rigidbody) is not read; export the take again as CSV from Motive 1.2 or later");
+  if (c0 != "format version")
+    throw InputError(file, line, row.empty() ? "" : row[0], "not a Motive CSV export: line 1 must start with 'Format Version'");
+  for (std::size_t i = 0; i + 1 < row.size(); i += 2)
+    if (!row[i].empty()) meta[lower(row[i])] = row[i + 1];
+  t.version = meta["format version"];
+  double version = 0;
+  if (parse_cell(meta["format version"], &version) && version < 1.2)
+    throw InputError(file, line, "Format Version",
+                     "Motive format " + meta["format version"] +
+                         " (the legacy row-typed export) is not read; export the take again from Motive 1.2 or later");
+}
+
+/// The component row ("Frame,Time,..."): the keys "type/name/quantity[/component]" from the
+/// header rows above it, and the same with the ID for the name.
+void read_component_row(const std::vector<std::string>& row, int line, const std::vector<HeadRow>& head,
+                        const std::string& file, RawTable& t, MotiveColumns& cols) {
+  cols.axis_line = line;
+  const HeadRoles roles = head_roles(head, file, line);
+  if (row.size() < 2 || lower(row[1]).rfind("time", 0) != 0)
+    throw InputError(file, line, row.size() > 1 ? row[1] : "", "the second column of the 'Frame' row must be the time");
+  t.keys.push_back(row[1]);  // "Time (Seconds)" (1.22 and later) or "Time" (1.21)
+  cols.type.emplace_back();
+  cols.name.emplace_back();
+  cols.id.emplace_back();
+  cols.quantity.emplace_back();
+  for (std::size_t c = 2; c < row.size(); ++c) {
+    cols.type.push_back(roles.type ? roles.type->cell(c) : "");
+    cols.name.push_back(roles.name ? roles.name->cell(c) : "");
+    cols.id.push_back(roles.id ? roles.id->cell(c) : "");
+    cols.quantity.push_back(roles.quantity ? roles.quantity->cell(c) : "");
+    // Per-body extras ("Error Per Marker", "Marker Quality") have no component.
+    const std::string tail = cols.quantity.back() + (row[c].empty() ? "" : "/" + row[c]);
+    t.keys.push_back(cols.type.back() + "/" + cols.name.back() + "/" + tail);
+  }
+  t.size_columns();
+  for (std::size_t c = 1; c < t.keys.size(); ++c)
+    if (!cols.id[c].empty())
+      t.alt_keys[c] = cols.type[c] + "/" + cols.id[c] + "/" + t.keys[c].substr(cols.type[c].size() + cols.name[c].size() + 2);
+}
+
+/// Reads the file: line 1, the header rows, the component row, then the frames.
+RawTable read_motive_rows(const std::string& file, MotiveMeta& meta, MotiveColumns& cols) {
   RawTable t;
-  std::map<std::string, std::string> meta;  // line 1, lower-case keys
   std::vector<HeadRow> head;
-  std::vector<std::string> type, name, id, quantity;  // per key
   bool first = true, in_data = false;
-  int axis_line = 0;
   read_csv_records(file, [&](std::span<const std::string_view> cells, int line) {
     if (in_data) {
       add_row(t, cells, line, file, 1);
@@ -99,23 +153,7 @@ RawTable read_motive(const std::string& file) {
     for (auto c : cells) row.emplace_back(trim_cell(c));
     if (first) {
       first = false;
-      const std::string c0 = row.empty() ? "" : lower(row[0]);
-      if (legacy_row_type(c0))
-        throw InputError(file, line, row[0],
-                         "a legacy row-typed Motive export (format 1.1: rows typed comment, info, frame, "
-                         "rigidbody) is not read; export the take again as CSV from Motive 1.2 or later");
-      if (c0 != "format version")
-        throw InputError(file, line, row.empty() ? "" : row[0],
-                         "not a Motive CSV export: line 1 must start with 'Format Version'");
-      // Key/value pairs; values may be empty ("Take Notes,,"), padding commas end the row.
-      for (std::size_t i = 0; i + 1 < row.size(); i += 2)
-        if (!row[i].empty()) meta[lower(row[i])] = row[i + 1];
-      t.version = meta["format version"];
-      double version = 0;
-      if (parse_cell(meta["format version"], &version) && version < 1.2)
-        throw InputError(file, line, "Format Version",
-                         "Motive format " + meta["format version"] +
-                             " (the legacy row-typed export) is not read; export the take again from Motive 1.2 or later");
+      read_motive_line1(row, line, file, t, meta);
       return true;
     }
     if (std::all_of(row.begin(), row.end(), [](const std::string& c) { return c.empty(); })) return true;  // line 2
@@ -123,28 +161,7 @@ RawTable read_motive(const std::string& file) {
       head.push_back({std::move(row), line});
       return true;
     }
-    // The component row: keys from the rows above it.
-    axis_line = line;
-    const HeadRoles roles = head_roles(head, file, line);
-    if (row.size() < 2 || lower(row[1]).rfind("time", 0) != 0)
-      throw InputError(file, line, row.size() > 1 ? row[1] : "", "the second column of the 'Frame' row must be the time");
-    t.keys.push_back(row[1]);  // "Time (Seconds)" (1.22 and later) or "Time" (1.21)
-    type.emplace_back();
-    name.emplace_back();
-    id.emplace_back();
-    quantity.emplace_back();
-    for (std::size_t c = 2; c < row.size(); ++c) {
-      type.push_back(roles.type ? roles.type->cell(c) : "");
-      name.push_back(roles.name ? roles.name->cell(c) : "");
-      id.push_back(roles.id ? roles.id->cell(c) : "");
-      quantity.push_back(roles.quantity ? roles.quantity->cell(c) : "");
-      // Per-body extras ("Error Per Marker", "Marker Quality") have no component.
-      const std::string tail = quantity.back() + (row[c].empty() ? "" : "/" + row[c]);
-      t.keys.push_back(type.back() + "/" + name.back() + "/" + tail);
-    }
-    t.size_columns();
-    for (std::size_t c = 1; c < t.keys.size(); ++c)
-      if (!id[c].empty()) t.alt_keys[c] = type[c] + "/" + id[c] + "/" + t.keys[c].substr(type[c].size() + name[c].size() + 2);
+    read_component_row(row, line, head, file, t, cols);
     in_data = true;
     return true;
   });
@@ -152,21 +169,30 @@ RawTable read_motive(const std::string& file) {
   t.size_columns();
   t.time_key = t.keys[0];
   t.units[0] = "s";
-  // Rigid bodies: consecutive "Rigid Body" columns of one ID (or name).
+  return t;
+}
+
+/// Rigid bodies: consecutive "Rigid Body" columns of one ID (or name), their rotation and
+/// position columns.
+void collect_rigid_bodies(RawTable& t, const MotiveColumns& cols) {
   for (std::size_t c = 1; c < t.keys.size(); ++c) {
-    if (type[c] != "Rigid Body") continue;
-    if (type[c - 1] != "Rigid Body" || id[c - 1] != id[c] || name[c - 1] != name[c])
-      t.bodies.push_back({name[c], id[c], "", {}, {}});
+    if (cols.type[c] != "Rigid Body") continue;
+    if (cols.type[c - 1] != "Rigid Body" || cols.id[c - 1] != cols.id[c] || cols.name[c - 1] != cols.name[c])
+      t.bodies.push_back({cols.name[c], cols.id[c], "", {}, {}});
     RigidBody& b = t.bodies.back();
     const std::string axis = t.keys[c].substr(t.keys[c].rfind('/') + 1);
-    if (quantity[c] == "Rotation") {
+    if (cols.quantity[c] == "Rotation") {
       b.rotation.push_back(c);
       b.axes += axis;
-    } else if (quantity[c] == "Position") {
+    } else if (cols.quantity[c] == "Position") {
       b.position.push_back(c);
     }
   }
-  // Rotation: a quaternion (X, Y, Z, W) or Euler angles in degrees, the axis row in rotation order.
+}
+
+/// Rotations: a quaternion (X, Y, Z, W), or Euler angles in degrees (to rad), the axis row in
+/// rotation order, checked against line 1's Rotation Type.
+void rotations_to_si(RawTable& t, MotiveMeta& meta, const MotiveColumns& cols, const std::string& file) {
   const std::string rotation_type = meta.count("rotation type") ? meta["rotation type"] : "";
   for (const RigidBody& b : t.bodies) {
     if (b.rotation.empty()) continue;  // positions only: find_rigid_body refuses it for attitude
@@ -177,11 +203,11 @@ RawTable read_motive(const std::string& file) {
       static const std::string dimensionless = "1";  // a unit quaternion's components
       for (std::size_t c : b.rotation) t.units[c] = dimensionless;
       if (!rotation_type.empty() && lower(rotation_type) != "quaternion")
-        throw InputError(file, axis_line, "Rotation Type",
+        throw InputError(file, cols.axis_line, "Rotation Type",
                          "line 1 says Rotation Type " + rotation_type + " but " + what + " has quaternion columns X,Y,Z,W");
     } else if (sorted == "XYZ") {
       if (!rotation_type.empty() && rotation_type != b.axes)
-        throw InputError(file, axis_line, "Rotation Type",
+        throw InputError(file, cols.axis_line, "Rotation Type",
                          "line 1 says Rotation Type " + rotation_type + " but the axis row lists the rotation of " +
                              what + " in the order " + b.axes);
       for (std::size_t c : b.rotation) {
@@ -189,7 +215,7 @@ RawTable read_motive(const std::string& file) {
         t.units[c] = "rad";
       }
     } else {
-      throw InputError(file, axis_line, t.keys[b.rotation[0]],
+      throw InputError(file, cols.axis_line, t.keys[b.rotation[0]],
                        what + " has rotation columns '" + b.axes + "': neither a quaternion (X,Y,Z,W) nor Euler angles");
     }
   }
@@ -205,7 +231,12 @@ RawTable read_motive(const std::string& file) {
     }
   if (std::any_of(t.bodies.begin(), t.bodies.end(), [](const RigidBody& b) { return b.axes.size() == 4; }))
     t.conversions.push_back("rotations: quaternions (X, Y, Z, W), as written");
-  // Lengths: line 1's unit, or inferred from the positions' magnitude when it gives none.
+}
+
+/// Lengths in m: line 1's unit, or inferred from the positions' magnitude when it gives none (a
+/// capture volume is under 20 m across, and a millimetre export of anything but a still point at
+/// the origin has positions beyond 20 mm).
+void lengths_to_si(RawTable& t, MotiveMeta& meta, const MotiveColumns& cols, const std::string& file) {
   double unit = 0;
   if (meta.count("length units")) {
     unit = length_unit(meta["length units"]);
@@ -213,17 +244,15 @@ RawTable read_motive(const std::string& file) {
   } else {
     double largest = 0;
     for (std::size_t c = 1; c < t.keys.size(); ++c)
-      if (quantity[c] == "Position")
+      if (cols.quantity[c] == "Position")
         for (double v : t.cols[c])
           if (std::isfinite(v)) largest = std::max(largest, std::abs(v));
-    // A capture volume is under 20 m across, and a millimetre export of anything but a still
-    // point at the origin has positions beyond 20 mm.
     unit = largest > 20 ? 1e-3 : 1.0;
     t.notes.push_back(std::string("line 1 has no Length Units: ") + (unit == 1.0 ? "metres" : "millimetres") +
                       " inferred from the positions (largest |value| " + num(largest) + ")");
   }
   for (std::size_t c = 1; c < t.keys.size(); ++c)
-    if (is_length(quantity[c])) {
+    if (is_length(cols.quantity[c])) {
       t.units[c] = "m";
       if (unit != 1.0)
         for (double& v : t.cols[c]) v *= unit;
@@ -232,6 +261,17 @@ RawTable read_motive(const std::string& file) {
                           (meta.count("length units") ? "Length Units " + meta["length units"]
                                                       : "inferred from the positions: line 1 has no Length Units") +
                           ")");
+}
+
+}  // namespace
+
+RawTable read_motive(const std::string& file) {
+  MotiveMeta meta;
+  MotiveColumns cols;
+  RawTable t = read_motive_rows(file, meta, cols);
+  collect_rigid_bodies(t, cols);
+  rotations_to_si(t, meta, cols, file);
+  lengths_to_si(t, meta, cols, file);
   if (lower(meta["coordinate space"]) == "local")
     t.notes.push_back("Coordinate Space Local: rigid-body marker positions are in their body's frame");
   return t;

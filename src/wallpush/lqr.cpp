@@ -25,6 +25,7 @@
 #include <complex>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace wallpush {
@@ -201,12 +202,19 @@ RiccatiResult fail(RiccatiStatus status, std::string message) {
   return r;
 }
 
-// The body of lqr(); may only throw std::bad_alloc (caught by the caller).
-RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& Q_in,
-                       const MatrixXd& R_in) {
-  // --- validation -------------------------------------------------------------------------
-  if (std::string p = check_ab(A_in, B); !p.empty()) return fail(RiccatiStatus::bad_input, p);
-  const Index n = A_in.rows(), m = B.cols();
+// A validated problem: Q and R symmetrised, Q's eigen-decomposition and R's Cholesky factor.
+struct LqrProblem {
+  MatrixXd Q, R;
+  Eigen::SelfAdjointEigenSolver<MatrixXd> qes;
+  Eigen::LLT<MatrixXd> rllt;
+};
+
+// Checks the shapes, finiteness, symmetry and definiteness of (A, B, Q, R) and fills p; returns
+// the failure, or nothing.
+std::optional<RiccatiResult> validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q_in, const MatrixXd& R_in,
+                                      LqrProblem& p) {
+  if (std::string e = check_ab(A, B); !e.empty()) return fail(RiccatiStatus::bad_input, e);
+  const Index n = A.rows(), m = B.cols();
   if (Q_in.rows() != n || Q_in.cols() != n)
     return fail(RiccatiStatus::bad_input,
                 "Q must be " + std::to_string(n) + " x " + std::to_string(n) + ", got " + dims(Q_in));
@@ -219,38 +227,39 @@ RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& 
     return fail(RiccatiStatus::bad_input, "Q is not symmetric");
   if ((R_in - R_in.transpose()).norm() > kSymRelTol * R_in.norm())
     return fail(RiccatiStatus::bad_input, "R is not symmetric");
-  const MatrixXd& A = A_in;
-  const MatrixXd Q = 0.5 * (Q_in + Q_in.transpose());
-  const MatrixXd R = 0.5 * (R_in + R_in.transpose());
-
-  Eigen::SelfAdjointEigenSolver<MatrixXd> qes(Q);
-  if (qes.info() != Eigen::Success)
+  p.Q = 0.5 * (Q_in + Q_in.transpose());
+  p.R = 0.5 * (R_in + R_in.transpose());
+  p.qes.compute(p.Q);
+  if (p.qes.info() != Eigen::Success)
     return fail(RiccatiStatus::bad_input, "the eigenvalues of Q could not be computed");
-  const Eigen::VectorXd qev = qes.eigenvalues();  // ascending
+  const Eigen::VectorXd qev = p.qes.eigenvalues();  // ascending
   const double qnorm = qev.cwiseAbs().maxCoeff();
   if (qev(0) < -kPsdRelTol * qnorm) {
     char buf[128];
-    std::snprintf(buf, sizeof buf, "Q is not positive semi-definite (smallest eigenvalue %.6g)",
-                  qev(0));
+    std::snprintf(buf, sizeof buf, "Q is not positive semi-definite (smallest eigenvalue %.6g)", qev(0));
     return fail(RiccatiStatus::bad_input, buf);
   }
-  Eigen::LLT<MatrixXd> rllt(R);
-  if (rllt.info() != Eigen::Success)
+  p.rllt.compute(p.R);
+  if (p.rllt.info() != Eigen::Success)
     return fail(RiccatiStatus::bad_input, "R is not positive definite (Cholesky failed)");
+  return std::nullopt;
+}
 
-  // --- structural checks ------------------------------------------------------------------
+// The structural conditions of a stabilising solution: (A, B) stabilisable, (A, Q^1/2) detectable.
+std::optional<RiccatiResult> check_structure(const MatrixXd& A, const MatrixXd& B, const LqrProblem& p) {
   const double mode_tol = 1e-9;
-  if (std::string p = pbh_stabilisability(A, B, mode_tol); !p.empty())
-    return fail(RiccatiStatus::not_stabilisable, p);
+  if (std::string e = pbh_stabilisability(A, B, mode_tol); !e.empty()) return fail(RiccatiStatus::not_stabilisable, e);
+  const Eigen::VectorXd qev = p.qes.eigenvalues();
   const MatrixXd Qhalf =
-      qes.eigenvectors() * qev.cwiseMax(0.0).cwiseSqrt().asDiagonal() * qes.eigenvectors().transpose();
-  if (std::string p = pbh_detectability(A, Qhalf, mode_tol); !p.empty())
-    return fail(RiccatiStatus::not_detectable, p);
+      p.qes.eigenvectors() * qev.cwiseMax(0.0).cwiseSqrt().asDiagonal() * p.qes.eigenvectors().transpose();
+  if (std::string e = pbh_detectability(A, Qhalf, mode_tol); !e.empty()) return fail(RiccatiStatus::not_detectable, e);
+  return std::nullopt;
+}
 
-  // --- Hamiltonian and ordered Schur form -------------------------------------------------
-  const MatrixXd RinvBt = rllt.solve(B.transpose());  // m x n
-  MatrixXd G = B * RinvBt;
-  G = 0.5 * (G + G.transpose()).eval();
+// The stabilising solution X from the ordered Schur form of the Hamiltonian [A -G; -Q -A^T]:
+// X U11 = U21 on its stable invariant subspace. Returns the failure, or nothing with X filled.
+std::optional<RiccatiResult> schur_solution(const MatrixXd& A, const MatrixXd& G, const MatrixXd& Q, MatrixXd& X) {
+  const Index n = A.rows();
   MatrixXd H(2 * n, 2 * n);
   H << A, -G, -Q, -A.transpose();
   Eigen::ComplexSchur<MatrixXcd> schur(H.cast<cplx>());
@@ -262,37 +271,36 @@ RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& 
   for (Index i = 0; i < 2 * n; ++i) {
     if (std::abs(T(i, i).real()) <= axis_tol)
       return fail(RiccatiStatus::no_solution,
-                  "the Hamiltonian has an eigenvalue on the imaginary axis, lambda = " +
-                      format_complex(T(i, i)));
+                  "the Hamiltonian has an eigenvalue on the imaginary axis, lambda = " + format_complex(T(i, i)));
   }
   if (reorder_stable_first(T, U) != n)
-    return fail(RiccatiStatus::no_solution,
-                "the Hamiltonian does not have exactly n stable eigenvalues");
-
+    return fail(RiccatiStatus::no_solution, "the Hamiltonian does not have exactly n stable eigenvalues");
   const MatrixXcd U11 = U.topLeftCorner(n, n);
   const MatrixXcd U21 = U.bottomLeftCorner(n, n);
   {
     Eigen::JacobiSVD<MatrixXcd> svd(U11);
     const Eigen::VectorXd& s = svd.singularValues();
     if (!(s(n - 1) > kU11MinRcond * s(0)))
-      return fail(RiccatiStatus::no_solution,
-                  "the stable invariant subspace is not a graph (U11 is singular)");
+      return fail(RiccatiStatus::no_solution, "the stable invariant subspace is not a graph (U11 is singular)");
   }
   // X U11 = U21  <=>  U11^T X^T = U21^T.
   const MatrixXcd Xt = U11.transpose().fullPivLu().solve(U21.transpose());
-  MatrixXd X = Xt.transpose().real();
+  X = Xt.transpose().real();
   X = 0.5 * (X + X.transpose()).eval();
-  if (!X.allFinite())
-    return fail(RiccatiStatus::no_solution, "the Schur solution has non-finite entries");
+  if (!X.allFinite()) return fail(RiccatiStatus::no_solution, "the Schur solution has non-finite entries");
+  return std::nullopt;
+}
 
-  // --- Newton-Kleinman refinement ---------------------------------------------------------
-  // The step X+ solving A_k^T X+ + X+ A_k + Q + K_k^T R K_k = 0 is taken in its equivalent
-  // correction form X+ = X + D, A_k^T D + D A_k + Res(X) = 0, which keeps the rounding of the
-  // right-hand side at the size of the residual instead of the size of X.
+// Newton-Kleinman refinement of X while the residual falls; returns the residual matrix of the
+// X kept. The step X+ solving A_k^T X+ + X+ A_k + Q + K_k^T R K_k = 0 is taken in its equivalent
+// correction form X+ = X + D, A_k^T D + D A_k + Res(X) = 0, which keeps the rounding of the
+// right-hand side at the size of the residual instead of the size of X.
+MatrixXd newton_refine(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, const LqrProblem& p, MatrixXd& X) {
+  const MatrixXd& Q = p.Q;
   MatrixXd Res = care_residual_matrix(A, G, Q, X);
   double residual = Res.norm() / std::max(1.0, Q.norm());
   for (int step = 0; step < kMaxNewtonSteps; ++step) {
-    const MatrixXd Kk = rllt.solve(B.transpose() * X);
+    const MatrixXd Kk = p.rllt.solve(B.transpose() * X);
     const MatrixXd Ak = A - B * Kk;
     MatrixXd D;
     if (!solve_lyapunov(Ak, Res, D)) break;
@@ -304,9 +312,14 @@ RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& 
     Res = Resn;
     residual = rn;
   }
+  return Res;
+}
 
-  // --- gain, closed loop ------------------------------------------------------------------
-  const MatrixXd K = rllt.solve(B.transpose() * X);
+// The gain K = R^-1 B^T X and the closed-loop poles of A - B K, sorted by real then imaginary
+// part; a failure unless every pole is stable.
+RiccatiResult gain_and_poles(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, const LqrProblem& p,
+                             const MatrixXd& X, const MatrixXd& Res) {
+  const MatrixXd K = p.rllt.solve(B.transpose() * X);
   VectorXcd poles;
   if (!real_eigenvalues(A - B * K, poles))
     return fail(RiccatiStatus::no_solution, "the closed-loop eigenvalues could not be computed");
@@ -316,17 +329,29 @@ RiccatiResult lqr_impl(const MatrixXd& A_in, const MatrixXd& B, const MatrixXd& 
   for (Index i = 0; i < poles.size(); ++i) {
     if (!(poles(i).real() < 0.0))
       return fail(RiccatiStatus::no_solution,
-                  "the computed gain does not stabilise A - B K (closed-loop pole " +
-                      format_complex(poles(i)) + ")");
+                  "the computed gain does not stabilise A - B K (closed-loop pole " + format_complex(poles(i)) + ")");
   }
-
   RiccatiResult r;
   r.status = RiccatiStatus::ok;
   r.X = X;
   r.K = K;
   r.closed_loop_poles = poles;
-  r.residual = Res.norm() / (Q.norm() + 2.0 * A.norm() * X.norm() + X.squaredNorm() * G.norm());
+  r.residual = Res.norm() / (p.Q.norm() + 2.0 * A.norm() * X.norm() + X.squaredNorm() * G.norm());
   return r;
+}
+
+// The body of lqr(); may only throw std::bad_alloc (caught by the caller).
+RiccatiResult lqr_impl(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q_in, const MatrixXd& R_in) {
+  LqrProblem p;
+  if (auto f = validate(A, B, Q_in, R_in, p)) return *f;
+  if (auto f = check_structure(A, B, p)) return *f;
+  const MatrixXd RinvBt = p.rllt.solve(B.transpose());  // m x n
+  MatrixXd G = B * RinvBt;
+  G = 0.5 * (G + G.transpose()).eval();
+  MatrixXd X;
+  if (auto f = schur_solution(A, G, p.Q, X)) return *f;
+  const MatrixXd Res = newton_refine(A, B, G, p, X);
+  return gain_and_poles(A, B, G, p, X, Res);
 }
 
 }  // namespace

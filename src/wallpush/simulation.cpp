@@ -1,10 +1,47 @@
-// wallpush/simulation.cpp: the column names shared by every plant's time series, the first
-// non-finite value of a measurement or command, and a run's statistics (run_statistics.hpp).
+// wallpush/simulation.cpp: the loop's out-of-line steps (period ratios, failures, the controller
+// update), the column names shared by every plant's time series, the first non-finite value of a
+// measurement or command, and a run's statistics (run_statistics.hpp).
 #include "wallpush/simulation.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace wallpush {
+
+namespace loop {
+
+std::int64_t steps_per_period(double period, double h) {
+  const double n = period / h;
+  const auto k = static_cast<std::int64_t>(std::llround(n));
+  if (k < 1 || std::abs(n - static_cast<double>(k)) > 1e-6 * n)
+    throw std::invalid_argument("period " + std::to_string(period) + " s is not a whole multiple of the time step");
+  return k;
+}
+
+void mark_failed(RunSummary& s, RunFailure f) {
+  s.diverged_at = f.time;
+  s.failure = std::move(f);
+  s.stable = false;
+  s.divergence_reason = "failure";
+}
+
+std::optional<RunFailure> update_controller(Controller& controller, const Mixer& mixer, double t, const Measurement& y,
+                                            const Setpoints& now, Command& u, bool& saturated) {
+  Command cmd;
+  try {
+    cmd = controller.update(t, y, now);
+  } catch (const std::exception& e) {
+    return RunFailure{std::string("exception: ") + e.what(), t, "controller " + controller.name()};
+  } catch (...) {
+    return RunFailure{"exception of unknown type", t, "controller " + controller.name()};
+  }
+  if (!all_finite(cmd)) return RunFailure{"controller output " + first_non_finite(cmd), t, "controller " + controller.name()};
+  u = mixer.deliver(cmd, &saturated);
+  return std::nullopt;
+}
+
+}  // namespace loop
 
 void finish_statistics(const RunTally& t, const SettlingBand& b, RunSummary& s) {
   s.max_abs_contact_yaw = t.max_yaw;  // (R1)

@@ -189,6 +189,112 @@ inline bool all_finite(const WallForce& f) {
 /// Names of the common time-series columns (before the plant's own).
 std::vector<std::string> common_columns();
 
+namespace loop {
+
+/// The loop's steps (simulate composes them).
+/// Plant steps per period; throws std::invalid_argument when the period is not a whole multiple
+/// of the time step h (the scenario parser checks this first).
+std::int64_t steps_per_period(double period, double h);
+
+/// Marks the run failed by f (stable = false, diverged_at = f.time, reason "failure").
+void mark_failed(RunSummary& s, RunFailure f);
+
+/// One controller update at time t: asks the controller and delivers its command through the
+/// mixer into u (saturated: a motor clipped). Returns the failure that ends the run (a throwing
+/// controller, a non-finite command) or nothing.
+std::optional<RunFailure> update_controller(Controller& controller, const Mixer& mixer, double t, const Measurement& y,
+                                            const Setpoints& now, Command& u, bool& saturated);
+
+/// Writes a run's time-series rows to a sink: the common columns, then the plant's own.
+template <Plant P>
+class RowWriter {
+ public:
+  /// Declares the columns to the sink (none when sink is null).
+  explicit RowWriter(SampleSink* sink) : sink_(sink) {
+    if (!sink_) return;
+    auto names = common_columns();
+    for (const OutputSpec& c : P::kExtraColumns) names.emplace_back(c.name);
+    sink_->plant_columns(P::kExtraColumns);
+    sink_->columns(names);
+    row_.resize(names.size());
+  }
+
+  /// Fills the row of state x at time t and writes it; returns the first column holding a
+  /// non-finite value instead ("" when the row is written).
+  std::string write(const P& plant, double t, const typename P::State& x, const Command& u, const WallForce& f,
+                    const Setpoints& spt, bool saturated) {
+    constexpr std::size_t n_extra = P::kExtraColumns.size();
+    const Measurement y = plant.measure(x);
+    std::size_t i = 0;
+    row_[i++] = t;
+    for (double v : {y.contact_yaw, y.contact_yaw_rate, y.contact_pitch, y.contact_pitch_rate, y.roll, y.roll_rate,
+                     y.pitch, y.pitch_rate, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, f.normal, f.lateral,
+                     f.vertical})
+      row_[i++] = v;
+    row_[i++] = spt.force;
+    row_[i++] = spt.contact_yaw;
+    row_[i++] = saturated ? 1.0 : 0.0;
+    if constexpr (n_extra > 0) plant.extra_values(x, std::span<double>(row_.data() + i, n_extra));
+    for (std::size_t c = 0; c < row_.size(); ++c)
+      if (!std::isfinite(row_[c])) {
+        const auto common = common_columns();
+        return c < common.size() ? common[c] : std::string(P::kExtraColumns[c - common.size()].name);
+      }
+    sink_->row(row_);
+    return "";
+  }
+
+ private:
+  SampleSink* sink_;
+  std::vector<double> row_;
+};
+
+/// The quantity a non-finite state of P is reported by: the plant's own name for it, else the
+/// first non-finite measurement, else "state".
+template <Plant P>
+std::string state_fault(const P& plant, const typename P::State& x) {
+  if constexpr (requires { P::first_non_finite(x); }) {
+    if (std::string bad = P::first_non_finite(x); !bad.empty()) return bad;
+  }
+  const std::string bad = first_non_finite(plant.measure(x));
+  return bad.empty() ? "state" : bad;
+}
+
+/// The wall force of the row written at the end of a run: the one a longer run writes at this
+/// time. When a controller update is due (due_update), it is made for the row with the command it
+/// gives (u and saturated take it; the statistics, which end with the last step, do not count it);
+/// should that update throw or give a non-finite command or force, the held command stays.
+template <Plant P>
+WallForce last_row_force(const P& plant, const typename P::State& x, Controller& controller, const Mixer& mixer,
+                         const Setpoints& now, double t, bool due_update, Command& u, bool& saturated, WallForce held) {
+  if (!due_update) return held;
+  try {
+    const Command cmd = controller.update(t, plant.measure(x), now);
+    if (!first_non_finite(cmd).empty()) return held;
+    bool sat = false;
+    const Command delivered = mixer.deliver(cmd, &sat);
+    if (const WallForce g = plant.wall_force(x, delivered); first_non_finite(g).empty()) {
+      u = delivered;
+      saturated = sat;
+      return g;
+    }
+  } catch (...) {
+  }
+  return held;
+}
+
+/// Largest |angle| of a run so far, rad (R1): kept in locals of the loop, into the tally after it.
+struct AngleMaxima {
+  double yaw = 0, roll = 0, contact_pitch = 0;
+  void add(const MonitoredAngles& a) {
+    yaw = std::max(yaw, std::abs(a.contact_yaw));
+    roll = std::max(roll, std::abs(a.roll));
+    contact_pitch = std::max(contact_pitch, std::abs(a.contact_pitch));
+  }
+};
+
+}  // namespace loop
+
 /// Runs one simulation. The controller is reset first. Throws std::invalid_argument when the
 /// periods are not whole multiples of the time step (the scenario parser checks this first).
 template <Plant P>
@@ -197,26 +303,10 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
                     SampleSink* sink = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
   const double h = cfg.time_step;
-  const auto ratio = [h](double period) -> std::int64_t {
-    const double n = period / h;
-    const auto k = static_cast<std::int64_t>(std::llround(n));
-    if (k < 1 || std::abs(n - static_cast<double>(k)) > 1e-6 * n)
-      throw std::invalid_argument("period " + std::to_string(period) + " s is not a whole multiple of the time step");
-    return k;
-  };
-  const std::int64_t n_ctrl = ratio(controller.period());
-  const std::int64_t n_out = cfg.output_period > 0 ? ratio(cfg.output_period) : 0;
+  const std::int64_t n_ctrl = loop::steps_per_period(controller.period(), h);
+  const std::int64_t n_out = cfg.output_period > 0 ? loop::steps_per_period(cfg.output_period, h) : 0;
   const auto n_steps = static_cast<std::int64_t>(std::llround(cfg.duration / h));
-
-  constexpr std::size_t n_extra = P::kExtraColumns.size();
-  std::vector<double> row;
-  if (sink) {
-    auto names = common_columns();
-    for (const OutputSpec& c : P::kExtraColumns) names.emplace_back(c.name);
-    sink->plant_columns(P::kExtraColumns);
-    sink->columns(names);
-    row.resize(names.size());
-  }
+  loop::RowWriter<P> rows(sink);
   typename PlantMetricsOf<P>::type metrics{};
   // A plant with a StepCache keeps what its angles() computed of the current state for the next
   // step's first stage (the same bits as recomputing them).
@@ -233,50 +323,11 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   const auto [yaw_before, yaw_after] = sp.contact_yaw.last_change();
   const SettlingBand band = SettlingBand::of(sp.contact_yaw.last_change_time(), yaw_before, yaw_after);
   double last_outside = band.t_change;
-
-  // Fills the row of state xs; returns the first column holding a non-finite value ("" when
-  // the row is written).
-  const auto emit = [&](double t, const typename P::State& xs, const WallForce& f) -> std::string {
-    const Measurement y = plant.measure(xs);
-    std::size_t i = 0;
-    row[i++] = t;
-    for (double v : {y.contact_yaw, y.contact_yaw_rate, y.contact_pitch, y.contact_pitch_rate, y.roll, y.roll_rate,
-                     y.pitch, y.pitch_rate, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, f.normal, f.lateral,
-                     f.vertical})
-      row[i++] = v;
-    const Setpoints spt = sp.at(t);
-    row[i++] = spt.force;
-    row[i++] = spt.contact_yaw;
-    row[i++] = saturated ? 1.0 : 0.0;
-    if constexpr (n_extra > 0) plant.extra_values(xs, std::span<double>(row.data() + i, n_extra));
-    for (std::size_t c = 0; c < row.size(); ++c)
-      if (!std::isfinite(row[c])) {
-        const auto common = common_columns();
-        return c < common.size() ? common[c] : std::string(P::kExtraColumns[c - common.size()].name);
-      }
-    sink->row(row);
-    return "";
-  };
-  const auto state_fault = [&](const typename P::State& xs) -> std::string {
-    if constexpr (requires { P::first_non_finite(xs); }) {
-      if (std::string bad = P::first_non_finite(xs); !bad.empty()) return bad;
-    }
-    const std::string bad = first_non_finite(plant.measure(xs));
-    return bad.empty() ? "state" : bad;
-  };
-
-  const auto fail = [&](std::string quantity, double when, std::string source) {
-    s.failure = RunFailure{std::move(quantity), when, std::move(source)};
-    s.stable = false;
-    s.diverged_at = when;
-    s.divergence_reason = "failure";
-  };
+  loop::AngleMaxima maxima;  // in locals (registers), into the tally after the loop
   std::int64_t k = 0;
   // Steps until the next controller update and the next row (counters, not k % n: a division
   // per step is a tenth of a rigid step's cost).
   std::int64_t to_update = 0, to_row = 0;
-  // The running maxima in locals (registers), into the summary after the loop.
-  double max_yaw = 0, max_roll = 0, max_cp = 0;
   for (; k < n_steps; ++k) {
     const double t = static_cast<double>(k) * h;
     const bool update = to_update == 0, record = sink && n_out && to_row == 0;
@@ -288,35 +339,21 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     }
     if (update) {
       now = sp.at(t);
-      Command cmd;
-      try {
-        cmd = controller.update(t, plant.measure(x), now);
-      } catch (const std::exception& e) {
-        fail(std::string("exception: ") + e.what(), t, "controller " + controller.name());
-        break;
-      } catch (...) {
-        fail("exception of unknown type", t, "controller " + controller.name());
+      if (auto f = loop::update_controller(controller, mixer, t, plant.measure(x), now, u, saturated)) {
+        loop::mark_failed(s, std::move(*f));
         break;
       }
-      if (!all_finite(cmd)) {
-        fail("controller output " + first_non_finite(cmd), t, "controller " + controller.name());
-        break;
-      }
-      u = mixer.deliver(cmd, &saturated);
       tally.add_update(t, saturated);
     }
     if (update || record) {
       const WallForce f = plant.wall_force(x, u);
-      if (!all_finite(f)) {
-        fail(first_non_finite(f), t, plant_label<P>());
+      std::string bad = all_finite(f) ? "" : first_non_finite(f);
+      if (bad.empty() && update) tally.add_force(f.normal);
+      if (bad.empty() && record) bad = rows.write(plant, t, x, u, f, sp.at(t), saturated);
+      if (!bad.empty()) {
+        loop::mark_failed(s, {std::move(bad), t, plant_label<P>()});
         break;
       }
-      if (update) tally.add_force(f.normal);
-      if (record)
-        if (const std::string bad = emit(t, x, f); !bad.empty()) {
-          fail(bad, t, plant_label<P>());
-          break;
-        }
     }
     const AngularDisturbance w = disturbance.sample();
     if constexpr (kCached) x = plant.step(x, u, w, h, cache);
@@ -327,13 +364,10 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     MonitoredAngles a;
     if constexpr (kCached) a = plant.angles(x, cache);
     else a = plant.angles(x);
-    const double a_yaw = std::abs(a.contact_yaw), a_roll = std::abs(a.roll), a_cp = std::abs(a.contact_pitch);
-    max_yaw = std::max(max_yaw, a_yaw);
-    max_roll = std::max(max_roll, a_roll);
-    max_cp = std::max(max_cp, a_cp);
+    maxima.add(a);
     if (band.outside(t1, a.contact_yaw)) last_outside = t1;
     if (!P::finite(x)) {
-      fail(state_fault(x), t1, plant_label<P>());
+      loop::mark_failed(s, {loop::state_fault(plant, x), t1, plant_label<P>()});
       ++k;
       break;
     }
@@ -346,41 +380,25 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
       break;
     }
   }
-  tally.max_yaw = max_yaw;
-  tally.max_roll = max_roll;
-  tally.max_contact_pitch = max_cp;
+  tally.max_yaw = maxima.yaw;
+  tally.max_roll = maxima.roll;
+  tally.max_contact_pitch = maxima.contact_pitch;
   tally.last_outside = last_outside;
   s.steps = k;
   s.simulated_time = static_cast<double>(k) * h;
   if (s.stable && !s.interrupted) {
     const WallForce f = plant.wall_force(x, u);
-    if (first_non_finite(f).empty()) {
+    if (!first_non_finite(f).empty()) {
+      loop::mark_failed(s, {first_non_finite(f), s.simulated_time, plant_label<P>()});
+    } else {
       tally.add_force(f.normal);
       if (sink && n_out && k % n_out == 0) {
-        // The last row is the one a longer run writes at this time: when a controller update is
-        // due, with the command it gives (not counted in the statistics, which end with the last
-        // step). Should that update throw or give a non-finite command, the held one is written.
-        WallForce f_row = f;
-        if (k % n_ctrl == 0) {
-          const double t = s.simulated_time;
-          try {
-            const Command cmd = controller.update(t, plant.measure(x), sp.at(t));
-            if (first_non_finite(cmd).empty()) {
-              bool sat = false;
-              const Command delivered = mixer.deliver(cmd, &sat);
-              if (const WallForce g = plant.wall_force(x, delivered); first_non_finite(g).empty()) {
-                u = delivered;
-                saturated = sat;
-                f_row = g;
-              }
-            }
-          } catch (...) {
-          }
-        }
-        if (const std::string bad = emit(s.simulated_time, x, f_row); !bad.empty()) fail(bad, s.simulated_time, plant_label<P>());
+        const double t = s.simulated_time;
+        const WallForce f_row =
+            loop::last_row_force(plant, x, controller, mixer, sp.at(t), t, k % n_ctrl == 0, u, saturated, f);
+        if (std::string bad = rows.write(plant, t, x, u, f_row, sp.at(t), saturated); !bad.empty())
+          loop::mark_failed(s, {std::move(bad), t, plant_label<P>()});
       }
-    } else {
-      fail(first_non_finite(f), s.simulated_time, plant_label<P>());
     }
   }
   finish_statistics(tally, band, s);

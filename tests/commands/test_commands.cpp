@@ -282,9 +282,11 @@ void expect_reference_matches(const std::string& title, const Schema<R>& schema,
   ASSERT_FALSE(section.empty()) << "docs/reference/cli.md has no section " << title;
   const std::set<std::string> printing{"-q", "--quiet", "--json"};
   names.merge(option_names(schema));
-  for (const auto& o : schema)
-    if (!o.positional)
+  for (const auto& o : schema) {
+    if (!o.positional) {
       EXPECT_NE(section.find(cli_name(o)), std::string::npos) << title << ": the reference does not list " << cli_name(o);
+    }
+  }
   for (const auto& [cell, def] : table_rows(section)) {
     std::istringstream words(cell);
     for (std::string w; words >> w;) {

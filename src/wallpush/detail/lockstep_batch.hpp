@@ -96,15 +96,17 @@ struct LaneCommands {
   alignas(64) double T[W], tr[W], tp[W], ty[W];
 };
 
-/// Runs kWidth lanes (seeds[kWidth]) of `model` to the end or until every lane diverged.
+/// kWidth lanes of one scenario on `model`: their states, held commands, noise engines and
+/// statistics, and the phases of a step on all of them (run_batch composes them).
 template <class Model>
-[[gnu::flatten]] void run_batch(const BatchParams& P, const Model& model, const std::uint64_t* seeds, LaneResult* out) {
-  constexpr int N = Model::kStateSize;
+struct Batch {
+  static constexpr int N = Model::kStateSize;
   static_assert(N <= kMaxStateSize);
   using Lanes = std::array<double, N * W>;
-  constexpr bool kReuses = requires { Model::kReusesAngles; };  // it has derivative_at_state
-  const double h = P.h;
-  const std::int64_t n_ctrl = P.n_ctrl, n_steps = P.n_steps, n_table = P.n_table;
+  static constexpr bool kReuses = requires { Model::kReusesAngles; };  // it has derivative_at_state
+
+  const BatchParams& P;
+  const Model& model;
   alignas(64) Lanes x;
   LaneCommands u{};
   alignas(64) double max_yaw[W], max_roll[W], max_cp[W], last_outside[W];
@@ -114,35 +116,43 @@ template <class Model>
   std::int64_t steps[W];
   RunTally tally[W];  // the force and saturation statistics (run_statistics.hpp, R3-R4)
   Divergence reason[W];
-  for (int j = 0; j < W; ++j) {
-    eng.seed(j, seeds[j]);
-    for (int k = 0; k < N; ++k) x[k * W + j] = P.initial[k];
-    max_yaw[j] = max_roll[j] = max_cp[j] = 0;
-    last_outside[j] = P.settling.t_change;
-    stable[j] = finite[j] = true;
-    reason[j] = Divergence::none;
-    steps[j] = n_steps;
-    for (auto& wa : w) wa[j] = 0;
-  }
   int n_active = W;
-  if constexpr (kReuses) {
-    for (int j = 0; j < W; ++j) {  // what derivative_at_state reuses, at the initial states
-      Lane a[4];
-      model.angles(LaneView{x.data(), j}, a);
-    }
-  }
   alignas(64) double un[4][W], nn[4][W];
   alignas(64) double act[W], f_now[W], clip[W];  // act: 1 while the lane runs
-  for (int j = 0; j < W; ++j) act[j] = 1.0;
-  const auto wall_normal = [&] {
+  alignas(64) double ym[kLawInputs][W];          // the contact law's inputs of every lane
+  alignas(64) double ang[4][W], out_flag[W];     // angles of the new states; 1: the lane stops
+
+  /// Every lane at P.initial with its seed's engine.
+  Batch(const BatchParams& params, const Model& m, const std::uint64_t* seeds) : P(params), model(m) {
+    for (int j = 0; j < W; ++j) {
+      eng.seed(j, seeds[j]);
+      for (int k = 0; k < N; ++k) x[k * W + j] = P.initial[k];
+      max_yaw[j] = max_roll[j] = max_cp[j] = 0;
+      last_outside[j] = P.settling.t_change;
+      stable[j] = finite[j] = true;
+      reason[j] = Divergence::none;
+      steps[j] = P.n_steps;
+      for (auto& wa : w) wa[j] = 0;
+      act[j] = 1.0;
+    }
+    if constexpr (kReuses) {
+      for (int j = 0; j < W; ++j) {  // what derivative_at_state reuses, at the initial states
+        Lane a[4];
+        model.angles(LaneView{x.data(), j}, a);
+      }
+    }
+  }
+
+  /// The wall normal force of every lane's state under its held command, N, into f_now.
+  void wall_normal() {
     for (int j = 0; j < W; ++j)
       f_now[j] = model.wall_normal(LaneView{x.data(), j}, Lane(u.T[j]), Lane(u.tr[j]), Lane(u.tp[j]), Lane(u.ty[j])).v;
-  };
-  alignas(64) double ym[kLawInputs][W];  // the contact law's inputs of every lane
-  // The derivative of every lane under the held command and disturbance. At the batch's own
-  // states (the first stage of each step) a model may reuse what its angles() computed there
-  // (derivative_at_state: the same bits, computed once).
-  const auto derivative = [&](const Lanes& xs) {
+  }
+
+  /// The derivative of every lane under the held command and disturbance. At the batch's own
+  /// states (the first stage of each step) a model may reuse what its angles() computed there
+  /// (derivative_at_state: the same bits, computed once).
+  Lanes derivative(const Lanes& xs) const {
     Lanes d;
     if constexpr (kReuses) {
       if (&xs == &x) {
@@ -160,51 +170,57 @@ template <class Model>
                        [&d, j](int i, Lane v) { d[i * W + j] = v.v; });
     }
     return d;
-  };
-  std::int64_t k = 0;
-  for (; k < n_steps && n_active > 0; ++k) {
-    if ((k & 1023) == 0 && P.stop != nullptr && P.stop->load(std::memory_order_relaxed)) break;  // interrupted
-    const double t = static_cast<double>(k) * h;
-    if (k % n_ctrl == 0) {
-      // The contact law and the mixer, all lanes, on doubles (their selects if-convert).
-      const std::int64_t u_i = k / n_ctrl < n_table ? k / n_ctrl : n_table - 1;
-      const double theta_sp = P.theta_sp[u_i], yaw_sp = P.yaw_sp[u_i], alt_sp = P.altitude_sp[u_i];
-      for (int j = 0; j < W; ++j) {  // the measurement, on Lane (vectorised)
-        Lane y[kLawInputs];
-        model.measure(LaneView{x.data(), j}, y);
-        for (int i = 0; i < kLawInputs; ++i) ym[i][j] = y[i].v;
-      }
-      for (int j = 0; j < W; ++j) {
-        const Command c = contact_law<double>(P.law, ym[0][j], ym[1][j], ym[2][j], ym[3][j], ym[4][j], ym[5][j],
-                                              ym[6][j], ym[7][j], theta_sp, yaw_sp, alt_sp);
-        bool clipped = false;
-        const Command d = mix_deliver(P.mixer, c, clipped);
-        const bool on = act[j] != 0;
-        u.T[j] = on ? d.thrust : u.T[j];
-        u.tr[j] = on ? d.torque_roll : u.tr[j];
-        u.tp[j] = on ? d.torque_pitch : u.tp[j];
-        u.ty[j] = on ? d.torque_yaw : u.ty[j];
-        clip[j] = on & clipped ? 1.0 : 0.0;
-      }
-      wall_normal();
-      for (int j = 0; j < W; ++j) {
-        if (act[j] == 0) continue;
-        tally[j].add_update(t, clip[j] != 0);
-        tally[j].add_force(f_now[j]);
-      }
+  }
+
+  /// A controller update at step k (time t, s): the contact law and the mixer on every running
+  /// lane (on doubles: their selects if-convert), then the statistics of the new commands.
+  void control(std::int64_t k, double t) {
+    const std::int64_t u_i = k / P.n_ctrl < P.n_table ? k / P.n_ctrl : P.n_table - 1;
+    const double theta_sp = P.theta_sp[u_i], yaw_sp = P.yaw_sp[u_i], alt_sp = P.altitude_sp[u_i];
+    for (int j = 0; j < W; ++j) {  // the measurement, on Lane (vectorised)
+      Lane y[kLawInputs];
+      model.measure(LaneView{x.data(), j}, y);
+      for (int i = 0; i < kLawInputs; ++i) ym[i][j] = y[i].v;
     }
-    if (P.noise) {
-      for (auto& ua : un) eng.uniform(ua);
-      for (int j = 0; j < W; ++j) box_muller(un[0][j], un[1][j], nn[0][j], nn[1][j]);
-      for (int j = 0; j < W; ++j) box_muller(un[2][j], un[3][j], nn[2][j], nn[3][j]);
-      for (int a = 0; a < 4; ++a)
-        for (int j = 0; j < W; ++j) w[a][j] = P.sigma[a] * nn[a][j];
+    for (int j = 0; j < W; ++j) {
+      const Command c = contact_law<double>(P.law, ym[0][j], ym[1][j], ym[2][j], ym[3][j], ym[4][j], ym[5][j], ym[6][j],
+                                            ym[7][j], theta_sp, yaw_sp, alt_sp);
+      bool clipped = false;
+      const Command d = mix_deliver(P.mixer, c, clipped);
+      const bool on = act[j] != 0;
+      u.T[j] = on ? d.thrust : u.T[j];
+      u.tr[j] = on ? d.torque_roll : u.tr[j];
+      u.tp[j] = on ? d.torque_pitch : u.tp[j];
+      u.ty[j] = on ? d.torque_yaw : u.ty[j];
+      clip[j] = on & clipped ? 1.0 : 0.0;
     }
-    const Lanes xt = integrate_step(P.integrator, x, derivative, h);
-    const double t1 = static_cast<double>(k + 1) * h;
+    wall_normal();
+    for (int j = 0; j < W; ++j) {
+      if (act[j] == 0) continue;
+      tally[j].add_update(t, clip[j] != 0);
+      tally[j].add_force(f_now[j]);
+    }
+  }
+
+  /// This step's disturbance of every lane, N m: sigma times two Box-Muller pairs.
+  void draw_noise() {
+    for (auto& ua : un) eng.uniform(ua);
+    for (int j = 0; j < W; ++j) box_muller(un[0][j], un[1][j], nn[0][j], nn[1][j]);
+    for (int j = 0; j < W; ++j) box_muller(un[2][j], un[3][j], nn[2][j], nn[3][j]);
+    for (int a = 0; a < 4; ++a)
+      for (int j = 0; j < W; ++j) w[a][j] = P.sigma[a] * nn[a][j];
+  }
+
+  /// One integrator step of every running lane (the stopped ones keep their state).
+  void step() {
+    const Lanes xt = integrate_step(P.integrator, x, [this](const Lanes& xs) { return derivative(xs); }, P.h);
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < W; ++j) x[i * W + j] = act[j] != 0 ? xt[i * W + j] : x[i * W + j];
-    alignas(64) double ang[4][W], out_flag[W];
+  }
+
+  /// The angles of the new states (time t1, s): the maxima, the settling band and, branch-free,
+  /// the divergence rule; returns whether some running lane stops (out_flag).
+  bool monitor(double t1) {
     for (int j = 0; j < W; ++j) {
       Lane a[4];
       model.angles(LaneView{x.data(), j}, a);
@@ -218,7 +234,7 @@ template <class Model>
       max_cp[j] = on & (ac > max_cp[j]) ? ac : max_cp[j];
       last_outside[j] = on & P.settling.outside(t1, ang[0][j]) ? t1 : last_outside[j];
       // NaN iff some entry is not finite (0 * inf = NaN); then the divergence rule's tests,
-      // branch-free (divergence_of names the reason below).
+      // branch-free (divergence_of names the reason in stop_lanes).
       double sum = 0;
       for (int i = 0; i < N; ++i) sum += x[i * W + j] * 0.0;
       const bool bad =
@@ -227,32 +243,56 @@ template <class Model>
     }
     bool any_out = false;
     for (int j = 0; j < W; ++j) any_out |= out_flag[j] != 0;
-    if (any_out) {
-      for (int j = 0; j < W; ++j) {
-        if (out_flag[j] == 0) continue;
-        for (int i = 0; i < N; ++i) finite[j] = finite[j] && std::isfinite(x[i * W + j]);
-        if (finite[j]) reason[j] = divergence_of(ang[0][j], ang[1][j], ang[2][j], ang[3][j], P.divergence_angle);
-        act[j] = 0.0;
-        stable[j] = false;
-        steps[j] = k + 1;
-        --n_active;
-      }
+    return any_out;
+  }
+
+  /// Stops the lanes monitor flagged after step k: why (a non-finite state or divergence_of's
+  /// reason) and after how many steps.
+  void stop_lanes(std::int64_t k) {
+    for (int j = 0; j < W; ++j) {
+      if (out_flag[j] == 0) continue;
+      for (int i = 0; i < N; ++i) finite[j] = finite[j] && std::isfinite(x[i * W + j]);
+      if (finite[j]) reason[j] = divergence_of(ang[0][j], ang[1][j], ang[2][j], ang[3][j], P.divergence_angle);
+      act[j] = 0.0;
+      stable[j] = false;
+      steps[j] = k + 1;
+      --n_active;
     }
   }
-  wall_normal();  // the final state's force, for the lanes that ran to the end
-  for (int j = 0; j < W; ++j) {
-    if (stable[j]) tally[j].add_force(f_now[j]);
-    LaneResult& o = out[j];
-    o.stable = stable[j];
-    o.finite = finite[j];
-    o.reason = reason[j];
-    o.steps = steps[j];
-    o.tally = tally[j];
-    o.tally.max_yaw = max_yaw[j];  // (R1), (R2)
-    o.tally.max_roll = max_roll[j];
-    o.tally.max_contact_pitch = max_cp[j];
-    o.tally.last_outside = last_outside[j];
+
+  /// Every lane's result; the final state's force joins the statistics of the lanes that ran
+  /// to the end.
+  void write(LaneResult* out) {
+    wall_normal();
+    for (int j = 0; j < W; ++j) {
+      if (stable[j]) tally[j].add_force(f_now[j]);
+      LaneResult& o = out[j];
+      o.stable = stable[j];
+      o.finite = finite[j];
+      o.reason = reason[j];
+      o.steps = steps[j];
+      o.tally = tally[j];
+      o.tally.max_yaw = max_yaw[j];  // (R1), (R2)
+      o.tally.max_roll = max_roll[j];
+      o.tally.max_contact_pitch = max_cp[j];
+      o.tally.last_outside = last_outside[j];
+    }
   }
+};
+
+/// Runs kWidth lanes (seeds[kWidth]) of `model` to the end or until every lane diverged.
+template <class Model>
+[[gnu::flatten]] void run_batch(const BatchParams& P, const Model& model, const std::uint64_t* seeds, LaneResult* out) {
+  Batch<Model> b(P, model, seeds);
+  const double h = P.h;
+  for (std::int64_t k = 0; k < P.n_steps && b.n_active > 0; ++k) {
+    if ((k & 1023) == 0 && P.stop != nullptr && P.stop->load(std::memory_order_relaxed)) break;  // interrupted
+    if (k % P.n_ctrl == 0) b.control(k, static_cast<double>(k) * h);
+    if (P.noise) b.draw_noise();
+    b.step();
+    if (b.monitor(static_cast<double>(k + 1) * h)) b.stop_lanes(k);
+  }
+  b.write(out);
 }
 
 }  // namespace

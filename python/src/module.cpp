@@ -44,11 +44,10 @@ py::array_t<double> matrix_array(const M& m) {
 }
 }  // namespace
 
-PYBIND11_MODULE(_wallpush, m) {
-  m.doc() = "wallpush's C++ core (pybind11); use the package `wallpush`. Units: SI and radians.";
-  modules::register_modules();  // every plant and controller the program knows
-  m.attr("__version__") = WALLPUSH_VERSION;
+namespace {
 
+// InputError (wallpush.InputError, a ValueError) and its translation from the C++ InputError.
+void bind_errors(py::module_& m) {
   input_error_type = PyErr_NewExceptionWithDoc(
       "wallpush.InputError",
       "Bad input (a scenario key, type or value): the message is the line `wallpush` prints after "
@@ -62,7 +61,10 @@ PYBIND11_MODULE(_wallpush, m) {
       raise_input_error(e);
     }
   });
+}
 
+// The plain values a controller exchanges with the loop: Measurement, Setpoints, Command.
+void bind_values(py::module_& m) {
   static const std::array<Field<Measurement>, 16> measurement_fields{{
       {"contact_yaw", "Psi, rad", &Measurement::contact_yaw},
       {"contact_yaw_rate", "Psi', rad/s", &Measurement::contact_yaw_rate},
@@ -120,7 +122,10 @@ PYBIND11_MODULE(_wallpush, m) {
                ", torque_yaw=" + py::repr(py::float_(c.torque_yaw)).cast<std::string>() + ")";
       });
   add_fields(command, command_fields);
+}
 
+// Controller: the base a Python controller derives from.
+void bind_controller_base(py::module_& m) {
   py::class_<Controller, PyController>(
       m, "Controller",
       "Base of a controller written in Python: set `period` (s, a whole multiple of the scenario's time_step) "
@@ -153,6 +158,10 @@ PYBIND11_MODULE(_wallpush, m) {
           py::arg("t"), py::arg("y"), py::arg("sp"),
            "The command for the next period: t (s), y (Measurement), sp (Setpoints).");
 
+}
+
+// The built-in controllers: ContactController (with its gains) and builtin_controller.
+void bind_builtin_controllers(py::module_& m) {
   py::class_<ContactController, Controller>(
       m, "ContactController",
       "The report's contact controller (torque form, fig. 9) of a scenario: its vehicle model, designed LQR "
@@ -197,7 +206,10 @@ PYBIND11_MODULE(_wallpush, m) {
       "one), from a scenario (path or dict; None: the defaults) and `--set` style overrides; vehicle and rate "
       "replace the scenario's. A ContactController for the contact types, else a Controller whose update a "
       "Python controller may call.");
+}
 
+// The commands (run, fit, sweep, merge, design, inspect), load_scenario and the registry's names.
+void bind_commands(py::module_& m) {
   m.def("load_scenario", &load_scenario_py, py::arg("scenario"), py::arg("sets") = std::vector<std::string>{},
         "The validated scenario (path or dict) with the `--set` overrides applied, as plain data.");
   m.def("run", &run_py, py::arg("scenario"), py::arg("sets"), py::arg("controller"), py::arg("options"),
@@ -213,4 +225,18 @@ PYBIND11_MODULE(_wallpush, m) {
   m.def("common_columns", &common_columns, "The time-series columns every plant writes, in order.");
   m.def("plant_names", &plant_names, "The registered plants.");
   m.def("controller_names", &controller_names, "The registered controllers.");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_wallpush, m) {
+  m.doc() = "wallpush's C++ core (pybind11); use the package `wallpush`. Units: SI and radians.";
+  modules::register_modules();  // every plant and controller the program knows
+  m.attr("__version__") = WALLPUSH_VERSION;
+
+  bind_errors(m);
+  bind_values(m);
+  bind_controller_base(m);
+  bind_builtin_controllers(m);
+  bind_commands(m);
 }

@@ -283,6 +283,56 @@ WallForce last_row_force(const P& plant, const typename P::State& x, Controller&
   return held;
 }
 
+/// The wall force of state x under u at time t: into the statistics at a controller update,
+/// into the row when one is due. Returns the quantity that fails the run ("" when none).
+template <Plant P>
+std::string force_and_row(const P& plant, const typename P::State& x, const Command& u, double t, bool update,
+                          bool record, const SetpointSchedules& sp, bool saturated, RunTally& tally, RowWriter<P>& rows) {
+  const WallForce f = plant.wall_force(x, u);
+  if (!all_finite(f)) return first_non_finite(f);
+  if (update) tally.add_force(f.normal);
+  return record ? rows.write(plant, t, x, u, f, sp.at(t), saturated) : std::string();
+}
+
+/// The end of a run that went to its duration (s.simulated_time): the final state's force joins
+/// the statistics, and (row_due) the last row is written with last_row_force's command. A
+/// non-finite force or row fails the run.
+template <Plant P>
+void end_of_run(const P& plant, const typename P::State& x, Controller& controller, const Mixer& mixer,
+                const Setpoints& now, bool row_due, bool update_due, RowWriter<P>& rows, Command& u, bool& saturated,
+                RunTally& tally, RunSummary& s) {
+  const double t = s.simulated_time;
+  const WallForce f = plant.wall_force(x, u);
+  if (!first_non_finite(f).empty()) {
+    mark_failed(s, {first_non_finite(f), t, plant_label<P>()});
+    return;
+  }
+  tally.add_force(f.normal);
+  if (!row_due) return;
+  const WallForce f_row = last_row_force(plant, x, controller, mixer, now, t, update_due, u, saturated, f);
+  if (std::string bad = rows.write(plant, t, x, u, f_row, now, saturated); !bad.empty())
+    mark_failed(s, {std::move(bad), t, plant_label<P>()});
+}
+
+/// Whether the run ends after the step to time t1 (s) that gave state x with angles a: a
+/// non-finite state (a failure) or the divergence rule (stable = false, a result).
+template <Plant P>
+bool ends_after_step(const P& plant, const typename P::State& x, const MonitoredAngles& a, double t1,
+                     double divergence_angle, RunSummary& s) {
+  if (!P::finite(x)) {
+    mark_failed(s, {state_fault(plant, x), t1, plant_label<P>()});
+    return true;
+  }
+  if (const Divergence d = divergence_of(a.contact_yaw, a.contact_pitch, a.roll, a.pitch, divergence_angle);
+      d != Divergence::none) {
+    s.stable = false;
+    s.diverged_at = t1;
+    s.divergence_reason = divergence_name(d);
+    return true;
+  }
+  return false;
+}
+
 /// Largest |angle| of a run so far, rad (R1): kept in locals of the loop, into the tally after it.
 struct AngleMaxima {
   double yaw = 0, roll = 0, contact_pitch = 0;
@@ -346,11 +396,8 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
       tally.add_update(t, saturated);
     }
     if (update || record) {
-      const WallForce f = plant.wall_force(x, u);
-      std::string bad = all_finite(f) ? "" : first_non_finite(f);
-      if (bad.empty() && update) tally.add_force(f.normal);
-      if (bad.empty() && record) bad = rows.write(plant, t, x, u, f, sp.at(t), saturated);
-      if (!bad.empty()) {
+      if (std::string bad = loop::force_and_row(plant, x, u, t, update, record, sp, saturated, tally, rows);
+          !bad.empty()) {
         loop::mark_failed(s, {std::move(bad), t, plant_label<P>()});
         break;
       }
@@ -366,16 +413,7 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
     else a = plant.angles(x);
     maxima.add(a);
     if (band.outside(t1, a.contact_yaw)) last_outside = t1;
-    if (!P::finite(x)) {
-      loop::mark_failed(s, {loop::state_fault(plant, x), t1, plant_label<P>()});
-      ++k;
-      break;
-    }
-    if (const Divergence d = divergence_of(a.contact_yaw, a.contact_pitch, a.roll, a.pitch, cfg.divergence_angle);
-        d != Divergence::none) {
-      s.stable = false;
-      s.diverged_at = t1;
-      s.divergence_reason = divergence_name(d);
+    if (loop::ends_after_step(plant, x, a, t1, cfg.divergence_angle, s)) {
       ++k;
       break;
     }
@@ -387,19 +425,9 @@ RunSummary simulate(const P& plant, typename P::State x, Controller& controller,
   s.steps = k;
   s.simulated_time = static_cast<double>(k) * h;
   if (s.stable && !s.interrupted) {
-    const WallForce f = plant.wall_force(x, u);
-    if (!first_non_finite(f).empty()) {
-      loop::mark_failed(s, {first_non_finite(f), s.simulated_time, plant_label<P>()});
-    } else {
-      tally.add_force(f.normal);
-      if (sink && n_out && k % n_out == 0) {
-        const double t = s.simulated_time;
-        const WallForce f_row =
-            loop::last_row_force(plant, x, controller, mixer, sp.at(t), t, k % n_ctrl == 0, u, saturated, f);
-        if (std::string bad = rows.write(plant, t, x, u, f_row, sp.at(t), saturated); !bad.empty())
-          loop::mark_failed(s, {std::move(bad), t, plant_label<P>()});
-      }
-    }
+    const bool row_due = sink && n_out && k % n_out == 0;
+    loop::end_of_run(plant, x, controller, mixer, sp.at(s.simulated_time), row_due, k % n_ctrl == 0, rows, u,
+                     saturated, tally, s);
   }
   finish_statistics(tally, band, s);
   metrics.write(s.plant_metrics);

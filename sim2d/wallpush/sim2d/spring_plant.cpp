@@ -76,6 +76,8 @@ class FrictionListener : public b2ContactListener {
 
 }  // namespace
 
+/// The plant's Box2D world: the static wall, the vehicle (no fixture: it never touches the
+/// wall), the tip and the arm joining them; revision: the step count of the state it holds.
 struct Box2dWorld {
   b2World world{b2Vec2(0.0f, 0.0f)};  // horizontal plane: no gravity
   b2Body* wall = nullptr;
@@ -85,25 +87,36 @@ struct Box2dWorld {
   FrictionListener listener;
   std::atomic<std::uint64_t> revision{0};
 
+  /// The world of plant p at state x (bodies created in the order wall, vehicle, tip, arm).
   Box2dWorld(const SpringPlant& p, const SpringState& x) {
-    const Spring2dConfig& cfg = p.cfg_;
     world.SetAllowSleeping(false);      // sleeping zeroes velocities and drops forces
     world.SetContinuousPhysics(false);  // no TOI pass: speeds are far below a radius per step
     world.SetWarmStarting(true);        // stick holds by warm-started friction impulses
     world.SetSubStepping(false);
     world.SetContactListener(&listener);
+    add_wall();
+    add_vehicle(p, x);
+    add_tip(p, x);
+    add_arm(p);
+    listener.ee = ee;
+  }
 
-    b2BodyDef wd;  // static wall: the half plane x > 0
+ private:
+  /// The static wall: the half plane x > 0.
+  void add_wall() {
+    b2BodyDef wd;
     wall = world.CreateBody(&wd);
     b2PolygonShape box;
-    box.SetAsBox(kWallHalfThickness, kWallHalfLength,
-                 vec(wall_core_face() + kWallHalfThickness, 0.0), 0.0f);
+    box.SetAsBox(kWallHalfThickness, kWallHalfLength, vec(wall_core_face() + kWallHalfThickness, 0.0), 0.0f);
     b2FixtureDef wf;
     wf.shape = &box;
     wf.friction = 1.0f;  // overwritten per contact in PreSolve
     wf.restitution = 0.0f;
     wall->CreateFixture(&wf);
+  }
 
+  /// The vehicle at x's centre of mass, yaw and velocities, with its mass and yaw inertia.
+  void add_vehicle(const SpringPlant& p, const SpringState& x) {
     b2BodyDef vd;
     vd.type = b2_dynamicBody;
     vd.allowSleep = false;
@@ -111,13 +124,16 @@ struct Box2dWorld {
     vd.angle = static_cast<float>(x.yaw);
     vd.linearVelocity = vec(x.com_vx, x.com_vy);
     vd.angularVelocity = static_cast<float>(x.yaw_rate);
-    vehicle = world.CreateBody(&vd);  // no fixture: it never touches the wall
+    vehicle = world.CreateBody(&vd);
     b2MassData vm;
     vm.mass = static_cast<float>(p.vehicle_mass_);
     vm.center.SetZero();
     vm.I = static_cast<float>(p.yaw_inertia_);
     vehicle->SetMassData(&vm);
+  }
 
+  /// The tip: a circle of kEndEffectorRadius at x's tip position with the end-effector's mass.
+  void add_tip(const SpringPlant& p, const SpringState& x) {
     b2BodyDef ed;
     ed.type = b2_dynamicBody;
     ed.allowSleep = false;
@@ -140,12 +156,16 @@ struct Box2dWorld {
     em.center.SetZero();
     em.I = 0.0f;
     ee->SetMassData(&em);
+  }
 
+  /// The arm: a wheel joint rigid in yaw with an axial soft spring of rest length r, or (with a
+  /// bending stiffness) a distance spring between the centre of mass and the tip, the bending
+  /// torque applied per step.
+  void add_arm(const SpringPlant& p) {
+    const Spring2dConfig& cfg = p.cfg_;
     bending = cfg.bending_stiffness > 0;
     if (!bending) {
-      // The arm: a line fixed in the vehicle frame (rigid in yaw) with an axial soft spring of
-      // rest length r (the joint translation is zero at the rest length).
-      b2WheelJointDef jd;
+      b2WheelJointDef jd;  // the joint translation is zero at the rest length
       jd.bodyA = vehicle;
       jd.bodyB = ee;
       jd.localAnchorA = vec(p.r_, 0.0);
@@ -156,7 +176,6 @@ struct Box2dWorld {
       jd.collideConnected = false;
       world.CreateJoint(&jd);
     } else {
-      // Distance spring between the centre of mass and the tip; bending applied per step.
       b2DistanceJointDef jd;
       jd.bodyA = vehicle;
       jd.bodyB = ee;
@@ -169,7 +188,6 @@ struct Box2dWorld {
       jd.damping = static_cast<float>(cfg.damping);
       world.CreateJoint(&jd);
     }
-    listener.ee = ee;
   }
 };
 
@@ -200,7 +218,7 @@ std::shared_ptr<Box2dWorld> SpringPlant::build_world(const State& x) const {
   return std::make_shared<Box2dWorld>(*this, x);
 }
 
-SpringState SpringPlant::step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
+std::shared_ptr<Box2dWorld> SpringPlant::world_for(const State& x, std::uint64_t& revision) const {
   // Continue x's world if x is its latest state (claimed atomically), else build one from x.
   std::shared_ptr<Box2dWorld> world = x.world;
   std::uint64_t expected = x.revision;
@@ -209,9 +227,11 @@ SpringState SpringPlant::step(const State& x, const Command& u, const AngularDis
     world = build_world(x);
     world->revision = 1;
   }
-  const std::uint64_t revision = continued ? x.revision + 1 : 1;
-  Box2dWorld& W = *world;
+  revision = continued ? x.revision + 1 : 1;
+  return world;
+}
 
+void SpringPlant::apply_forces(Box2dWorld& W, const State& x, const Command& u, const AngularDisturbance& w) const {
   const double phi = x.rigid[kRoll], theta = x.rigid[kPitch];
   const double s_phi = std::sin(phi), c_phi = std::cos(phi), s_th = std::sin(theta), c_th = std::cos(theta);
   auto [fx, fy] = horizontal_thrust(x, u.thrust);
@@ -237,17 +257,12 @@ SpringState SpringPlant::step(const State& x, const Command& u, const AngularDis
   }
   W.vehicle->ApplyForceToCenter(vec(fx, fy), true);
   W.vehicle->ApplyTorque(static_cast<float>(tau_z), true);
+}
 
-  const double mu_s = cfg_.friction_static(x.t), mu_k = cfg_.friction_kinetic(x.t);
-  W.listener.friction = static_cast<float>(x.stick ? mu_s : mu_k);
-  W.listener.clear();
-  W.world.Step(static_cast<float>(h), cfg_.velocity_iterations, cfg_.position_iterations);
+namespace {
 
-  State y;
-  y.world = world;
-  y.revision = revision;
-  y.t = x.t + h;
-  y.steps = x.steps + 1;
+/// The horizontal pose, velocities and contact forces of the world after its step of h s.
+void read_world(const Box2dWorld& W, double h, SpringState& y) {
   const b2Vec2 pc = W.vehicle->GetPosition(), vc = W.vehicle->GetLinearVelocity();
   const b2Vec2 pe = W.ee->GetPosition(), ve = W.ee->GetLinearVelocity();
   y.com_x = pc.x;
@@ -263,7 +278,39 @@ SpringState SpringPlant::step(const State& x, const Command& u, const AngularDis
   y.touching = W.listener.touching;
   y.force_normal = -W.listener.fx / h;  // force on the wall = -(force of the wall on the tip)
   y.force_lateral = -W.listener.fy / h;
+}
 
+/// Stick or slip for the next step: a stuck tip slips when the friction impulse reached
+/// (1 - margin) mu_s of the normal one and the tip moves; otherwise stuck below stick_velocity.
+bool next_stick(const FrictionListener& l, const SpringState& x, const SpringState& y, double mu_s,
+                double stick_velocity) {
+  const double n_imp = l.normal_impulse, t_imp = std::abs(l.tangent_impulse);
+  const double v = std::abs(y.ee_vy);
+  if (y.touching && x.stick) {
+    const bool saturated = t_imp >= (1.0 - kSaturationMargin) * mu_s * n_imp;
+    return !(saturated && v >= stick_velocity);
+  }
+  return v < stick_velocity;
+}
+
+}  // namespace
+
+SpringState SpringPlant::step(const State& x, const Command& u, const AngularDisturbance& w, double h) const {
+  std::uint64_t revision = 0;
+  std::shared_ptr<Box2dWorld> world = world_for(x, revision);
+  Box2dWorld& W = *world;
+  apply_forces(W, x, u, w);
+  const double mu_s = cfg_.friction_static(x.t), mu_k = cfg_.friction_kinetic(x.t);
+  W.listener.friction = static_cast<float>(x.stick ? mu_s : mu_k);
+  W.listener.clear();
+  W.world.Step(static_cast<float>(h), cfg_.velocity_iterations, cfg_.position_iterations);
+
+  State y;
+  y.world = world;
+  y.revision = revision;
+  y.t = x.t + h;
+  y.steps = x.steps + 1;
+  read_world(W, h, y);
   // Roll, pitch and contact pitch as in the rigid plant; contact yaw from eq. 36.
   AngularDisturbance w_rigid = w;
   w_rigid.contact_yaw = 0;
@@ -272,18 +319,7 @@ SpringState SpringPlant::step(const State& x, const Command& u, const AngularDis
   const double dvx = y.ee_vx - y.com_vx, dvy = y.ee_vy - y.com_vy;
   y.rigid[kContactYaw] = std::atan2(dy, dx);                                 // eq. 36
   y.rigid[kContactYawRate] = (dx * dvy - dy * dvx) / (dx * dx + dy * dy);
-
-  // Stick/slip for the next step.
-  const double n_imp = W.listener.normal_impulse, t_imp = std::abs(W.listener.tangent_impulse);
-  const double v = std::abs(y.ee_vy);
-  if (!y.touching) {
-    y.stick = v < cfg_.stick_velocity;
-  } else if (x.stick) {
-    const bool saturated = t_imp >= (1.0 - kSaturationMargin) * mu_s * n_imp;
-    y.stick = !(saturated && v >= cfg_.stick_velocity);
-  } else {
-    y.stick = v < cfg_.stick_velocity;
-  }
+  y.stick = next_stick(W.listener, x, y, mu_s, cfg_.stick_velocity);
   return y;
 }
 

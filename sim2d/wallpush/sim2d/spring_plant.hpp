@@ -174,6 +174,11 @@ class SpringPlant {
  private:
   friend struct Box2dWorld;
   std::shared_ptr<Box2dWorld> build_world(const State& x) const;
+  /// x's world when x is its latest state (claimed for the step), else one built from x;
+  /// revision: the step count the world holds after the step.
+  std::shared_ptr<Box2dWorld> world_for(const State& x, std::uint64_t& revision) const;
+  /// Thrust, torques, the gust of the contact-yaw disturbance and the arm's bending on W's bodies.
+  void apply_forces(Box2dWorld& W, const State& x, const Command& u, const AngularDisturbance& w) const;
 
   VehicleParams vehicle_;
   Spring2dConfig cfg_;

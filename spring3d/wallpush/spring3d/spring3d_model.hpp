@@ -141,6 +141,64 @@ Vec3<T> solve3(const Mat3<T>& A, const Vec3<T>& b) {
           (c02 * b[0] + c12 * b[1] + c22 * b[2]) * inv};
 }
 
+/// (S5): the tip's apparent mass in W, M_a = R M_b R^T, column j = R M_b r_j with r_j = R^T e_j
+/// (R's row j), and M_b v = (m + m_e) v - m u (u . v) - m^2 J H J^T v (never formed: three
+/// products; H = the top-left 2x2 of M^-1), kg.
+template <class T>
+struct TipApparentMass {
+  const Mat3<T>& R;
+  const Vec3<T>& u;         ///< the arm's direction b3 in the body frame
+  const Vec3<T>& J0;        ///< Jv_1 in the body frame, m
+  const Vec3<T>& J1;        ///< Jv_2 in the body frame, m
+  T m, m_e;                 ///< vehicle and tip mass, kg
+  T H00, H01, H11;          ///< entries of M^-1
+
+  /// M_b v, N for v in m/s^2.
+  Vec3<T> body(const Vec3<T>& v) const {
+    using multibody::dot;
+    const T uv = dot(u, v), j0 = dot(J0, v), j1 = dot(J1, v);
+    const T m2 = m * m;
+    const T c0 = m2 * (H00 * j0 + H01 * j1), c1 = m2 * (H01 * j0 + H11 * j1);
+    Vec3<T> r;
+    #pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) r[i] = (m + m_e) * v[i] - m * u[i] * uv - c0 * J0[i] - c1 * J1[i];
+    return r;
+  }
+  /// Column j of M_a.
+  Vec3<T> column(int j) const { return multibody::mul(R, body(Vec3<T>{R[3 * j], R[3 * j + 1], R[3 * j + 2]})); }
+};
+
+/// (S6), (S7), (S10): the tip's acceleration a_e and the wall's force F_c in the sliding and
+/// lifted modes, from M_a a_e = b + F_c with the mode's constraints (sliding: a_e,x = 0 and
+/// F_c = -n (1, mu_k d_y, mu_k d_z), n the third unknown; lifted: F_c = 0; planar: a_e,z = 0 with
+/// the rail's F_c,z the third unknown).
+template <class T>
+void solve_tip(const TipApparentMass<T>& Ma, const Vec3<T>& b, ContactMode mode, bool planar, const T& mu_k,
+               const T& d_y, const T& d_z, Spring3dAccelerations<T>& out) {
+  const Vec3<T> M1 = Ma.column(1), M2 = Ma.column(2);
+  if (planar) {
+    if (mode == ContactMode::lifted) {
+      const Vec3<T> M0 = Ma.column(0);
+      const Vec3<T> z = solve3(Mat3<T>{M0[0], M1[0], T(0), M0[1], M1[1], T(0), M0[2], M1[2], T(-1)}, b);
+      out.a_e = {z[0], z[1], T(0)};
+      out.contact = {T(0), T(0), z[2]};
+    } else {
+      const Vec3<T> z = solve3(Mat3<T>{M1[0], T(1), T(0), M1[1], mu_k * d_y, T(0), M1[2], T(0), T(-1)}, b);
+      out.a_e = {T(0), z[0], T(0)};
+      out.contact = {-z[1], -z[1] * mu_k * d_y, z[2]};
+    }
+  } else if (mode == ContactMode::lifted) {
+    const Vec3<T> M0 = Ma.column(0);
+    out.a_e = solve3(Mat3<T>{M0[0], M1[0], M2[0], M0[1], M1[1], M2[1], M0[2], M1[2], M2[2]}, b);
+    out.contact = {T(0), T(0), T(0)};
+  } else {
+    const Mat3<T> A{M1[0], M2[0], T(1), M1[1], M2[1], mu_k * d_y, M1[2], M2[2], mu_k * d_z};
+    const Vec3<T> z = solve3(A, b);
+    out.a_e = {T(0), z[0], z[1]};
+    out.contact = {-z[2], -z[2] * mu_k * d_y, -z[2] * mu_k * d_z};
+  }
+}
+
 /// (S2)-(S8) at state x (Spring3dIndex order) in `mode`, for thrust (N) and body torques (N m);
 /// mu_k and the sliding direction (d_y, d_z) (a unit vector) are read in the sliding mode only.
 /// With `contact` false in the stuck mode, only qdd and ldd are computed (what a derivative
@@ -200,42 +258,8 @@ Spring3dAccelerations<T> spring3d_accelerations(const X& x, ContactMode mode, co
   const T e0[4] = {T(1), T(0), T(0), T(0)}, e1[4] = {T(0), T(1), T(0), T(0)};
   out.h0 = ldlt4_solve(L, e0);
   out.h1 = ldlt4_solve(L, e1);
-  // (S5) M_a = R M_b R^T, column j = R M_b r_j with r_j = R^T e_j (R's row j), and
-  // M_b v = (m + m_e) v - m u (u . v) - m^2 J H J^T v (never formed: three products).
-  const T H00 = out.h0[0], H01 = out.h1[0], H11 = out.h1[1];
-  const T m2 = m * m;
-  const auto Mb = [&](const Vec3<T>& v) -> Vec3<T> {
-    const T uv = dot(k.b3, v), j0 = dot(s.Jb[0], v), j1 = dot(s.Jb[1], v);
-    const T c0 = m2 * (H00 * j0 + H01 * j1), c1 = m2 * (H01 * j0 + H11 * j1);
-    Vec3<T> r;
-    #pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i) r[i] = (m + c.ee_mass) * v[i] - m * k.b3[i] * uv - c0 * s.Jb[0][i] - c1 * s.Jb[1][i];
-    return r;
-  };
-  const auto column = [&](int j) { return mul(out.R, Mb(Vec3<T>{out.R[3 * j], out.R[3 * j + 1], out.R[3 * j + 2]})); };
-  const Vec3<T> M1 = column(1), M2 = column(2);
-  // (S6), (S7).
-  if (c.planar) {  // (S10): a_e,z = 0, the rail's F_c,z the third unknown
-    if (mode == ContactMode::lifted) {
-      const Vec3<T> M0 = column(0);
-      const Vec3<T> z = solve3(Mat3<T>{M0[0], M1[0], T(0), M0[1], M1[1], T(0), M0[2], M1[2], T(-1)}, b);
-      out.a_e = {z[0], z[1], T(0)};
-      out.contact = {T(0), T(0), z[2]};
-    } else {
-      const Vec3<T> z = solve3(Mat3<T>{M1[0], T(1), T(0), M1[1], mu_k * d_y, T(0), M1[2], T(0), T(-1)}, b);
-      out.a_e = {T(0), z[0], T(0)};
-      out.contact = {-z[1], -z[1] * mu_k * d_y, z[2]};
-    }
-  } else if (mode == ContactMode::lifted) {
-    const Vec3<T> M0 = column(0);
-    out.a_e = solve3(Mat3<T>{M0[0], M1[0], M2[0], M0[1], M1[1], M2[1], M0[2], M1[2], M2[2]}, b);
-    out.contact = {T(0), T(0), T(0)};
-  } else {
-    const Mat3<T> A{M1[0], M2[0], T(1), M1[1], M2[1], mu_k * d_y, M1[2], M2[2], mu_k * d_z};
-    const Vec3<T> z = solve3(A, b);
-    out.a_e = {T(0), z[0], z[1]};
-    out.contact = {-z[2], -z[2] * mu_k * d_y, -z[2] * mu_k * d_z};
-  }
+  const TipApparentMass<T> Ma{out.R, k.b3, s.Jb[0], s.Jb[1], m, c.ee_mass, out.h0[0], out.h1[0], out.h1[1]};
+  solve_tip(Ma, b, mode, c.planar, mu_k, d_y, d_z, out);
   // (S2), (S3) with the tip's acceleration.
   const Vec3<T> aeb = mul_transposed(out.R, out.a_e);
   const T g0 = -m * dot(s.Jb[0], aeb), g1 = -m * dot(s.Jb[1], aeb);

@@ -1,5 +1,5 @@
-// wallpush/fit/gmm.cpp: the filters, evaluation points, whitening, diagnostics and J test both
-// inertia fits share (see gmm.hpp).
+// wallpush/fit/gmm.cpp: the filters, evaluation points, whitening, parameter bookkeeping,
+// two-step solve, diagnostics and J test both inertia fits share (see gmm.hpp).
 #include "wallpush/fit/gmm.hpp"
 
 #include "wallpush/error.hpp"  // format_number
@@ -170,50 +170,108 @@ Eigen::MatrixXd moment_whitening(const Eigen::MatrixXd& mb) {
   return Eigen::MatrixXd(llt.matrixL().solve(Eigen::MatrixXd::Identity(q, q)));
 }
 
-namespace {
-bool is_scale(int p) { return p >= kThrustScale && p <= kTorqueYawScale; }
-}  // namespace
+void mark_not_fitted(InertiaFitResult* out, std::span<const int> ids, std::span<const double> values,
+                     const FitParameters& params, const std::string& warning, const std::string& note) {
+  out->warnings.push_back(warning);
+  for (std::size_t j = 0; j < ids.size(); ++j) {
+    ParamEstimate& e = out->params[static_cast<std::size_t>(ids[j])];
+    e.value = e.lo = e.hi = values[j];
+    e.fixed = params[ids[j]].fixed;
+    e.estimated = false;
+    e.identifiable = e.fixed;
+    e.note = e.fixed ? "fixed" : note;
+  }
+}
 
-void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, const std::vector<int>& free_params,
-                     const InertiaFitOptions& opt, const std::function<std::string(int)>& excited_by, std::size_t blocks,
-                     InertiaFitResult* out, const std::vector<double>& std_floor, const std::vector<double>& dof) {
-  const int nf = static_cast<int>(fb.size());
-  out->diagnostics.free_parameters = nf;
-  if (nf == 0) return;
-  // Covariance: Ceres' rank-revealing (J^T J)^+ (the GMM covariance, residuals being whitened).
-  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(nf, nf);
-  {
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = -1;  // drop directions whose eigenvalue ratio is below the tolerance
-    co.min_reciprocal_condition_number = 1e-14;
-    co.num_threads = opt.threads;
-    ceres::Covariance cov(co);
-    std::vector<const double*> cfb(fb.begin(), fb.end());
-    std::vector<std::pair<const double*, const double*>> pairs;
-    for (std::size_t a = 0; a < cfb.size(); ++a)
-      for (std::size_t b = a; b < cfb.size(); ++b) pairs.emplace_back(cfb[a], cfb[b]);
-    if (cov.Compute(pairs, problem)) {
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Cm(nf, nf);
-      cov.GetCovarianceMatrix(cfb, Cm.data());
-      V = Cm;
-    } else {
-      out->warnings.push_back("Ceres could not compute the covariance; standard deviations are unknown");
+void set_estimates(InertiaFitResult* out, std::span<const int> ids, std::span<const double> values,
+                   const FitParameters& params) {
+  for (std::size_t j = 0; j < ids.size(); ++j) {
+    ParamEstimate& e = out->params[static_cast<std::size_t>(ids[j])];
+    e.value = e.lo = e.hi = values[j];
+    e.fixed = params[ids[j]].fixed;
+    e.estimated = !e.fixed;
+    if (e.fixed) e.note = "fixed";
+  }
+}
+
+FreeParameters bound_parameters(ceres::Problem* problem, std::span<const int> ids, std::span<double> values,
+                                const FitParameters& params) {
+  FreeParameters fitted;
+  for (std::size_t j = 0; j < ids.size(); ++j) {
+    if (params[ids[j]].fixed) {
+      problem->SetParameterBlockConstant(&values[j]);
+      continue;
     }
+    problem->SetParameterLowerBound(&values[j], 0, 1e-3 * values[j]);
+    fitted.index.push_back(static_cast<int>(j));
+    fitted.params.push_back(ids[j]);
+    fitted.blocks.push_back(&values[j]);
   }
-  // Rank and flat directions of J^T J with normalised columns.
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nf, nf);
-  {
-    ceres::Problem::EvaluateOptions eo;
-    eo.parameter_blocks = fb;
-    ceres::CRSMatrix J;
-    problem->Evaluate(eo, nullptr, nullptr, nullptr, &J);
-    Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(J.num_rows, J.num_cols);
-    for (int r = 0; r < J.num_rows; ++r)
-      for (int i = J.rows[static_cast<std::size_t>(r)]; i < J.rows[static_cast<std::size_t>(r) + 1]; ++i)
-        Jd(r, J.cols[static_cast<std::size_t>(i)]) = J.values[static_cast<std::size_t>(i)];
-    H = Jd.transpose() * Jd;
+  return fitted;
+}
+
+void two_step_solve(const ceres::Solver::Options& options, ceres::Problem* problem, const std::function<void()>& reweight,
+                    ceres::Solver::Summary* summary, int* iterations) {
+  ceres::Solve(options, problem, summary);  // step 1: S at the starting values
+  *iterations += static_cast<int>(summary->iterations.size());
+  reweight();                               // step 2: S at step 1's estimate
+  ceres::Solve(options, problem, summary);
+  *iterations += static_cast<int>(summary->iterations.size());
+}
+
+namespace {
+
+/// True for the command scales (a correlation with one makes a parameter not identifiable).
+bool is_scale(int p) { return p >= kThrustScale && p <= kTorqueYawScale; }
+
+/// The name of free parameter i, free_params being the free parameters' Param ids.
+std::string free_name(const std::vector<int>& free_params, int i) {
+  return std::string(param_name(free_params[static_cast<std::size_t>(i)]));
+}
+
+/// Ceres' rank-revealing (J^T J)^+ of the free blocks (the GMM covariance, residuals being
+/// whitened); zeros and a warning when Ceres cannot compute it.
+Eigen::MatrixXd free_covariance(ceres::Problem* problem, const std::vector<double*>& fb, const InertiaFitOptions& opt,
+                                InertiaFitResult* out) {
+  const int nf = static_cast<int>(fb.size());
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(nf, nf);
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;  // drop directions whose eigenvalue ratio is below the tolerance
+  co.min_reciprocal_condition_number = 1e-14;
+  co.num_threads = opt.threads;
+  ceres::Covariance cov(co);
+  std::vector<const double*> cfb(fb.begin(), fb.end());
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (std::size_t a = 0; a < cfb.size(); ++a)
+    for (std::size_t b = a; b < cfb.size(); ++b) pairs.emplace_back(cfb[a], cfb[b]);
+  if (cov.Compute(pairs, problem)) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Cm(nf, nf);
+    cov.GetCovarianceMatrix(cfb, Cm.data());
+    V = Cm;
+  } else {
+    out->warnings.push_back("Ceres could not compute the covariance; standard deviations are unknown");
   }
+  return V;
+}
+
+/// J^T J of the free blocks at the solution.
+Eigen::MatrixXd jacobian_gram(ceres::Problem* problem, const std::vector<double*>& fb) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = fb;
+  ceres::CRSMatrix J;
+  problem->Evaluate(eo, nullptr, nullptr, nullptr, &J);
+  Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(J.num_rows, J.num_cols);
+  for (int r = 0; r < J.num_rows; ++r)
+    for (int i = J.rows[static_cast<std::size_t>(r)]; i < J.rows[static_cast<std::size_t>(r) + 1]; ++i)
+      Jd(r, J.cols[static_cast<std::size_t>(i)]) = J.values[static_cast<std::size_t>(i)];
+  return Jd.transpose() * Jd;
+}
+
+/// The rank, singular values and flat directions of H = J^T J with normalised columns into
+/// out->diagnostics; returns which free parameters lie in a flat direction (or have no curvature).
+std::vector<bool> flat_parameters(const Eigen::MatrixXd& H, const std::vector<int>& free_params, InertiaFitResult* out) {
+  const auto nf = static_cast<int>(H.rows());
   const double hmax = std::max(H.diagonal().maxCoeff(), 1e-300);
   std::vector<bool> flat(static_cast<std::size_t>(nf), false);
   for (int i = 0; i < nf; ++i)
@@ -222,8 +280,6 @@ void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, co
   const Eigen::MatrixXd Hn = d.asDiagonal().inverse() * H * d.asDiagonal().inverse();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Hn, Eigen::ComputeFullU);
   const Eigen::VectorXd sv = svd.singularValues();
-  const auto param_of = [&](int i) { return free_params[static_cast<std::size_t>(i)]; };
-  const auto name_of = [&](int i) { return std::string(param_name(param_of(i))); };
   for (int i = 0; i < nf; ++i) {
     out->diagnostics.singular_values.push_back(sv[i]);
     if (sv[i] > 1e-10 * std::max(sv[0], 1e-300)) {
@@ -236,41 +292,70 @@ void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, co
       if (std::abs(u[j]) < 0.1) continue;
       flat[static_cast<std::size_t>(j)] = true;
       dir += (dir.empty() ? (u[j] < 0 ? "-" : "") : (u[j] < 0 ? " - " : " + ")) + format_number(std::abs(u[j]), 2) + " " +
-             name_of(j);
+             free_name(free_params, j);
     }
     out->diagnostics.flat_directions.push_back(dir);
   }
-  for (int a = 0; a < nf; ++a) {
-    const int pa = param_of(a);
-    ParamEstimate& e = out->params[static_cast<std::size_t>(pa)];
-    e.std = std::sqrt(std::max(0.0, V(a, a)));
-    if (!std_floor.empty()) e.std = std::max(e.std, std_floor[static_cast<std::size_t>(a)]);
-    if (!dof.empty()) e.dof = dof[static_cast<std::size_t>(a)];
-    const double half = e.dof > 0 ? t_quantile_975(e.dof) : 1.96;
-    e.lo = e.value - half * e.std;
-    e.hi = e.value + half * e.std;
-    for (int b = 0; b < nf; ++b) {
-      if (b == a || V(a, a) <= 0 || V(b, b) <= 0) continue;
-      const double rho = V(a, b) / std::sqrt(V(a, a) * V(b, b));
-      const int pb = param_of(b);
-      if (std::abs(rho) <= 0.95) continue;
-      if (b > a) out->diagnostics.correlated_pairs.push_back(name_of(a) + " ~ " + name_of(b) + ": " + format_number(rho, 3));
-      if (is_scale(pb) || is_scale(pa)) {
-        e.identifiable = false;
-        e.note = "trades off against " + name_of(b) + " (correlation " + format_number(rho, 3) + "): fix one of them";
-      }
-    }
-    if (flat[static_cast<std::size_t>(a)]) {
+  return flat;
+}
+
+/// What gmm_diagnostics knows of the free parameters after the solve.
+struct FreeInference {
+  const std::vector<int>& params;        // Param ids
+  const Eigen::MatrixXd& V;              // covariance
+  const std::vector<bool>& flat;         // in a flat direction
+  const std::vector<double>& std_floor;  // optional, one per free parameter
+  const std::vector<double>& dof;        // optional, one per free parameter
+  std::string name_of(int a) const { return free_name(params, a); }
+};
+
+/// Free parameter a's std, interval, the correlated pairs it leads and its identifiability and note.
+void assess_parameter(const FreeInference& fi, int a, const InertiaFitOptions& opt,
+                      const std::function<std::string(int)>& excited_by, std::size_t blocks, InertiaFitResult* out) {
+  const Eigen::MatrixXd& V = fi.V;
+  const int pa = fi.params[static_cast<std::size_t>(a)];
+  ParamEstimate& e = out->params[static_cast<std::size_t>(pa)];
+  e.std = std::sqrt(std::max(0.0, V(a, a)));
+  if (!fi.std_floor.empty()) e.std = std::max(e.std, fi.std_floor[static_cast<std::size_t>(a)]);
+  if (!fi.dof.empty()) e.dof = fi.dof[static_cast<std::size_t>(a)];
+  const double half = e.dof > 0 ? t_quantile_975(e.dof) : 1.96;
+  e.lo = e.value - half * e.std;
+  e.hi = e.value + half * e.std;
+  for (int b = 0; b < static_cast<int>(fi.params.size()); ++b) {
+    if (b == a || V(a, a) <= 0 || V(b, b) <= 0) continue;
+    const double rho = V(a, b) / std::sqrt(V(a, a) * V(b, b));
+    const int pb = fi.params[static_cast<std::size_t>(b)];
+    if (std::abs(rho) <= 0.95) continue;
+    if (b > a) out->diagnostics.correlated_pairs.push_back(fi.name_of(a) + " ~ " + fi.name_of(b) + ": " + format_number(rho, 3));
+    if (is_scale(pb) || is_scale(pa)) {
       e.identifiable = false;
-      e.note = "lies in a flat direction of the Jacobian: the log does not determine it";
-    } else if (e.identifiable && !(e.std <= opt.excitation_limit * std::abs(e.value))) {
-      e.identifiable = false;
-      e.note = "too little excitation of " + excited_by(pa) + ": std is " + format_number(100 * e.std / std::abs(e.value), 3) +
-               " % of the value";
+      e.note = "trades off against " + fi.name_of(b) + " (correlation " + format_number(rho, 3) + "): fix one of them";
     }
-    if (e.identifiable && e.note.empty())
-      e.note = "instrumental-variable GMM, " + std::to_string(blocks) + " blocks of " + format_number(opt.block, 3) + " s";
   }
+  if (fi.flat[static_cast<std::size_t>(a)]) {
+    e.identifiable = false;
+    e.note = "lies in a flat direction of the Jacobian: the log does not determine it";
+  } else if (e.identifiable && !(e.std <= opt.excitation_limit * std::abs(e.value))) {
+    e.identifiable = false;
+    e.note = "too little excitation of " + excited_by(pa) + ": std is " + format_number(100 * e.std / std::abs(e.value), 3) +
+             " % of the value";
+  }
+  if (e.identifiable && e.note.empty())
+    e.note = "instrumental-variable GMM, " + std::to_string(blocks) + " blocks of " + format_number(opt.block, 3) + " s";
+}
+
+}  // namespace
+
+void gmm_diagnostics(ceres::Problem* problem, const std::vector<double*>& fb, const std::vector<int>& free_params,
+                     const InertiaFitOptions& opt, const std::function<std::string(int)>& excited_by, std::size_t blocks,
+                     InertiaFitResult* out, const std::vector<double>& std_floor, const std::vector<double>& dof) {
+  const int nf = static_cast<int>(fb.size());
+  out->diagnostics.free_parameters = nf;
+  if (nf == 0) return;
+  const Eigen::MatrixXd V = free_covariance(problem, fb, opt, out);
+  const std::vector<bool> flat = flat_parameters(jacobian_gram(problem, fb), free_params, out);
+  const FreeInference fi{free_params, V, flat, std_floor, dof};
+  for (int a = 0; a < nf; ++a) assess_parameter(fi, a, opt, excited_by, blocks, out);
 }
 
 double f_distribution_tail(double d1, double d2, double x) {

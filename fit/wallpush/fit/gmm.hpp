@@ -1,7 +1,8 @@
 // wallpush/fit/gmm.hpp: what the two inertia fits share (the report's model in inertia_fit.cpp,
 // the multibody model in multibody_fit.cpp): the filter pair, the evaluation points and their
-// blocks, the whitening of the moment covariance, the covariance and identifiability diagnostics
-// of a solved Ceres problem, and Hansen's J test of the overidentifying restrictions.
+// blocks, the whitening of the moment covariance, the parameters' Ceres blocks and estimates,
+// the two-step solve, the covariance and identifiability diagnostics of a solved Ceres problem,
+// and Hansen's J test of the overidentifying restrictions.
 //
 // J test (both models). The fit's moments are linear in the parameters theta; per block b of
 // `block` seconds, m_b(theta) = A_b theta - c_b. With an augmented instrument set (q moments, more
@@ -120,6 +121,37 @@ ceres::Solver::Options gmm_solver_options(const InertiaFitOptions& opt);
 /// U with U^T U = S^-1, S the centred covariance of the rows of `block_values` (one row per
 /// block, one column per moment) times nb / (nb - 1) (see inertia_fit.hpp).
 Eigen::MatrixXd moment_whitening(const Eigen::MatrixXd& block_values);
+
+/// The warning of a fit whose log's segments are too short for the filters and instruments.
+inline constexpr const char* kSegmentsTooShort =
+    "the log's gap-free segments are too short for the filter and instruments: nothing fitted";
+
+/// Records a fit that could not run: the warning, and the parameters `ids` (Param ids) at
+/// `values` into out->params, none estimated, each fixed ("fixed") or not fitted (`note`).
+void mark_not_fitted(InertiaFitResult* out, std::span<const int> ids, std::span<const double> values,
+                     const FitParameters& params, const std::string& warning, const std::string& note);
+
+/// Records the parameters `ids` (Param ids) at `values` into out->params: the interval at the
+/// value, fixed ones noted "fixed", the others estimated (gmm_diagnostics adds their std).
+void set_estimates(InertiaFitResult* out, std::span<const int> ids, std::span<const double> values,
+                   const FitParameters& params);
+
+/// The free parameters of a fit's Ceres problem, in the order of its parameters.
+struct FreeParameters {
+  std::vector<int> index;       ///< their positions among the fit's parameters
+  std::vector<int> params;      ///< their Param ids
+  std::vector<double*> blocks;  ///< their Ceres parameter blocks
+};
+
+/// Holds the fixed parameters among `ids` (Param ids, Ceres blocks &values[j]) constant and
+/// bounds the free ones below by 1e-3 of their starting value; returns the free ones.
+FreeParameters bound_parameters(ceres::Problem* problem, std::span<const int> ids, std::span<double> values,
+                                const FitParameters& params);
+
+/// Both fits' two-step GMM solve: step 1, then `reweight` (S at step 1's estimate), then step
+/// 2; `summary` is step 2's, both steps' iterations are added to *iterations.
+void two_step_solve(const ceres::Solver::Options& options, ceres::Problem* problem, const std::function<void()>& reweight,
+                    ceres::Solver::Summary* summary, int* iterations);
 
 /// After the solve: standard deviations and 95 % intervals from Ceres' rank-revealing covariance,
 /// the rank, flat directions and correlated pairs of the normalised Jacobian, and each free

@@ -323,6 +323,111 @@ SpecificationTest report_specification(std::vector<Moment> moments, std::vector<
       alpha, "the fit's instruments plus, per axis, the lagged angles of all four axes F[y_b](k - L)");
 }
 
+/// The fit's moments with their instruments (values at the points, one per moment).
+struct FitMoments {
+  std::vector<Moment> moments;
+  std::vector<std::vector<double>> zs;
+};
+
+/// Per axis with a free inertia or scale, the instruments z = F[g_a(s0)](k-L) and F[G_aj](k-L)
+/// for each free scale j that enters the axis (the first scale's replacing z0 when the inertia
+/// is fixed); statistics zero.
+FitMoments fit_moments(const Filtered& f, const std::array<double, 4>& s0, const FitParameters& params) {
+  FitMoments m;
+  for (std::size_t a = 0; a < kAxes; ++a) {
+    const bool inertia_free = !params[kAxisInertia[a]].fixed;
+    std::vector<int> free_scales;
+    for (int j = 0; j < 4; ++j)
+      if (!params[kThrustScale + j].fixed && f.nonzero[a][static_cast<std::size_t>(j) + 1]) free_scales.push_back(j);
+    if (!inertia_free && free_scales.empty()) continue;
+    m.zs.push_back(rhs_instrument(f, a, s0));
+    m.moments.push_back({a});
+    for (int j : free_scales) {
+      if (!inertia_free && j == free_scales.front()) {
+        m.zs.back() = f.Z[a][static_cast<std::size_t>(j) + 1];
+        continue;
+      }
+      m.zs.push_back(f.Z[a][static_cast<std::size_t>(j) + 1]);
+      m.moments.push_back({a});
+    }
+  }
+  return m;
+}
+
+/// The whitening U of S, the centred block covariance of the moments at parameters `at`.
+Eigen::MatrixXd whitening_at(const std::vector<std::vector<Moment>>& per_block, const std::array<double, 8>& at) {
+  const std::size_t nb = per_block.size(), q = per_block.empty() ? 0 : per_block.front().size();
+  const double* p[8];
+  for (std::size_t j = 0; j < 8; ++j) p[j] = &at[j];
+  Eigen::MatrixXd mb(static_cast<Eigen::Index>(nb), static_cast<Eigen::Index>(q));
+  for (std::size_t b = 0; b < nb; ++b)
+    for (std::size_t i = 0; i < q; ++i) mb(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(i)) = per_block[b][i].value(p);
+  return moment_whitening(mb);
+}
+
+/// The force equation in the fit (thrust_scale free): a Huber-weighted residual at every
+/// stride-th sample of the segments (about 20,000 in all), in units of sigma_F.
+struct ForceEquation {
+  double inv_sigma = 10;  // 1/sigma_F, 1/(0.1 N) until the first step
+  std::vector<ceres::CostFunction*> blocks;
+
+  /// Adds the residuals to the problem (which owns them).
+  void add(ceres::Problem* problem, ceres::LossFunction* loss, const logs::Log& log, const Series& s,
+           const std::vector<double*>& ptrs) {
+    std::size_t total = 0;
+    for (const auto& seg : log.segments) total += seg.size();
+    const std::size_t stride = std::max<std::size_t>(1, total / 20000);
+    for (const auto& seg : log.segments)
+      for (std::size_t k = seg.begin; k < seg.end; k += stride) {
+        auto* cf = new ForceFunction(new ForceCost{&s, k, &inv_sigma});
+        problem->AddResidualBlock(cf, loss, ptrs);
+        blocks.push_back(cf);
+      }
+  }
+  /// The residuals in N at the parameters `ptrs` point to.
+  std::vector<double> residuals(const std::vector<double*>& ptrs) const {
+    std::vector<double> r;
+    const double* pp[8];
+    for (std::size_t j = 0; j < 8; ++j) pp[j] = ptrs[j];
+    for (auto* cf : blocks) {
+      double v = 0;
+      cf->Evaluate(pp, &v, nullptr);
+      r.push_back(v / inv_sigma);
+    }
+    return r;
+  }
+};
+
+/// Residual RMS per equation: D2[y_a] - F[g_a]/I_a at the points (rad/s^2); the force
+/// equation's in N when it is in the fit.
+void residual_rms(const Filtered& f, const std::array<double, 8>& x, const ForceEquation* force,
+                  const std::vector<double*>& ptrs, InertiaFitResult* out) {
+  for (std::size_t a = 0; a < kAxes; ++a) {
+    const std::size_t ib = static_cast<std::size_t>(
+        std::find(kBlocks.begin(), kBlocks.end(), kAxisInertia[a]) - kBlocks.begin());
+    double ss = 0;
+    for (std::size_t p = 0; p < f.k.size(); ++p) {
+      double g = f.G[a][0][p];
+      for (std::size_t j = 0; j < 4; ++j) g += x[4 + j] * f.G[a][j + 1][p];
+      const double e = f.acc[a][p] - g / x[ib];
+      ss += e * e;
+    }
+    out->residual_rms[kEquationNames[a]] = std::sqrt(ss / static_cast<double>(f.k.size()));
+  }
+  if (!force) return;
+  double ss = 0;
+  const auto r = force->residuals(ptrs);
+  for (double v : r) ss += v * v;
+  out->residual_rms["force_normal"] = std::sqrt(ss / std::max<std::size_t>(1, r.size()));
+}
+
+/// What excites parameter p, for the diagnostics' notes.
+std::string axis_exciting(int p) {
+  for (std::size_t k = 0; k < kAxes; ++k)
+    if (kAxisInertia[k] == p) return std::string("the ") + kAxisNames[k] + " axis";
+  return std::string("its command");
+}
+
 }  // namespace
 
 InertiaFitResult fit_inertias(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
@@ -337,51 +442,14 @@ InertiaFitResult fit_inertias(const logs::Log& log, const VehicleParams& vehicle
   out.blocks = f.blocks;
   out.samples = f.k.size() * static_cast<std::size_t>(std::max(1, opt.decimation));
   if (f.k.size() < 20 || f.blocks < 3) {
-    out.warnings.push_back("the log's gap-free segments are too short for the filter and instruments: nothing fitted");
-    for (std::size_t j = 0; j < kBlocks.size(); ++j) {
-      auto& e = out.params[static_cast<std::size_t>(kBlocks[j])];
-      e.value = e.lo = e.hi = x[j];
-      e.fixed = params[kBlocks[j]].fixed;
-      e.identifiable = e.fixed;
-      e.note = e.fixed ? "fixed" : "not fitted: log too short";
-    }
+    mark_not_fitted(&out, kBlocks, x, params, kSegmentsTooShort, "not fitted: log too short");
     return out;
   }
-
-  // Moments: per axis, instruments z = F[g_a(s0)](k-L) and F[G_aj](k-L) for each free scale j.
-  std::vector<Moment> moments;
-  std::vector<std::vector<double>> zs;  // instrument values at the points, per moment
-  for (std::size_t a = 0; a < kAxes; ++a) {
-    const bool inertia_free = !params[kAxisInertia[a]].fixed;
-    std::vector<int> free_scales;
-    for (int j = 0; j < 4; ++j)
-      if (!params[kThrustScale + j].fixed && f.nonzero[a][static_cast<std::size_t>(j) + 1]) free_scales.push_back(j);
-    if (!inertia_free && free_scales.empty()) continue;
-    zs.push_back(rhs_instrument(f, a, s0));
-    moments.push_back({a});
-    for (int j : free_scales) {
-      if (!inertia_free && j == free_scales.front()) {
-        // The first scale's instrument replaces z0 when the inertia is fixed.
-        zs.back() = f.Z[a][static_cast<std::size_t>(j) + 1];
-        continue;
-      }
-      zs.push_back(f.Z[a][static_cast<std::size_t>(j) + 1]);
-      moments.push_back({a});
-    }
-  }
-  // Sufficient statistics per block (for S) and in total.
-  const std::vector<Moment> bare_moments = moments;
-  const std::size_t q = moments.size(), nb = f.blocks;
-  const std::vector<std::vector<Moment>> per_block = block_statistics(&moments, zs, f);
-  // S (centred block covariance of the moments) at parameters x, and its whitening U.
-  const auto whitening = [&](const std::array<double, 8>& at) {
-    const double* p[8];
-    for (std::size_t j = 0; j < 8; ++j) p[j] = &at[j];
-    Eigen::MatrixXd mb(static_cast<Eigen::Index>(nb), static_cast<Eigen::Index>(q));
-    for (std::size_t b = 0; b < nb; ++b)
-      for (std::size_t i = 0; i < q; ++i) mb(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(i)) = per_block[b][i].value(p);
-    return moment_whitening(mb);
-  };
+  // The moments with their sufficient statistics per block (for S) and in total.
+  FitMoments fm = fit_moments(f, s0, params);
+  const std::vector<Moment> bare_moments = fm.moments;
+  const std::size_t q = fm.moments.size();
+  const std::vector<std::vector<Moment>> per_block = block_statistics(&fm.moments, fm.zs, f);
 
   ceres::Problem::Options po;
   po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -391,108 +459,37 @@ InertiaFitResult fit_inertias(const logs::Log& log, const VehicleParams& vehicle
   for (auto& v : x) ptrs.push_back(&v);
   GmmCost* gmm = nullptr;
   if (q > 0) {
-    gmm = new GmmCost{moments, whitening(x)};
+    gmm = new GmmCost{fm.moments, whitening_at(per_block, x)};
     problem.AddResidualBlock(new GmmFunction(gmm, static_cast<int>(q)), nullptr, ptrs);
   }
   const bool use_force = !params[kThrustScale].fixed;
-  double inv_sigma_f = 10;  // 1/(0.1 N) until the first step
-  std::vector<ceres::CostFunction*> force_blocks;
-  std::vector<std::size_t> force_k;
-  if (use_force) {
-    std::size_t total = 0;
-    for (const auto& seg : log.segments) total += seg.size();
-    const std::size_t stride = std::max<std::size_t>(1, total / 20000);
-    for (const auto& seg : log.segments)
-      for (std::size_t k = seg.begin; k < seg.end; k += stride) {
-        auto* cf = new ForceFunction(new ForceCost{&s, k, &inv_sigma_f});
-        problem.AddResidualBlock(cf, &huber, ptrs);
-        force_blocks.push_back(cf);
-        force_k.push_back(k);
-      }
-  }
-  std::vector<int> free_idx;
-  for (std::size_t j = 0; j < kBlocks.size(); ++j) {
-    const int p = kBlocks[j];
-    if (params[p].fixed) problem.SetParameterBlockConstant(ptrs[j]);
-    else {
-      problem.SetParameterLowerBound(ptrs[j], 0, 1e-3 * x[j]);
-      free_idx.push_back(static_cast<int>(j));
-    }
-  }
-  const ceres::Solver::Options so = gmm_solver_options(opt);
-  ceres::Solver::Summary summary;
-  const auto force_residuals = [&] {
-    std::vector<double> r;
-    const double* pp[8];
-    for (std::size_t j = 0; j < 8; ++j) pp[j] = ptrs[j];
-    for (auto* cf : force_blocks) {
-      double v = 0;
-      cf->Evaluate(pp, &v, nullptr);
-      r.push_back(v / inv_sigma_f);
-    }
-    return r;
-  };
-  if (!free_idx.empty()) {
-    ceres::Solve(so, &problem, &summary);  // step 1
-    out.iterations = static_cast<int>(summary.iterations.size());
-    if (gmm) gmm->U = whitening(x);        // step 2: S at the step-1 estimate
-    if (use_force) inv_sigma_f = 1.0 / robust_sigma(force_residuals());
-    ceres::Solve(so, &problem, &summary);
-    out.iterations += static_cast<int>(summary.iterations.size());
+  ForceEquation force;
+  if (use_force) force.add(&problem, &huber, log, s, ptrs);
+  const FreeParameters fitted = bound_parameters(&problem, kBlocks, x, params);
+  if (!fitted.index.empty()) {
+    ceres::Solver::Summary summary;
+    two_step_solve(gmm_solver_options(opt), &problem, [&] {
+      if (gmm) gmm->U = whitening_at(per_block, x);
+      if (use_force) force.inv_sigma = 1.0 / robust_sigma(force.residuals(ptrs));
+    }, &summary, &out.iterations);
     out.converged = summary.termination_type == ceres::CONVERGENCE;
     out.solver_message = summary.BriefReport();
   } else {
     out.converged = true;
     out.solver_message = "all parameters fixed";
   }
-
-  // Residual RMS per equation: D2[y_a] - F[g_a]/I_a at the points (rad/s^2), force in N.
-  for (std::size_t a = 0; a < kAxes; ++a) {
-    const std::size_t ib = static_cast<std::size_t>(
-        std::find(kBlocks.begin(), kBlocks.end(), kAxisInertia[a]) - kBlocks.begin());
-    double ss = 0;
-    for (std::size_t p = 0; p < f.k.size(); ++p) {
-      double g = f.G[a][0][p];
-      for (std::size_t j = 0; j < 4; ++j) g += x[4 + j] * f.G[a][j + 1][p];
-      const double e = f.acc[a][p] - g / x[ib];
-      ss += e * e;
-    }
-    out.residual_rms[kEquationNames[a]] = std::sqrt(ss / static_cast<double>(f.k.size()));
-  }
-  if (use_force) {
-    double ss = 0;
-    const auto r = force_residuals();
-    for (double v : r) ss += v * v;
-    out.residual_rms["force_normal"] = std::sqrt(ss / std::max<std::size_t>(1, r.size()));
-  }
-  for (std::size_t j = 0; j < kBlocks.size(); ++j) {
-    ParamEstimate& e = out.params[static_cast<std::size_t>(kBlocks[j])];
-    e.value = e.lo = e.hi = x[j];
-    e.fixed = params[kBlocks[j]].fixed;
-    e.estimated = !e.fixed;
-    if (e.fixed) e.note = "fixed";
-  }
-  std::vector<double*> fb;
-  std::vector<int> free_params;
-  for (int j : free_idx) {
-    fb.push_back(ptrs[static_cast<std::size_t>(j)]);
-    free_params.push_back(kBlocks[static_cast<std::size_t>(j)]);
-  }
-  const auto excited_by = [](int p) {
-    for (std::size_t k = 0; k < kAxes; ++k)
-      if (kAxisInertia[k] == p) return std::string("the ") + kAxisNames[k] + " axis";
-    return std::string("its command");
-  };
+  residual_rms(f, x, use_force ? &force : nullptr, ptrs, &out);
+  set_estimates(&out, kBlocks, x, params);
   // The intervals' degrees of freedom (gmm.hpp T1-T3) from the GMM moments; with the force
   // equation in the fit (thrust_scale free) the moments are not all of the estimate: -+ 1.96 std.
   std::vector<double> dof, jackknife;
-  if (q > 0 && !use_force && !free_idx.empty()) {
-    const BlockInference inference(as_block_moments(per_block), Eigen::Map<const Eigen::VectorXd>(x.data(), 8), free_idx);
+  if (q > 0 && !use_force && !fitted.index.empty()) {
+    const BlockInference inference(as_block_moments(per_block), Eigen::Map<const Eigen::VectorXd>(x.data(), 8), fitted.index);
     dof = inference.effective_dof();
     jackknife = inference.jackknife_std();
   }
-  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, f.blocks, &out, jackknife, dof);
-  if (q > 0) out.specification = report_specification(bare_moments, zs, f, x, free_idx, opt.test_level, f.lagged_angles);
+  gmm_diagnostics(&problem, fitted.blocks, fitted.params, opt, axis_exciting, f.blocks, &out, jackknife, dof);
+  if (q > 0) out.specification = report_specification(bare_moments, fm.zs, f, x, fitted.index, opt.test_level, f.lagged_angles);
   return out;
 }
 

@@ -87,6 +87,10 @@ constexpr std::array<const char*, kCoords> kCoordNames{"contact_yaw", "contact_p
 /// The parameters, in the order of the Ceres blocks and of I in KaneTerms.
 constexpr std::array<int, 3> kInertias{kInertiaRoll, kInertiaPitch, kInertiaYaw};
 
+/// Per-sample or per-point values of the coordinates as pieces in I (value = piece 0 +
+/// sum_j I_j piece 1 + j): [piece][coordinate][sample or point].
+using Pieces = std::array<std::array<std::vector<double>, kCoords>, 4>;
+
 /// The log in the exact model's coordinates: raw q (C1-C3), the smoothed q^ and q^' of (K3) (set
 /// inside each segment, m + 1 samples from its ends), the commands times their scales.
 struct Coordinates {
@@ -148,9 +152,8 @@ Coordinates make_coordinates(const logs::Log& log, const std::array<double, 4>& 
 /// (K5)'s f~_i = f(q^_{i-m-1}, q^'_{i-m-1}, u_i; I) as pieces in I (f~ = piece 0 + sum_j I_j
 /// piece 1 + j), at every sample from m + 1 after the first smoothed one of its segment (reading
 /// raw angles up to i only), N m [piece][coordinate][sample].
-std::array<std::array<std::vector<double>, kCoords>, 4> lagged_forces(const logs::Log& log, const Coordinates& c,
-                                                                       const mb::MultibodyCoefficients<double>& coeff) {
-  std::array<std::array<std::vector<double>, kCoords>, 4> out;
+Pieces lagged_forces(const logs::Log& log, const Coordinates& c, const mb::MultibodyCoefficients<double>& coeff) {
+  Pieces out;
   for (auto& piece : out)
     for (auto& v : piece) v.assign(log.size(), 0.0);
   const std::size_t reach = c.kernel.reach();
@@ -218,8 +221,7 @@ class LinearGmmCost : public ceres::CostFunction {
 /// Per block, the moments sum_k z_b(k) E_c(k) of the (coordinate c, instrument b) pairs, as
 /// A theta - c in the three inertias (E = R_0 + sum_j I_j R_j: A = sum z R_j, c = -sum z R_0).
 std::vector<BlockMoments> block_moments(const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                                        const EvaluationPoints& pts,
-                                        const std::array<std::array<std::vector<double>, kCoords>, 4>& R,
+                                        const EvaluationPoints& pts, const Pieces& R,
                                         const std::vector<std::vector<double>>& Z) {
   const auto q = static_cast<Eigen::Index>(pairs.size());
   std::vector<BlockMoments> blocks(pts.blocks, BlockMoments{Eigen::MatrixXd::Zero(q, 3), Eigen::VectorXd::Zero(q)});
@@ -272,56 +274,11 @@ mb::MultibodyCoefficients<double> coefficients(const VehicleParams& v, double ro
   return c;
 }
 
-}  // namespace
-
-InertiaFitResult fit_multibody_inertias(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
-                                        const InertiaFitOptions& opt) {
-  InertiaFitResult out;
-  out.model = FitModel::multibody;
-  out.discretisation = opt.discretisation;
-  std::array<double, 3> x{};
-  for (std::size_t j = 0; j < 3; ++j) x[j] = params[kInertias[j]].initial;
-  const std::array<double, 4> scales{params[kThrustScale].initial, params[kTorqueRollScale].initial,
-                                     params[kTorquePitchScale].initial, params[kTorqueYawScale].initial};
-  for (int s = kThrustScale; s <= kTorqueYawScale; ++s) {
-    ParamEstimate& e = out.params[static_cast<std::size_t>(s)];
-    e.value = e.lo = e.hi = params[s].initial;
-    e.fixed = true;
-    e.note = "fixed";
-  }
-  const auto set_values = [&] {
-    for (std::size_t j = 0; j < 3; ++j) {
-      ParamEstimate& e = out.params[static_cast<std::size_t>(kInertias[j])];
-      e.value = e.lo = e.hi = x[j];
-      e.fixed = params[kInertias[j]].fixed;
-      e.estimated = !e.fixed;
-      if (e.fixed) e.note = "fixed";
-    }
-  };
-  const auto not_fitted = [&](const std::string& why) {
-    out.warnings.push_back(why);
-    set_values();
-    for (int p : kInertias) {
-      ParamEstimate& e = out.params[static_cast<std::size_t>(p)];
-      e.estimated = false;
-      e.identifiable = e.fixed;
-      if (!e.fixed) e.note = "not fitted: " + why;
-    }
-    return out;
-  };
-
-  const Coordinates c = make_coordinates(log, scales, opt);
-  if (!c.problem.empty()) return not_fitted(c.problem);
-  const std::size_t L = instrument_lag(c.kernel), reach = c.kernel.reach();
-  const EvaluationPoints pts = evaluation_points(log, L + 3 * reach, 2 * reach, opt);
-  out.blocks = pts.blocks;
-  out.samples = pts.k.size() * static_cast<std::size_t>(std::max(1, opt.decimation));
-  if (pts.k.size() < 20 || pts.blocks < 2 * kCoords)
-    return not_fitted("the log's gap-free segments are too short for the filter and instruments: nothing fitted");
-
-  // (K3) per sample, as pieces in I (exact whatever the expansion point).
-  const mb::MultibodyCoefficients<double> c0 = coefficients(vehicle, x[0], x[1], x[2]);
-  std::array<std::array<std::vector<double>, kCoords>, 4> e;  // [piece][coordinate][sample]
+/// The residuals (K3) per sample, as pieces in I (exact whatever the expansion point c0), then
+/// filtered (K4) at the points.
+Pieces filtered_residuals(const logs::Log& log, const Coordinates& c, const mb::MultibodyCoefficients<double>& c0,
+                          const EvaluationPoints& pts) {
+  Pieces e;
   for (auto& piece : e)
     for (auto& v : piece) v.assign(log.size(), 0.0);
   KaneTerms previous;
@@ -336,23 +293,146 @@ InertiaFitResult fit_multibody_inertias(const logs::Log& log, const VehicleParam
         e[p][k][i] = t.inertial[p][k] - (c.kernel.w_prev * previous.applied[p][k] + c.kernel.w_next * t.applied[p][k]);
     previous = t;
   });
-  // (K4) at the points.
-  std::array<std::array<std::vector<double>, kCoords>, 4> R;
+  Pieces R;
   for (const std::size_t k : pts.k)
     for (std::size_t a = 0; a < kCoords; ++a)
       for (std::size_t p = 0; p < 4; ++p) R[p][a].push_back(c.kernel.centred(e[p][a], k));
-  e = {};
-  // (K5) at the points: F[f~_b](k - L) as pieces in I, F[q_b](k - L).
-  std::array<std::array<std::vector<double>, kCoords>, 4> Zf;
-  std::vector<std::vector<double>> Z(2 * kCoords);
-  {
+  return R;
+}
+
+/// The moments (K6) of the fit, per block and summed: A theta - c.
+struct Moments {
+  std::vector<BlockMoments> blocks;
+  Eigen::MatrixXd A;
+  Eigen::VectorXd c;
+};
+
+/// The instruments (K5) at the points, F[f~_b](k - L) as pieces in I and F[q_b](k - L), and the
+/// moments (K6) of the instrument set with them at given inertias.
+class MomentBuilder {
+ public:
+  MomentBuilder(const logs::Log& log, const Coordinates& c, const mb::MultibodyCoefficients<double>& c0,
+                const EvaluationPoints& pts, const InstrumentSet& set)
+      : pts_(pts), set_(set), R_(filtered_residuals(log, c, c0, pts)), Z_(2 * kCoords) {
+    const std::size_t L = instrument_lag(c.kernel);
     const auto f = lagged_forces(log, c, c0);
     for (const std::size_t k : pts.k)
       for (std::size_t a = 0; a < kCoords; ++a) {
-        for (std::size_t p = 0; p < 4; ++p) Zf[p][a].push_back(c.kernel.smooth(f[p][a], k - L));
-        Z[kCoords + a].push_back(c.kernel.smooth(c.q[a], k - L));
+        for (std::size_t p = 0; p < 4; ++p) Zf_[p][a].push_back(c.kernel.smooth(f[p][a], k - L));
+        Z_[kCoords + a].push_back(c.kernel.smooth(c.q[a], k - L));
       }
   }
+  /// The moments with the generalised-force instruments F[f~_b](k - L) at inertias I.
+  Moments at(const std::array<double, 3>& I) {
+    for (std::size_t a = 0; a < kCoords; ++a) {
+      Z_[a] = Zf_[0][a];
+      for (std::size_t p = 0; p < Z_[a].size(); ++p)
+        for (std::size_t j = 0; j < 3; ++j) Z_[a][p] += I[j] * Zf_[j + 1][a][p];
+    }
+    Moments m;
+    const auto& pairs = set_.pairs;
+    m.blocks = block_moments(pairs, pts_, R_, Z_);
+    m.A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(pairs.size()), 3);
+    m.c = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs.size()));
+    for (const auto& b : m.blocks) {
+      m.A += b.A;
+      m.c += b.c;
+    }
+    return m;
+  }
+
+ private:
+  const EvaluationPoints& pts_;
+  const InstrumentSet& set_;
+  Pieces R_;                            // (K4) at the points
+  Pieces Zf_;                           // F[f~_b](k - L) at the points, pieces in I
+  std::vector<std::vector<double>> Z_;  // Z[b] of InstrumentSet at the points
+};
+
+/// The three inertias as theta.
+Eigen::Vector3d theta_of(const std::array<double, 3>& x) { return Eigen::Vector3d(x[0], x[1], x[2]); }
+
+/// The two-step GMM, repeated with the instruments (K5) at the last estimate until it moves by
+/// less than 1e-5 (relative, a thousandth of its std): the result does not depend on the
+/// starting inertias. *m: the moments at the last pass's instruments.
+void instrument_passes(ceres::Problem* problem, LinearGmmCost* gmm, std::array<double, 3>& x, MomentBuilder& builder,
+                       Moments* m, const InertiaFitOptions& opt, InertiaFitResult* out) {
+  const ceres::Solver::Options so = gmm_solver_options(opt);
+  ceres::Solver::Summary summary;
+  bool settled = false;
+  int pass = 0;
+  for (; pass < kInstrumentPasses && !settled; ++pass) {
+    const Eigen::Vector3d before = theta_of(x);
+    if (pass > 0) {
+      *m = builder.at(x);
+      gmm->set_moments(m->A, m->c, moment_whitening(block_values(m->blocks, theta_of(x))));
+    }
+    two_step_solve(so, problem, [&] { gmm->set_whitening(moment_whitening(block_values(m->blocks, theta_of(x)))); },
+                   &summary, &out->iterations);
+    settled = pass > 0 && ((theta_of(x) - before).cwiseQuotient(before).cwiseAbs().maxCoeff() < 1e-5);
+  }
+  out->converged = summary.termination_type == ceres::CONVERGENCE && settled;
+  out->solver_message = summary.BriefReport() + "; " + std::to_string(pass) + " instrument passes";
+  if (!settled)
+    out->warnings.push_back("the multibody fit's instruments did not settle in " + std::to_string(kInstrumentPasses) +
+                            " passes: the estimate depends on the starting inertias");
+}
+
+/// Residual RMS per coordinate: D2[q_c] - F[q''_c] with the model's coefficients (rad/s^2).
+void coordinate_rms(const logs::Log& log, const Coordinates& c, const EvaluationPoints& pts,
+                    const mb::MultibodyCoefficients<double>& coeff, InertiaFitResult* out) {
+  const auto qdd = model_accelerations(log, c, coeff);
+  for (std::size_t a = 0; a < kCoords; ++a) {
+    double ss = 0;
+    for (const std::size_t k : pts.k) {
+      const double r = c.kernel.second(c.q[a], k) - c.kernel.smooth(qdd[a], k);
+      ss += r * r;
+    }
+    out->residual_rms[std::string("M7_") + kCoordNames[a]] = std::sqrt(ss / static_cast<double>(pts.k.size()));
+  }
+}
+
+/// What excites inertia p, for the diagnostics' notes.
+std::string coordinate_exciting(int p) {
+  return std::string(p == kInertiaRoll    ? "the arm_roll coordinate"
+                     : p == kInertiaPitch ? "the servo_angle coordinate"
+                                          : "the contact_yaw and arm_roll coordinates");
+}
+
+/// The command scales, fixed in this fit, at their values into out->params.
+void fix_scales(const FitParameters& params, InertiaFitResult* out) {
+  for (int s = kThrustScale; s <= kTorqueYawScale; ++s) {
+    ParamEstimate& e = out->params[static_cast<std::size_t>(s)];
+    e.value = e.lo = e.hi = params[s].initial;
+    e.fixed = true;
+    e.note = "fixed";
+  }
+}
+
+}  // namespace
+
+InertiaFitResult fit_multibody_inertias(const logs::Log& log, const VehicleParams& vehicle, const FitParameters& params,
+                                        const InertiaFitOptions& opt) {
+  InertiaFitResult out;
+  out.model = FitModel::multibody;
+  out.discretisation = opt.discretisation;
+  std::array<double, 3> x{};
+  for (std::size_t j = 0; j < 3; ++j) x[j] = params[kInertias[j]].initial;
+  const std::array<double, 4> scales{params[kThrustScale].initial, params[kTorqueRollScale].initial,
+                                     params[kTorquePitchScale].initial, params[kTorqueYawScale].initial};
+  fix_scales(params, &out);
+  const auto not_fitted = [&](const std::string& why) {
+    mark_not_fitted(&out, kInertias, x, params, why, "not fitted: " + why);
+    return out;
+  };
+  const Coordinates c = make_coordinates(log, scales, opt);
+  if (!c.problem.empty()) return not_fitted(c.problem);
+  const std::size_t L = instrument_lag(c.kernel), reach = c.kernel.reach();
+  const EvaluationPoints pts = evaluation_points(log, L + 3 * reach, 2 * reach, opt);
+  out.blocks = pts.blocks;
+  out.samples = pts.k.size() * static_cast<std::size_t>(std::max(1, opt.decimation));
+  if (pts.k.size() < 20 || pts.blocks < 2 * kCoords) return not_fitted(kSegmentsTooShort);
+
   // The moments (K6) with the instruments at inertias I, per block and summed: every instrument
   // for every coordinate when there are at least twice as many blocks as moments (S is estimated
   // from the blocks), else the generalised forces only, else each coordinate's own.
@@ -361,92 +441,28 @@ InertiaFitResult fit_multibody_inertias(const logs::Log& log, const VehicleParam
     out.warnings.push_back("the log has " + std::to_string(pts.blocks) + " blocks of " + format_number(opt.block, 3) +
                            " s: the multibody fit uses " + std::to_string(set.pairs.size()) +
                            " moments (" + set.description + "); all 32 need 64 blocks");
-  const auto& pairs = set.pairs;
-  std::vector<BlockMoments> blocks;
-  Eigen::MatrixXd A;
-  Eigen::VectorXd cv;
-  const auto make_moments = [&](const std::array<double, 3>& I) {
-    for (std::size_t a = 0; a < kCoords; ++a) {
-      Z[a] = Zf[0][a];
-      for (std::size_t p = 0; p < Z[a].size(); ++p)
-        for (std::size_t j = 0; j < 3; ++j) Z[a][p] += I[j] * Zf[j + 1][a][p];
-    }
-    blocks = block_moments(pairs, pts, R, Z);
-    A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(pairs.size()), 3);
-    cv = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs.size()));
-    for (const auto& b : blocks) {
-      A += b.A;
-      cv += b.c;
-    }
-  };
-  const auto theta = [&] { return Eigen::Vector3d(x[0], x[1], x[2]); };
-  make_moments(x);
+  MomentBuilder builder(log, c, coefficients(vehicle, x[0], x[1], x[2]), pts, set);
+  Moments m = builder.at(x);
 
   ceres::Problem problem;
-  auto* gmm = new LinearGmmCost(A, cv, moment_whitening(block_values(blocks, theta())));
+  auto* gmm = new LinearGmmCost(m.A, m.c, moment_whitening(block_values(m.blocks, theta_of(x))));
   problem.AddResidualBlock(gmm, nullptr, {&x[0], &x[1], &x[2]});
-  std::vector<int> free_idx, free_params;
-  std::vector<double*> fb;
-  for (std::size_t j = 0; j < 3; ++j) {
-    if (params[kInertias[j]].fixed) problem.SetParameterBlockConstant(&x[j]);
-    else {
-      problem.SetParameterLowerBound(&x[j], 0, 1e-3 * x[j]);
-      free_idx.push_back(static_cast<int>(j));
-      free_params.push_back(kInertias[j]);
-      fb.push_back(&x[j]);
-    }
-  }
-  const ceres::Solver::Options so = gmm_solver_options(opt);
-  ceres::Solver::Summary summary;
-  if (!fb.empty()) {
-    // The two-step GMM, repeated with the instruments (K5) at the last estimate until it moves by
-    // less than 1e-5 (relative, a thousandth of its std): the result does not depend on the starting inertias.
-    bool settled = false;
-    int pass = 0;
-    for (; pass < kInstrumentPasses && !settled; ++pass) {
-      const Eigen::Vector3d before = theta();
-      if (pass > 0) {
-        make_moments(x);
-        gmm->set_moments(A, cv, moment_whitening(block_values(blocks, theta())));
-      }
-      ceres::Solve(so, &problem, &summary);  // step 1: S at the starting inertias (the last estimate)
-      out.iterations += static_cast<int>(summary.iterations.size());
-      gmm->set_whitening(moment_whitening(block_values(blocks, theta())));  // step 2: S at step 1's
-      ceres::Solve(so, &problem, &summary);
-      out.iterations += static_cast<int>(summary.iterations.size());
-      settled = pass > 0 && ((theta() - before).cwiseQuotient(before).cwiseAbs().maxCoeff() < 1e-5);
-    }
-    out.converged = summary.termination_type == ceres::CONVERGENCE && settled;
-    out.solver_message = summary.BriefReport() + "; " + std::to_string(pass) + " instrument passes";
-    if (!settled)
-      out.warnings.push_back("the multibody fit's instruments did not settle in " + std::to_string(kInstrumentPasses) +
-                             " passes: the estimate depends on the starting inertias");
+  const FreeParameters fitted = bound_parameters(&problem, kInertias, x, params);
+  if (!fitted.blocks.empty()) {
+    instrument_passes(&problem, gmm, x, builder, &m, opt, &out);
   } else {
     out.converged = true;
     out.solver_message = "all parameters fixed";
   }
-  set_values();
-  // Residual RMS per coordinate: D2[q_c] - F[q''_c] with the fitted inertias (rad/s^2).
-  const auto qdd = model_accelerations(log, c, coefficients(vehicle, x[0], x[1], x[2]));
-  for (std::size_t a = 0; a < kCoords; ++a) {
-    double ss = 0;
-    for (const std::size_t k : pts.k) {
-      const double r = c.kernel.second(c.q[a], k) - c.kernel.smooth(qdd[a], k);
-      ss += r * r;
-    }
-    out.residual_rms[std::string("M7_") + kCoordNames[a]] = std::sqrt(ss / static_cast<double>(pts.k.size()));
-  }
-  const auto excited_by = [](int p) {
-    return std::string(p == kInertiaRoll    ? "the arm_roll coordinate"
-                       : p == kInertiaPitch ? "the servo_angle coordinate"
-                                            : "the contact_yaw and arm_roll coordinates");
-  };
+  set_estimates(&out, kInertias, x, params);
+  coordinate_rms(log, c, pts, coefficients(vehicle, x[0], x[1], x[2]), &out);
   // The std at least the jackknife's that re-estimates the weight (gmm.hpp J1-J2): with 32
   // moments the two-step covariance is optimistic.
-  const BlockInference inference(std::move(blocks), theta(), free_idx);
-  gmm_diagnostics(&problem, fb, free_params, opt, excited_by, pts.blocks, &out, inference.jackknife_std(),
-                  inference.effective_dof());
-  if (!fb.empty()) out.specification = inference.overidentification_test(opt.test_level, "the fit's own: " + set.description);
+  const BlockInference inference(std::move(m.blocks), theta_of(x), fitted.index);
+  gmm_diagnostics(&problem, fitted.blocks, fitted.params, opt, coordinate_exciting, pts.blocks, &out,
+                  inference.jackknife_std(), inference.effective_dof());
+  if (!fitted.blocks.empty())
+    out.specification = inference.overidentification_test(opt.test_level, "the fit's own: " + set.description);
   return out;
 }
 

@@ -95,14 +95,10 @@ std::uint64_t run_seed(std::uint64_t seed, std::uint64_t point, std::uint64_t re
   return splitmix64(splitmix64(splitmix64(seed) ^ point) ^ (repeat * 0xD1B54A32D192ED03ULL));
 }
 
-SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
-  const YamlOrigin origin{file, {}};
-  const MapReader r(root, origin, "");
-  SweepSpec s;
-  s.file = file;
-  s.name = r.string("name", file.empty() ? "sweep" : fs::path(file).stem().string());
-  s.description = r.string("description", "");
-  // The base scenario: a path (relative to the sweep file) or an inline map.
+namespace {
+
+/// The base scenario: a path (relative to the sweep file) or an inline map.
+void parse_scenario(const MapReader& r, const std::string& base_dir, SweepSpec& s) {
   const YAML::Node sc = r.node("scenario");
   if (!sc.IsDefined() || sc.IsNull()) r.fail("scenario", "is missing: a scenario file path or an inline scenario map");
   if (sc.IsScalar()) {
@@ -124,20 +120,28 @@ SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std
     if (!s.scenario_file.empty()) throw InputError(s.scenario_file, yaml_line(s.scenario), "", what);
     r.fail("scenario", "the scenario must be a map of keys");
   }
-  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-  s.seeds = static_cast<int>(r.integer("seeds", 1, 1, 1000000));
-  if (r.has("design")) {
-    const YAML::Node d = r.node("design");
-    if (d.IsScalar() && d.Scalar() == "grid") {
-    } else if (d.IsMap()) {
-      const MapReader dm = r.map("design");
-      s.latin_hypercube = true;
-      s.lhs_points = static_cast<int>(dm.integer("latin_hypercube", 0, 1, 10000000));
-      dm.finish();
-    } else {
-      r.fail("design", "must be `grid` or {latin_hypercube: n}");
-    }
-  } else r.node("design");
+}
+
+/// The design: `grid` (the default) or {latin_hypercube: n}.
+void parse_design(const MapReader& r, SweepSpec& s) {
+  if (!r.has("design")) {
+    r.node("design");
+    return;
+  }
+  const YAML::Node d = r.node("design");
+  if (d.IsScalar() && d.Scalar() == "grid") {
+  } else if (d.IsMap()) {
+    const MapReader dm = r.map("design");
+    s.latin_hypercube = true;
+    s.lhs_points = static_cast<int>(dm.integer("latin_hypercube", 0, 1, 10000000));
+    dm.finish();
+  } else {
+    r.fail("design", "must be `grid` or {latin_hypercube: n}");
+  }
+}
+
+/// The axes, a non-empty list with each key once.
+void parse_axes(const MapReader& r, const YamlOrigin& origin, const std::string& file, SweepSpec& s) {
   const YAML::Node axes = r.node("axes");
   if (!axes.IsDefined() || !axes.IsSequence() || axes.size() == 0)
     r.fail("axes", "must be a non-empty list of axes ({key, values} or {key, from, to, steps, scale})");
@@ -147,37 +151,40 @@ SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std
       if (b.key == a.key) throw InputError(file, a.line, "axes[" + std::to_string(i) + "].key", "axis '" + a.key + "' is given twice");
     s.axes.push_back(std::move(a));
   }
-  if (r.has("boundary")) {
-    const MapReader b = r.map("boundary");
-    auto& bs = s.boundary;
-    bs.enabled = true;
-    bs.line = b.line();
-    const std::string axis = b.string("axis", "");
-    const auto it = std::find_if(s.axes.begin(), s.axes.end(), [&](const Axis& a) { return a.key == axis; });
-    if (it == s.axes.end()) b.fail("axis", "must name one of the sweep's axes, not '" + axis + "'");
-    bs.axis = static_cast<std::size_t>(it - s.axes.begin());
-    const std::string m = b.choice("metric", "p_slip", {"p_held", "p_stable", "p_slip", "p_saturated", "p_unstable"});
-    for (Metric k : {Metric::p_held, Metric::p_stable, Metric::p_slip, Metric::p_saturated, Metric::p_unstable})
-      if (m == metric_name(k)) bs.metric = k;
-    bs.threshold = b.number("threshold", 0.05, 0, 1);
-    const Axis& a = s.axes[bs.axis];
-    if (!(a.hi > a.lo)) b.fail("axis", "the boundary axis needs a range (from < to)");
-    bs.tolerance = b.number("tolerance", (a.hi - a.lo) / 64, 0, kInf);
-    if (!(bs.tolerance > 0)) b.fail("tolerance", "must be > 0");
-    // Clamped as a double, then cast: a tiny tolerance makes the ratio infinite (UB in the cast).
-    const double bisections = std::ceil(std::log2((a.hi - a.lo) / bs.tolerance));
-    bs.iterations = bisections > 0 ? static_cast<int>(std::min(bisections, 60.0)) : 0;
-    if (s.latin_hypercube) b.fail("axis", "a boundary search needs design: grid (it bisects for each grid value of the other axes)");
-    b.finish();
-  } else r.node("boundary");
-  if (r.has("classify")) {
-    const MapReader c = r.map("classify");
-    s.saturation_fraction = c.number("saturation_fraction", 0, 0, 1);
-    c.finish();
-  } else r.node("classify");
-  r.finish();
+}
 
-  // Canonical text: the sweep with its scenario inlined, so a changed scenario file changes the hash.
+/// The boundary search (when given): its axis, metric, threshold and bisections.
+void parse_boundary(const MapReader& r, SweepSpec& s) {
+  if (!r.has("boundary")) {
+    r.node("boundary");
+    return;
+  }
+  const MapReader b = r.map("boundary");
+  auto& bs = s.boundary;
+  bs.enabled = true;
+  bs.line = b.line();
+  const std::string axis = b.string("axis", "");
+  const auto it = std::find_if(s.axes.begin(), s.axes.end(), [&](const Axis& a) { return a.key == axis; });
+  if (it == s.axes.end()) b.fail("axis", "must name one of the sweep's axes, not '" + axis + "'");
+  bs.axis = static_cast<std::size_t>(it - s.axes.begin());
+  const std::string m = b.choice("metric", "p_slip", {"p_held", "p_stable", "p_slip", "p_saturated", "p_unstable"});
+  for (Metric k : {Metric::p_held, Metric::p_stable, Metric::p_slip, Metric::p_saturated, Metric::p_unstable})
+    if (m == metric_name(k)) bs.metric = k;
+  bs.threshold = b.number("threshold", 0.05, 0, 1);
+  const Axis& a = s.axes[bs.axis];
+  if (!(a.hi > a.lo)) b.fail("axis", "the boundary axis needs a range (from < to)");
+  bs.tolerance = b.number("tolerance", (a.hi - a.lo) / 64, 0, kInf);
+  if (!(bs.tolerance > 0)) b.fail("tolerance", "must be > 0");
+  // Clamped as a double, then cast: a tiny tolerance makes the ratio infinite (UB in the cast).
+  const double bisections = std::ceil(std::log2((a.hi - a.lo) / bs.tolerance));
+  bs.iterations = bisections > 0 ? static_cast<int>(std::min(bisections, 60.0)) : 0;
+  if (s.latin_hypercube) b.fail("axis", "a boundary search needs design: grid (it bisects for each grid value of the other axes)");
+  b.finish();
+}
+
+/// The canonical text, the sweep with its scenario inlined (so a changed scenario file changes
+/// the hash), and its hash with the program's version.
+void set_inputs_hash(const YAML::Node& root, SweepSpec& s) {
   YAML::Node canon = YAML::Clone(root);
   canon["scenario"] = s.scenario;
   YAML::Emitter e;
@@ -187,6 +194,30 @@ SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std
   std::snprintf(hex, sizeof hex, "%016llx",
                 static_cast<unsigned long long>(fnv1a(s.canonical + "\nwallpush " WALLPUSH_VERSION)));
   s.inputs_hash = hex;
+}
+
+}  // namespace
+
+SweepSpec parse_sweep(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
+  const YamlOrigin origin{file, {}};
+  const MapReader r(root, origin, "");
+  SweepSpec s;
+  s.file = file;
+  s.name = r.string("name", file.empty() ? "sweep" : fs::path(file).stem().string());
+  s.description = r.string("description", "");
+  parse_scenario(r, base_dir, s);
+  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  s.seeds = static_cast<int>(r.integer("seeds", 1, 1, 1000000));
+  parse_design(r, s);
+  parse_axes(r, origin, file, s);
+  parse_boundary(r, s);
+  if (r.has("classify")) {
+    const MapReader c = r.map("classify");
+    s.saturation_fraction = c.number("saturation_fraction", 0, 0, 1);
+    c.finish();
+  } else r.node("classify");
+  r.finish();
+  set_inputs_hash(root, s);
   return s;
 }
 

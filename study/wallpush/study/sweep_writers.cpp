@@ -40,27 +40,33 @@ class AtomicFile {
   std::uint64_t lines_ = 0;
 };
 
-}  // namespace
+/// A design point read back from its block, with its aggregates.
+struct PointRow {
+  Point p;
+  PointStats st;
+};
 
-/// The results of a whole sweep, from its blocks (read-only evaluation).
-void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const fs::path& out, bool plots,
-              const json& timing, SweepReport& rep) {
+/// What a sweep's blocks give: the points in the order read, the boundary lines' results and
+/// the number of runs.
+struct BlockResults {
+  std::vector<PointRow> rows;
+  std::vector<LineResult> results;
+  std::uint64_t runs = 0;
+};
+
+/// Reads every point back from its block (the boundary lines bisected again over the blocks)
+/// while streaming runs.csv block by block: its size grows with the runs, the memory does not.
+/// An output folder created for it goes again when a block cannot be read.
+BlockResults read_blocks(const SweepSpec& s, const std::vector<BlockStore>& stores, const fs::path& out,
+                         const std::vector<std::string>& keys) {
   const auto points = design_points(s);
   const auto lines = boundary_lines(s);
   const int n_shards = static_cast<int>(stores.size());
-  std::vector<std::string> keys;
-  for (const auto& a : s.axes) keys.push_back(a.key);
-  // runs.csv is streamed block by block: its size grows with the runs, the memory does not. An
-  // output folder created for it goes again when a block cannot be read.
   const bool out_existed = fs::exists(out);
   fs::create_directories(out);
   AtomicFile runs(out / "runs.csv");
   runs.write(runs_header(keys));
-  struct PointRow {
-    Point p;
-    PointStats st;
-  };
-  std::vector<PointRow> rows;
+  BlockResults r;
   const auto read_point = [&](std::size_t unit, const Point& p) {
     const BlockStore& st = stores[unit % static_cast<std::size_t>(n_shards)];
     const fs::path f = block_file(st.dir, p.index);
@@ -68,14 +74,13 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
     if (!block) throw InputError(st.dir.string(), 0, "", "the part is incomplete: block " + f.filename().string() + " is missing (resume that shard with --resume)");
     runs.write(read_text(f));
     PointStats ps = aggregate(*block);
-    rows.push_back({p, ps});
+    r.rows.push_back({p, ps});
     return ps;
   };
-  std::vector<LineResult> results;
   try {
     for (std::size_t u = 0; u < points.size(); ++u) read_point(u, points[u]);
     for (std::size_t l = 0; l < lines.size(); ++l)
-      results.push_back(bisect(s, l, lines[l], [&](const Point& p, std::vector<RunRecord>*) {
+      r.results.push_back(bisect(s, l, lines[l], [&](const Point& p, std::vector<RunRecord>*) {
         return read_point(points.size() + l, p);
       }));
   } catch (...) {
@@ -85,8 +90,12 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
     throw;
   }
   runs.commit();
+  r.runs = runs.lines() - 1;
+  return r;
+}
 
-  // points.csv
+/// points.csv's header line.
+std::string points_header(const std::vector<std::string>& keys) {
   std::string pc = "point,kind";
   for (const auto& k : keys) pc += "," + k;
   pc += ",runs";
@@ -96,71 +105,80 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
         "max_max_abs_contact_yaw,mean_max_abs_roll,mean_force,min_force,mean_saturation_fraction,"
         "mean_max_slip_distance,actuator_margin,friction_margin,mean_first_slip_direction,lateral_margin,vertical_margin,"
         "mu_bound_lateral,mu_bound_vertical,first_slips_down,first_slips_sideways,first_slips_up\n";
-  AtomicFile points_csv(out / "points.csv");  // streamed row by row, as runs.csv
-  points_csv.write(pc);
+  return pc;
+}
+
+/// One point's line of points.csv, sb being its static bounds.
+std::string point_line(const Point& p, const PointStats& st, const StaticBounds& sb) {
+  std::string pc = std::to_string(p.index) + (p.boundary ? ",boundary" : ",grid");
+  for (double v : p.values) pc += ',', append_number(pc, v);
+  // Appended piece by piece: g++ 12's -Wrestrict misfires on "," + std::to_string(...) here.
+  pc += ',', pc += std::to_string(st.n);
+  for (std::int64_t k : {st.held, st.stable, st.slipped, st.saturated, st.unstable}) {
+    const Interval w = wilson95(k, st.n);
+    pc += ',', append_number(pc, static_cast<double>(k) / static_cast<double>(std::max<std::int64_t>(st.n, 1)));
+    pc += ',', append_number(pc, w.lo);
+    pc += ',', append_number(pc, w.hi);
+  }
+  for (std::int64_t k : {st.first_saturated, st.first_slipped, st.first_unstable}) pc += ',', pc += std::to_string(k);
+  pc += ',', pc += st.limit(), pc += ',';
+  if (!std::isnan(st.mean_first_event_time)) append_number(pc, st.mean_first_event_time);
+  for (double v : {st.mean_max_abs_contact_yaw, st.max_max_abs_contact_yaw, st.mean_max_abs_roll, st.mean_force,
+                   st.min_force, st.mean_saturation_fraction, st.mean_max_slip_distance, sb.actuator_margin,
+                   sb.friction_margin})
+    pc += ',', append_number(pc, v);
+  pc += ',';
+  if (!std::isnan(st.mean_first_slip_direction)) append_number(pc, st.mean_first_slip_direction);
+  for (double v : {sb.lateral_margin, sb.vertical_margin, sb.mu_lateral, sb.mu_vertical}) pc += ',', append_number(pc, v);
+  for (std::int64_t k : {st.first_slips_down, st.first_slips_sideways, st.first_slips_up}) pc += ',', pc += std::to_string(k);
+  pc += '\n';
+  return pc;
+}
+
+/// Writes points.csv, streamed row by row as runs.csv; returns the grid points' cells for the maps.
+std::vector<MapCell> write_points(const SweepSpec& s, const std::vector<PointRow>& rows, const std::vector<std::string>& keys,
+                                  const fs::path& out) {
+  AtomicFile points_csv(out / "points.csv");
+  points_csv.write(points_header(keys));
   std::vector<MapCell> cells;
   for (const auto& [p, st] : rows) {
-    pc = std::to_string(p.index) + (p.boundary ? ",boundary" : ",grid");
-    for (double v : p.values) pc += ',', append_number(pc, v);
-    // Appended piece by piece: g++ 12's -Wrestrict misfires on "," + std::to_string(...) here.
-    pc += ',', pc += std::to_string(st.n);
-    for (std::int64_t k : {st.held, st.stable, st.slipped, st.saturated, st.unstable}) {
-      const Interval w = wilson95(k, st.n);
-      pc += ',', append_number(pc, static_cast<double>(k) / static_cast<double>(std::max<std::int64_t>(st.n, 1)));
-      pc += ',', append_number(pc, w.lo);
-      pc += ',', append_number(pc, w.hi);
-    }
-    for (std::int64_t k : {st.first_saturated, st.first_slipped, st.first_unstable}) pc += ',', pc += std::to_string(k);
-    pc += ',', pc += st.limit(), pc += ',';
-    if (!std::isnan(st.mean_first_event_time)) append_number(pc, st.mean_first_event_time);
     const StaticBounds sb = static_bounds(point_scenario(s, p.values));
-    for (double v : {st.mean_max_abs_contact_yaw, st.max_max_abs_contact_yaw, st.mean_max_abs_roll, st.mean_force,
-                     st.min_force, st.mean_saturation_fraction, st.mean_max_slip_distance, sb.actuator_margin,
-                     sb.friction_margin})
-      pc += ',', append_number(pc, v);
-    pc += ',';
-    if (!std::isnan(st.mean_first_slip_direction)) append_number(pc, st.mean_first_slip_direction);
-    for (double v : {sb.lateral_margin, sb.vertical_margin, sb.mu_lateral, sb.mu_vertical}) pc += ',', append_number(pc, v);
-    for (std::int64_t k : {st.first_slips_down, st.first_slips_sideways, st.first_slips_up}) pc += ',', pc += std::to_string(k);
-    pc += '\n';
-    points_csv.write(pc);
+    points_csv.write(point_line(p, st, sb));
     if (!p.boundary) cells.push_back({p.values, st, sb.actuator_margin, sb.friction_margin, sb.lateral_margin, sb.vertical_margin});
   }
   points_csv.commit();
+  return cells;
+}
 
+/// Writes boundary.csv, a row per boundary line; returns the lines for the maps.
+std::vector<BoundaryLine> write_boundary(const SweepSpec& s, const std::vector<LineResult>& results,
+                                         const std::vector<std::string>& keys, const fs::path& out) {
   std::vector<BoundaryLine> blines;
-  if (s.boundary.enabled) {
-    std::string bc = "line";
+  std::string bc = "line";
+  for (std::size_t a = 0; a < keys.size(); ++a)
+    if (a != s.boundary.axis) bc += "," + keys[a];
+  bc += ",axis,metric,threshold,status,value,bracket_lo,bracket_hi,metric_at_lo,metric_at_hi,evaluations,limit_at_lo,limit_at_hi\n";
+  for (std::size_t l = 0; l < results.size(); ++l) {
+    const auto& L = results[l];
+    bc += std::to_string(l);
     for (std::size_t a = 0; a < keys.size(); ++a)
-      if (a != s.boundary.axis) bc += "," + keys[a];
-    bc += ",axis,metric,threshold,status,value,bracket_lo,bracket_hi,metric_at_lo,metric_at_hi,evaluations,limit_at_lo,limit_at_hi\n";
-    for (std::size_t l = 0; l < results.size(); ++l) {
-      const auto& L = results[l];
-      bc += std::to_string(l);
-      for (std::size_t a = 0; a < keys.size(); ++a)
-        if (a != s.boundary.axis) bc += ',', append_number(bc, L.values[a]);
-      bc += "," + keys[s.boundary.axis] + "," + metric_name(s.boundary.metric) + ",";
-      append_number(bc, s.boundary.threshold);
-      bc += "," + L.status + ",";
-      if (!std::isnan(L.value)) append_number(bc, L.value);
-      for (double v : {L.lo, L.hi, L.m_lo, L.m_hi}) bc += ',', append_number(bc, v);
-      for (const std::string& c : {std::to_string(L.evaluations), L.limit_lo, L.limit_hi}) bc += ',', bc += c;
-      bc += '\n';  // (piece by piece, as in points.csv: g++ 12's -Wrestrict)
-      blines.push_back({L.values, L.value, L.status});
-    }
-    write_file_atomic(out / "boundary.csv", bc);
+      if (a != s.boundary.axis) bc += ',', append_number(bc, L.values[a]);
+    bc += "," + keys[s.boundary.axis] + "," + metric_name(s.boundary.metric) + ",";
+    append_number(bc, s.boundary.threshold);
+    bc += "," + L.status + ",";
+    if (!std::isnan(L.value)) append_number(bc, L.value);
+    for (double v : {L.lo, L.hi, L.m_lo, L.m_hi}) bc += ',', append_number(bc, v);
+    for (const std::string& c : {std::to_string(L.evaluations), L.limit_lo, L.limit_hi}) bc += ',', bc += c;
+    bc += '\n';  // (piece by piece, as in points.csv: g++ 12's -Wrestrict)
+    blines.push_back({L.values, L.value, L.status});
   }
+  write_file_atomic(out / "boundary.csv", bc);
+  return blines;
+}
 
-  json j;
-  j["name"] = s.name;
-  j["inputs_hash"] = s.inputs_hash;
-  j["version"] = WALLPUSH_VERSION;
-  j["runs"] = rep.runs = runs.lines() - 1;
-  j["points"] = rows.size();
-  j["seeds"] = s.seeds;
-  j["seed"] = s.seed;
-  for (const auto& [k, v] : timing.items()) j[k] = v;
-  j["boundary"] = json::array();
+/// sweep.json's boundary entries, one per line.
+json boundary_json(const SweepSpec& s, const std::vector<LineResult>& results, const std::vector<std::string>& keys) {
+  json lines = json::array();
   for (const auto& L : results) {
     json b;
     for (std::size_t a = 0; a < keys.size(); ++a)
@@ -170,9 +188,34 @@ void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const f
     b["bracket"] = {L.lo, L.hi};
     b["limit_at_lo"] = L.limit_lo;
     b["limit_at_hi"] = L.limit_hi;
-    j["boundary"].push_back(b);
+    lines.push_back(b);
   }
-  const StaticBounds base = static_bounds(point_scenario(s, cells.empty() ? rows.front().p.values : cells.front().values));
+  return lines;
+}
+
+}  // namespace
+
+/// The results of a whole sweep, from its blocks (read-only evaluation).
+void finalise(const SweepSpec& s, const std::vector<BlockStore>& stores, const fs::path& out, bool plots,
+              const json& timing, SweepReport& rep) {
+  std::vector<std::string> keys;
+  for (const auto& a : s.axes) keys.push_back(a.key);
+  const BlockResults r = read_blocks(s, stores, out, keys);
+  const std::vector<MapCell> cells = write_points(s, r.rows, keys, out);
+  std::vector<BoundaryLine> blines;
+  if (s.boundary.enabled) blines = write_boundary(s, r.results, keys, out);
+
+  json j;
+  j["name"] = s.name;
+  j["inputs_hash"] = s.inputs_hash;
+  j["version"] = WALLPUSH_VERSION;
+  j["runs"] = rep.runs = r.runs;
+  j["points"] = r.rows.size();
+  j["seeds"] = s.seeds;
+  j["seed"] = s.seed;
+  for (const auto& [k, v] : timing.items()) j[k] = v;
+  j["boundary"] = boundary_json(s, r.results, keys);
+  const StaticBounds base = static_bounds(point_scenario(s, cells.empty() ? r.rows.front().p.values : cells.front().values));
   j["static_bounds"] = {{"max_pitch_rad", base.max_pitch}, {"actuator_force_N", base.actuator_force},
                         {"mu_static", base.mu_static},
                         {"note", "eq. 10 at the first grid point's vehicle; per point in points.csv (margins)"}};

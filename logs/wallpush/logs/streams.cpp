@@ -336,49 +336,63 @@ Log read_mapped_log(const Mapping& m, const LogLimits& limits) {
   return assemble_mapped_log(m, data, limits);
 }
 
-Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const LogLimits& limits) {
-  Log log;
-  log.source = m.file;
-  // Estimated offsets: force_normal of the stream against eq. 5's T sin(theta) cos(phi) from the others.
-  for (std::size_t i = 0; i < data.size(); ++i) {
-    if (!m.streams[i].estimate_offset) continue;
-    const auto& s = m.streams[i];
-    const auto own = std::find(data[i].names.begin(), data[i].names.end(), "force_normal");
-    if (own == data[i].names.end())
-      throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
-                       "an estimated offset needs the stream to carry force_normal");
-    const auto get = [&](const char* name) -> const StreamData* {
-      for (std::size_t j = 0; j < data.size(); ++j)
-        if (j != i && !m.streams[j].estimate_offset &&
-            std::find(data[j].names.begin(), data[j].names.end(), name) != data[j].names.end())
-          return &data[j];
-      return nullptr;
-    };
-    const StreamData *st = get("thrust"), *sp = get("pitch"), *sr = get("roll");
-    if (!st || !sp || !sr)
-      throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
-                       "an estimated offset needs thrust, pitch and roll in other streams with known offsets");
-    const auto col = [](const StreamData& d, const char* name) -> const std::vector<double>& {
-      return d.values[static_cast<std::size_t>(std::find(d.names.begin(), d.names.end(), name) - d.names.begin())];
-    };
-    // Model on the thrust stream's samples.
-    std::vector<double> model(st->t.size());
-    std::size_t hp = 0, hr = 0;
-    for (std::size_t k = 0; k < st->t.size(); ++k) {
-      const double th = interpolate(sp->t, col(*sp, "pitch"), st->t[k], sp->max_gap, &hp);
-      const double ph = interpolate(sr->t, col(*sr, "roll"), st->t[k], sr->max_gap, &hr);
-      model[k] = col(*st, "thrust")[k] * std::sin(th) * std::cos(ph);
-    }
-    const double step = std::min(median_step(data[i].t), median_step(st->t));
-    if (!((st->t.back() - st->t.front()) / step <= kMaxSamples))
-      throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
-                       "the estimate would correlate " + num((st->t.back() - st->t.front()) / step) +
-                           " samples (more than " + num(kMaxSamples) + "): the streams' steps are too fine for their span");
-    const double off = estimate_clock_offset(st->t, model, data[i].t, col(data[i], "force_normal"), s.max_offset, step);
-    for (double& v : data[i].t) v += off;
-    log.warnings.push_back("clock offset of stream '" + s.name + "' estimated by cross-correlation: " + num(off) + " s");
+namespace {
+
+/// The column `name` of a stream that has it.
+const std::vector<double>& stream_column(const StreamData& d, const char* name) {
+  return d.values[static_cast<std::size_t>(std::find(d.names.begin(), d.names.end(), name) - d.names.begin())];
+}
+
+/// A stream other than stream i, with a known offset, that carries `name` (nullptr: none).
+const StreamData* known_stream(const Mapping& m, const std::vector<StreamData>& data, std::size_t i, const char* name) {
+  for (std::size_t j = 0; j < data.size(); ++j)
+    if (j != i && !m.streams[j].estimate_offset &&
+        std::find(data[j].names.begin(), data[j].names.end(), name) != data[j].names.end())
+      return &data[j];
+  return nullptr;
+}
+
+/// Shifts stream i by its clock offset, estimated by correlating its force_normal with eq. 5's
+/// T sin(theta) cos(phi) from the other streams, and says so in the log's warnings.
+void estimate_offset(const Mapping& m, std::vector<StreamData>& data, std::size_t i, Log& log) {
+  const auto& s = m.streams[i];
+  const auto own = std::find(data[i].names.begin(), data[i].names.end(), "force_normal");
+  if (own == data[i].names.end())
+    throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
+                     "an estimated offset needs the stream to carry force_normal");
+  const StreamData *st = known_stream(m, data, i, "thrust"), *sp = known_stream(m, data, i, "pitch"),
+                   *sr = known_stream(m, data, i, "roll");
+  if (!st || !sp || !sr)
+    throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
+                     "an estimated offset needs thrust, pitch and roll in other streams with known offsets");
+  // Model on the thrust stream's samples.
+  std::vector<double> model(st->t.size());
+  std::size_t hp = 0, hr = 0;
+  for (std::size_t k = 0; k < st->t.size(); ++k) {
+    const double th = interpolate(sp->t, stream_column(*sp, "pitch"), st->t[k], sp->max_gap, &hp);
+    const double ph = interpolate(sr->t, stream_column(*sr, "roll"), st->t[k], sr->max_gap, &hr);
+    model[k] = stream_column(*st, "thrust")[k] * std::sin(th) * std::cos(ph);
   }
-  // Common time base over the overlap.
+  const double step = std::min(median_step(data[i].t), median_step(st->t));
+  if (!((st->t.back() - st->t.front()) / step <= kMaxSamples))
+    throw InputError(m.file, s.line, "streams." + s.name + ".clock_offset",
+                     "the estimate would correlate " + num((st->t.back() - st->t.front()) / step) +
+                         " samples (more than " + num(kMaxSamples) + "): the streams' steps are too fine for their span");
+  const double off =
+      estimate_clock_offset(st->t, model, data[i].t, stream_column(data[i], "force_normal"), s.max_offset, step);
+  for (double& v : data[i].t) v += off;
+  log.warnings.push_back("clock offset of stream '" + s.name + "' estimated by cross-correlation: " + num(off) + " s");
+}
+
+/// The common time base: n samples from t0 at step h over the streams' overlap.
+struct TimeBase {
+  double t0 = 0, h = 0;
+  std::size_t n = 0;
+};
+
+/// The common time base over the streams' overlap, at the mapping's rate or the fastest
+/// stream's step; refused when it would not fit the memory budget or an integer count.
+TimeBase common_time_base(const Mapping& m, const std::vector<StreamData>& data, const LogLimits& limits) {
   double t0 = -kInf, t1 = kInf, fastest = kInf;
   for (const auto& d : data) {
     t0 = std::max(t0, d.t.front());
@@ -401,12 +415,18 @@ Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const L
     throw InputError(m.file, 0, m.rate > 0 ? "rate" : "streams",
                      "the common time base would have " + num(samples) + " samples (more than " + num(kMaxSamples) +
                          "): give a lower rate");
-  const auto n = static_cast<std::size_t>(samples);
-  // Columns: each canonical name from the first stream that has it.
-  struct Source {
-    const StreamData* d;
-    std::size_t col;
-  };
+  return {t0, h, static_cast<std::size_t>(samples)};
+}
+
+/// Where a column of the log comes from: a stream and its column.
+struct Source {
+  const StreamData* d;
+  std::size_t col;
+};
+
+/// The log's columns, each canonical name from the first stream that has it, with the
+/// streams' warnings and ignored columns; refuses a log without a required column.
+std::vector<Source> log_columns(const Mapping& m, const std::vector<StreamData>& data, Log& log) {
   std::vector<Source> sources;
   for (const auto& d : data) {
     for (std::size_t c = 0; c < d.names.size(); ++c) {
@@ -422,12 +442,17 @@ Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const L
     for (const auto& r : required_columns())
       if (!log.find(r)) throw InputError(m.file, 0, "streams", "no stream maps the required column '" + r + "'");
   }
+  return sources;
+}
+
+/// The columns on the time base: the samples at which every column is finite.
+void resample(const std::vector<Source>& sources, const TimeBase& base, Log& log) {
   std::vector<std::size_t> hints(sources.size(), 0);
   std::vector<double> row(sources.size());
-  for (auto& v : log.values) v.reserve(n);
-  log.t.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double x = t0 + static_cast<double>(k) * h;
+  for (auto& v : log.values) v.reserve(base.n);
+  log.t.reserve(base.n);
+  for (std::size_t k = 0; k < base.n; ++k) {
+    const double x = base.t0 + static_cast<double>(k) * base.h;
     bool ok = true;
     for (std::size_t c = 0; c < sources.size() && ok; ++c) {
       row[c] = interpolate(sources[c].d->t, sources[c].d->values[sources[c].col], x, sources[c].d->max_gap, &hints[c],
@@ -438,9 +463,12 @@ Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const L
     log.t.push_back(x);
     for (std::size_t c = 0; c < sources.size(); ++c) log.values[c].push_back(row[c]);
   }
+}
+
+/// The log's gap-free segments (none: refused). Many segments: logging dropouts and timing
+/// jitter both split the log; the warning says which max_gap would split it at the dropouts only.
+void split_segments(const Mapping& m, const std::vector<StreamData>& data, double h, Log& log) {
   log.segments = split_at_gaps(log.t, 1.5 * h, min_segment_samples(m.min_segment, h), &log.warnings);
-  // Many segments: logging dropouts and timing jitter both split the log; say which max_gap
-  // would split it at the dropouts only.
   const std::string hint =
       log.segments.empty() || log.segments.size() > kSegmentsBeforeHint ? max_gap_hint(data) : "";
   if (log.segments.empty())
@@ -448,6 +476,19 @@ Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const L
                      "no gap-free segment of at least " + num(m.min_segment) + " s" + hint);
   if (!hint.empty())
     log.warnings.push_back("the log splits into " + std::to_string(log.segments.size()) + " segments" + hint);
+}
+
+}  // namespace
+
+Log assemble_mapped_log(const Mapping& m, std::vector<StreamData>& data, const LogLimits& limits) {
+  Log log;
+  log.source = m.file;
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (m.streams[i].estimate_offset) estimate_offset(m, data, i, log);
+  const TimeBase base = common_time_base(m, data, limits);
+  const std::vector<Source> sources = log_columns(m, data, log);
+  resample(sources, base, log);
+  split_segments(m, data, base.h, log);
   return log;
 }
 

@@ -16,9 +16,12 @@ struct RunOptions : commands::RunRequest {
 };
 
 int do_run(const RunOptions& o) {
-  const Scenario s = commands::load_run_scenario(o);
-  for (const auto& w : s.warnings) std::cerr << "wallpush: warning: " << w << "\n";
-  const commands::RunOutcome out = commands::run_command(s, o);
+  commands::RunHooks hooks;
+  hooks.on_loaded = [](const Scenario& s) {
+    for (const auto& w : s.warnings) std::cerr << "wallpush: warning: " << w << "\n";
+  };
+  const commands::RunOutcome out = commands::run_command(o, hooks);
+  const Scenario& s = out.scenario;
   for (const auto& w : out.warnings) std::cerr << "wallpush: warning: " << w << "\n";
   if (!o.quiet) {
     const RunSummary& r = out.summary;

@@ -71,20 +71,16 @@ void print_report(const std::string& what, const study::SweepReport& r, const st
 }
 
 int do_sweep(const SweepCli& o) {
-  commands::check_options<commands::SweepRequest>(o, commands::sweep_options());  // before the file is read
-  const study::SweepSpec spec = study::load_sweep(o.sweep);
-  const auto r = commands::sweep_command(o, spec, progress_printer(o.quiet));
-  if (!o.quiet) {
-    const study::SweepOptions opt = commands::sweep_study_options(o, spec);
-    print_report(spec.name + (opt.shards > 1 ? " shard " + std::to_string(opt.shard) + "/" + std::to_string(opt.shards) : ""),
-                 r, opt.out.string());
-  }
+  const auto r = commands::sweep_command(o, progress_printer(o.quiet));
+  if (!o.quiet)
+    print_report(r.name + (r.shards > 1 ? " shard " + std::to_string(r.shard) + "/" + std::to_string(r.shards) : ""), r,
+                 r.out.string());
   return 0;
 }
 
 int do_merge(const MergeCli& o) {
   const auto r = commands::merge_command(o);
-  if (!o.quiet) print_report("merge", r, o.out);
+  if (!o.quiet) print_report("merge", r, r.out.string());
   return 0;
 }
 

@@ -56,22 +56,6 @@ struct ColumnSink : SampleSink {
   }
 };
 
-/// The time series' rows of a run (0 without one); refuses, before the run, one whose columns
-/// would take more than the memory budget (half the usable memory, limits.hpp) at 8 B a number.
-std::size_t checked_rows(const Scenario& s) {
-  const TimeSeriesSize size = time_series_size(s);
-  const double need = size.rows * size.columns * sizeof(double);
-  if (const std::uint64_t budget = default_memory_budget(); need > static_cast<double>(budget))
-    throw InputError(s.file, 0, "output.rate",
-                     "the time series would take about " + bytes_text(need) + " of memory (" + count_text(size.rows) +
-                         " rows at output.rate " + format_number(s.output.rate) + " Hz over duration " +
-                         format_number(s.duration) + " s, " + count_text(size.columns) + " columns of 8 B), more than " +
-                         bytes_text(static_cast<double>(budget)) + " (half of this machine's " +
-                         bytes_text(static_cast<double>(usable_memory_bytes())) +
-                         " of memory): lower output_rate (0 keeps no time series) or shorten the run");
-  return static_cast<std::size_t>(size.rows);
-}
-
 /// Re-raises a Python controller's exception that ended the run, with its traceback, the run's
 /// summary as `wallpush_summary` and a note saying when the run ended.
 [[noreturn]] void raise_controller_failure(std::shared_ptr<py::error_already_set> e, const RunSummary& r,
@@ -92,7 +76,7 @@ py::tuple run_py(py::handle scenario, const std::vector<std::string>& sets, Cont
   apply_options(req, commands::run_options(), options, "wallpush.run");
   const Scenario s = parse_source(read_source(scenario, sets));
   ColumnSink sink;
-  sink.expected_rows = checked_rows(s);
+  sink.expected_rows = commands::rows_in_memory(s);
   auto* py_controller = dynamic_cast<PyController*>(controller);
   commands::RunHooks hooks;
   hooks.controller = controller;

@@ -183,6 +183,38 @@ TEST(RunCommand, WithoutAFolderTheCallersSinkGetsEveryRow) {
   EXPECT_EQ(static_cast<double>(sink.columns_seen), time_series_size(o.scenario).columns);
 }
 
+TEST(RunCommand, TheOneCallLoadsTheScenarioOnceBeforeTheRun) {
+  struct Count : SampleSink {
+    std::size_t rows = 0;
+    void columns(const std::vector<std::string>&) override {}
+    void row(std::span<const double>) override { ++rows; }
+  } sink;
+  RunRequest r;
+  r.scenario = test::scenario("report-step-response");
+  r.sets = {"duration=0.3", "output.rate=100"};
+  r.seed = 7;
+  RunHooks hooks;
+  hooks.sink = &sink;
+  hooks.write_folder = false;
+  int loaded = 0;
+  std::size_t rows_then = 99;
+  hooks.on_loaded = [&](const Scenario& s) {
+    ++loaded;
+    rows_then = sink.rows;
+    EXPECT_EQ(s.seed, 7u);
+    EXPECT_DOUBLE_EQ(s.duration, 0.3);
+  };
+  const RunOutcome o = run_command(r, hooks);
+  EXPECT_EQ(loaded, 1);
+  EXPECT_EQ(rows_then, 0u);  // before the first row
+  EXPECT_EQ(sink.rows, 31u);
+  EXPECT_EQ(o.scenario.seed, 7u);
+  r.seed = -2;  // refused before the scenario is read
+  loaded = 0;
+  EXPECT_THROW(run_command(r, hooks), InputError);
+  EXPECT_EQ(loaded, 0);
+}
+
 TEST(DesignCommand, ReportMatricesGiveEq24AndRefuseAnotherModel) {
   const double eq24[2][4] = {{0.9888, 0.5503, 2.9306, 0.4204}, {0.0667, 0.0275, 0.0870, 0.0076}};
   DesignRequest r;

@@ -31,11 +31,9 @@ const Schema<fit::FitRequest>& fit_options() {
                "log's period: use it for logs of the simulator at its default integrator: euler); fit.json records it"},
       {.name = "slip-threshold", .field = &FitRequest::slip_threshold,
        .help = "Slip speed above which the end-effector slides, m/s"},
-      {.name = "max-memory", .field = &FitRequest::max_memory,
-       .help = "Memory budget of the fit, SIZE in bytes or e.g. 8G: a log whose fit would need more (estimated "
-               "before reading, about 640 bytes a sample) is refused",
-       .bytes = true, .default_text = "half of the machine's memory"},
-      {.name = "plots", .field = &FitRequest::plots, .help = "Do not draw PNG plots", .negated = true},
+      max_memory_option(&FitRequest::max_memory,
+                        "a log whose fit would need more (estimated before reading, about 640 bytes a sample) is refused"),
+      plots_option(&FitRequest::plots, "PNG plots"),
   };
   return s;
 }

@@ -48,6 +48,19 @@ struct Option {
 template <class R>
 using Schema = std::vector<Option<R>>;
 
+/// The options several commands share, written once: `--no-plots` (what is not drawn: "PNG
+/// plots", "the PNG maps") and `--max-memory` (what is refused beyond the budget, with its
+/// per-item estimate), the budget's default half of the machine's memory (limits.hpp).
+template <class R>
+Option<R> plots_option(bool R::*field, const std::string& drawn) {
+  return {.name = "plots", .field = field, .help = "Do not draw " + drawn, .negated = true};
+}
+template <class R>
+Option<R> max_memory_option(std::uint64_t R::*field, const std::string& refused) {
+  return {.name = "max-memory", .field = field, .help = "Memory budget, SIZE in bytes or e.g. 8G: " + refused,
+          .bytes = true, .default_text = "half of the machine's memory"};
+}
+
 /// The option's name as the program spells it: "--name" ("--no-name" for a negated flag).
 template <class R>
 std::string cli_name(const Option<R>& o) {

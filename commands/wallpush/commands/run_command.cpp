@@ -33,7 +33,7 @@ const Schema<RunRequest>& run_options() {
        .help = "Refuse a run whose timeseries.csv would be larger than SIZE (bytes, or e.g. 500M, 2G), estimated "
                "before the run at about 18 bytes a number",
        .bytes = true, .default_text = "the free space of the output folder's file system"},
-      {.name = "plots", .field = &RunRequest::plots, .help = "Do not draw PNG plots", .negated = true},
+      plots_option(&RunRequest::plots, "PNG plots"),
   };
   return s;
 }
@@ -44,6 +44,14 @@ namespace {
 /// measured 13.9 to 17.4 B on the shipped scenarios (noisy runs are the longest).
 constexpr double kBytesPerCell = 18;
 
+/// "about X (R rows at output.rate F Hz over duration D s, C columns of B B)": the size of the
+/// time series of `s` at `bytes_each` bytes a number, for the refusals below.
+std::string time_series_words(const Scenario& s, const TimeSeriesSize& size, double bytes_each) {
+  return "about " + bytes_text(size.rows * size.columns * bytes_each) + " (" + count_text(size.rows) +
+         " rows at output.rate " + format_number(s.output.rate) + " Hz over duration " + format_number(s.duration) +
+         " s, " + count_text(size.columns) + " columns of " + format_number(bytes_each) + " B)";
+}
+
 /// Refuses, before the run, a time series that would not fit: rows x columns x kBytesPerCell
 /// against the free space of the output folder's file system (or --max-output).
 void check_output_space(const Scenario& s, const std::filesystem::path& dir, std::uint64_t max_output) {
@@ -53,14 +61,12 @@ void check_output_space(const Scenario& s, const std::filesystem::path& dir, std
   std::error_code ec;
   const std::uint64_t free = max_output > 0 ? max_output : std::filesystem::space(dir, ec).available;
   if (ec || need <= static_cast<double>(free)) return;
-  std::ostringstream why;
-  why << "timeseries.csv would take about " << bytes_text(need) << " (" << size.rows << " rows at output.rate "
-      << s.output.rate << " Hz over duration " << s.duration << " s, " << size.columns << " columns of about "
-      << kBytesPerCell << " B), more than "
-      << (max_output > 0 ? "--max-output " + bytes_text(max_output)
-                         : "the " + bytes_text(free) + " free on the file system of '" + dir.parent_path().string() + "'")
-      << ": lower output.rate (0 writes no time series), shorten the run or write elsewhere (-o)";
-  throw InputError(s.file, 0, "output.rate", why.str());
+  throw InputError(s.file, 0, "output.rate",
+                   "timeseries.csv would take " + time_series_words(s, size, kBytesPerCell) + ", more than " +
+                       (max_output > 0 ? "--max-output " + bytes_text(static_cast<double>(max_output))
+                                       : "the " + bytes_text(static_cast<double>(free)) + " free on the file system of '" +
+                                             dir.parent_path().string() + "'") +
+                       ": lower output.rate (0 writes no time series), shorten the run or write elsewhere (-o)");
 }
 
 /// Passes the rows on to the time series, the plots' envelope and the caller's sink, keeping
@@ -83,14 +89,14 @@ struct Tee : SampleSink {
 }  // namespace
 
 Scenario load_run_scenario(const RunRequest& r) {
-  check_options(r, run_options());
   std::vector<std::string> sets = r.sets;
   if (r.seed >= 0) sets.push_back("seed=" + std::to_string(r.seed));
   return load_scenario(r.scenario, sets);
 }
 
-RunOutcome run_command(const Scenario& scenario, const RunRequest& r, const RunHooks& hooks) {
-  check_options(r, run_options());
+namespace {
+/// Runs `scenario` with the options of `r`, already checked (run_command).
+RunOutcome run_checked(const Scenario& scenario, const RunRequest& r, const RunHooks& hooks) {
   RunOutcome o;
   o.scenario = scenario;
   Scenario& s = o.scenario;
@@ -141,6 +147,30 @@ RunOutcome run_command(const Scenario& scenario, const RunRequest& r, const RunH
   return o;
 }
 
-RunOutcome run_command(const RunRequest& r) { return run_command(load_run_scenario(r), r); }
+}  // namespace
+
+std::size_t rows_in_memory(const Scenario& s) {
+  const TimeSeriesSize size = time_series_size(s);
+  const double need = size.rows * size.columns * sizeof(double);
+  if (const std::uint64_t budget = default_memory_budget(); need > static_cast<double>(budget))
+    throw InputError(s.file, 0, "output.rate",
+                     "the time series would take " + time_series_words(s, size, sizeof(double)) +
+                         " of memory, more than " + bytes_text(static_cast<double>(budget)) + " (half of this machine's " +
+                         bytes_text(static_cast<double>(usable_memory_bytes())) +
+                         " of memory): lower output.rate (0 keeps no time series) or shorten the run");
+  return static_cast<std::size_t>(size.rows);
+}
+
+RunOutcome run_command(const Scenario& scenario, const RunRequest& r, const RunHooks& hooks) {
+  check_options(r, run_options());
+  return run_checked(scenario, r, hooks);
+}
+
+RunOutcome run_command(const RunRequest& r, const RunHooks& hooks) {
+  check_options(r, run_options());  // before the scenario is read
+  const Scenario s = load_run_scenario(r);
+  if (hooks.on_loaded) hooks.on_loaded(s);
+  return run_checked(s, r, hooks);
+}
 
 }  // namespace wallpush::commands

@@ -44,6 +44,9 @@ struct RunHooks {
   /// Called after the run (an interrupted one too), before anything is published: an exception
   /// from it leaves nothing behind.
   std::function<void(const RunOutcome&)> before_publish;
+  /// Called by run_command(r, hooks) with the scenario it loaded, before the run (the program
+  /// prints its warnings there).
+  std::function<void(const Scenario&)> on_loaded;
 };
 
 /// What a run did.
@@ -55,7 +58,8 @@ struct RunOutcome {
   std::vector<std::string> warnings;  ///< the plots' warnings (the scenario's: scenario.warnings)
 };
 
-/// The scenario of `r`: its file with the --set overrides and --seed applied, validated.
+/// The scenario of `r`: its file with the --set overrides and --seed applied, validated (the
+/// request's other options are run_command's to check).
 Scenario load_run_scenario(const RunRequest& r);
 
 /// Runs `s` with the options of `r` (its `scenario`, `sets` and `seed` already applied): checks
@@ -65,7 +69,12 @@ Scenario load_run_scenario(const RunRequest& r);
 /// An interrupted run throws Interrupted, leaving nothing behind.
 RunOutcome run_command(const Scenario& s, const RunRequest& r, const RunHooks& hooks = {});
 
-/// load_run_scenario, then run_command: `wallpush run` itself.
-RunOutcome run_command(const RunRequest& r);
+/// The rows of the time series of `s` a caller keeps in memory (the Python package's columns);
+/// refuses (InputError, key output.rate), before the run, one whose numbers would take more than
+/// the memory budget (half the usable memory, limits.hpp) at 8 B each.
+std::size_t rows_in_memory(const Scenario& s);
+
+/// Checks the options, loads the scenario (load_run_scenario) and runs it: `wallpush run` itself.
+RunOutcome run_command(const RunRequest& r, const RunHooks& hooks = {});
 
 }  // namespace wallpush::commands

@@ -9,11 +9,10 @@
 namespace wallpush::commands {
 
 namespace {
-/// "--max-memory", the same for both commands.
-constexpr const char* kMaxMemoryHelp =
-    "Memory budget, SIZE in bytes or e.g. 8G: a sweep whose runs would need more (about 400 bytes a run and 2000 a "
-    "point, counted before anything runs) is refused";
-constexpr const char* kMaxMemoryDefault = "half of the machine's memory";
+/// What --max-memory refuses, the same for both commands.
+constexpr const char* kMaxMemoryRefuses =
+    "a sweep whose runs would need more (about 400 bytes a run and 2000 a point, counted before anything runs) is "
+    "refused";
 }  // namespace
 
 const Schema<SweepRequest>& sweep_options() {
@@ -29,11 +28,10 @@ const Schema<SweepRequest>& sweep_options() {
       {.name = "resume", .field = &SweepRequest::resume,
        .help = "Keep the finished blocks already in DIR and run only the rest (after an interrupt, a kill or a write "
                "failure)"},
-      {.name = "max-memory", .field = &SweepRequest::max_memory, .help = kMaxMemoryHelp, .bytes = true,
-       .default_text = kMaxMemoryDefault},
+      max_memory_option(&SweepRequest::max_memory, kMaxMemoryRefuses),
       {.name = "lockstep", .field = &SweepRequest::lockstep,
        .help = "Run every repeat through the scalar loop (no SoA kernel; the same files, byte for byte)", .negated = true},
-      {.name = "plots", .field = &SweepRequest::plots, .help = "Do not draw the PNG maps", .negated = true},
+      plots_option(&SweepRequest::plots, "the PNG maps"),
   };
   return s;
 }
@@ -44,15 +42,13 @@ const Schema<MergeRequest>& merge_options() {
        .positional = true, .required = true},
       {.name = "out", .field = &MergeRequest::out, .help = "Output folder for the merged results", .short_name = "o",
        .required = true},
-      {.name = "max-memory", .field = &MergeRequest::max_memory, .help = kMaxMemoryHelp, .bytes = true,
-       .default_text = kMaxMemoryDefault},
-      {.name = "plots", .field = &MergeRequest::plots, .help = "Do not draw the PNG maps", .negated = true},
+      max_memory_option(&MergeRequest::max_memory, kMaxMemoryRefuses),
+      plots_option(&MergeRequest::plots, "the PNG maps"),
   };
   return s;
 }
 
 study::SweepOptions sweep_study_options(const SweepRequest& r, const study::SweepSpec& spec) {
-  check_options(r, sweep_options());
   study::SweepOptions opt;
   if (!r.shard.empty()) std::tie(opt.shard, opt.shards) = study::parse_shard(r.shard);
   opt.out = r.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(r.out);
@@ -64,15 +60,23 @@ study::SweepOptions sweep_study_options(const SweepRequest& r, const study::Swee
   return opt;
 }
 
-study::SweepReport sweep_command(const SweepRequest& r, const study::SweepSpec& spec, study::ProgressFunction progress) {
+namespace {
+/// Runs `spec` with the options of `r`, already checked.
+study::SweepReport run_checked(const SweepRequest& r, const study::SweepSpec& spec, study::ProgressFunction progress) {
   study::SweepOptions opt = sweep_study_options(r, spec);
   opt.progress = std::move(progress);
   return study::run_sweep(spec, study::registered_plants_run(), opt);
 }
+}  // namespace
+
+study::SweepReport sweep_command(const SweepRequest& r, const study::SweepSpec& spec, study::ProgressFunction progress) {
+  check_options(r, sweep_options());
+  return run_checked(r, spec, std::move(progress));
+}
 
 study::SweepReport sweep_command(const SweepRequest& r, study::ProgressFunction progress) {
-  check_options(r, sweep_options());
-  return sweep_command(r, study::load_sweep(r.sweep), std::move(progress));
+  check_options(r, sweep_options());  // before the file is read
+  return run_checked(r, study::load_sweep(r.sweep), std::move(progress));
 }
 
 study::SweepReport merge_command(const MergeRequest& r) {

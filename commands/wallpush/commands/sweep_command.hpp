@@ -37,14 +37,16 @@ struct MergeRequest {
 const Schema<SweepRequest>& sweep_options();
 const Schema<MergeRequest>& merge_options();
 
-/// The study options of `r` (shard parsed, memory limits, output folder for `spec`).
+/// The study options of a request check_options accepted (shard parsed, memory limits, output
+/// folder for `spec`).
 study::SweepOptions sweep_study_options(const SweepRequest& r, const study::SweepSpec& spec);
 
 /// Runs the sweep `spec` (study::run_sweep on the registered plants) with the options of `r`
 /// (its `sweep` file is not read: the caller's spec, e.g. Python's dict, is run), reporting
 /// progress to `progress` (may be empty).
 study::SweepReport sweep_command(const SweepRequest& r, const study::SweepSpec& spec, study::ProgressFunction progress = {});
-/// Loads r.sweep and runs it: `wallpush sweep` itself.
+/// Checks the options, loads r.sweep and runs it: `wallpush sweep` itself (the report names the
+/// sweep, its folder and shard).
 study::SweepReport sweep_command(const SweepRequest& r, study::ProgressFunction progress = {});
 
 /// Merges the parts of `r` into r.out (study::merge_parts): `wallpush merge` itself.

@@ -145,7 +145,7 @@ struct FrictionSignals {
   const std::vector<double>* vz = nullptr;  ///< its vertical component (the plane)
   const std::vector<double>* fv = nullptr;  ///< F_vert, N (the plane)
   bool plane = false;                       ///< in-plane components (spring3d), else planar
-  std::vector<double> speed, ratio, rmed;   ///< s_k (m/s), rho_k and its median
+  std::vector<double> speed{}, ratio{}, rmed{};  ///< s_k (m/s), rho_k and its median
 
   /// The vertical components, zero in a planar log: the slip velocity's (F2) and the force's (F1).
   double vert(std::size_t k) const { return plane ? (*vz)[k] : 0.0; }

@@ -70,6 +70,8 @@ SweepReport merge_parts(const std::vector<fs::path>& parts, const fs::path& out,
   for (auto& st : stores) st.n_axes = spec.axes.size(), st.seeds = spec.seeds;
   rep.wall_time_s = wall;
   rep.jobs = jobs;
+  rep.name = spec.name;
+  rep.out = out;
   json timing = detail::timing_json(rep, n);
   timing["merged_from"] = parts.size();
   check_sweep_size(spec, limits);

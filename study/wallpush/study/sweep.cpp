@@ -223,7 +223,7 @@ struct PointEvaluator {
   const SweepSpec& spec;
   const RunFunction& run;
   const SweepOptions& opt;
-  const BlockStore store;
+  const BlockStore& store;
   std::atomic<std::uint64_t> done{0}, simulated{0};
   std::atomic<std::int64_t> steps{0};
 
@@ -250,9 +250,9 @@ struct PointEvaluator {
 
 /// Runs the shard's units on `jobs` threads (PointEvaluator), reporting progress every 0.5 s;
 /// rethrows the first worker's exception (an interrupt as Interrupted saying what was kept).
-WorkCounts run_units(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt, const ShardWork& w, int jobs,
-                     std::chrono::steady_clock::time_point t0) {
-  PointEvaluator evaluate{spec, run, opt, BlockStore{opt.out, spec.axes.size(), spec.seeds}};
+WorkCounts run_units(const SweepSpec& spec, const RunFunction& run, const SweepOptions& opt, const BlockStore& store,
+                     const ShardWork& w, int jobs, std::chrono::steady_clock::time_point t0) {
+  PointEvaluator evaluate{spec, run, opt, store};
   std::atomic<std::size_t> next{0};
   std::mutex mu;
   std::condition_variable cv;
@@ -319,9 +319,8 @@ WorkCounts run_units(const SweepSpec& spec, const RunFunction& run, const SweepO
 /// The results of an unsharded sweep from its blocks (runs.csv, points.csv, boundary.csv,
 /// sweep.json, the maps); on any failure the files written so far go and the blocks and
 /// part.json stay (complete: false), so `--resume` finishes it without running anything again.
-void write_results(const SweepSpec& spec, const SweepOptions& opt, SweepReport& rep) {
+void write_results(const SweepSpec& spec, const SweepOptions& opt, const BlockStore& store, SweepReport& rep) {
   const fs::path dir = opt.out;
-  const BlockStore store{dir, spec.axes.size(), spec.seeds};
   std::error_code ec;
   json timing = timing_json(rep, opt.shards);
   timing["lockstep"] = opt.lockstep;
@@ -348,15 +347,20 @@ SweepReport run_sweep(const SweepSpec& spec, const RunFunction& run, const Sweep
   json pj = prepare_folder(spec, opt);
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const ShardWork work = shard_work(spec, opt);
-  const WorkCounts counts = run_units(spec, run, opt, work, jobs, t0);
+  const BlockStore store{opt.out, spec.axes.size(), spec.seeds};
+  const WorkCounts counts = run_units(spec, run, opt, store, work, jobs, t0);
   SweepReport rep;
+  rep.name = spec.name;
+  rep.out = opt.out;
+  rep.shard = opt.shard;
+  rep.shards = opt.shards;
   rep.runs = counts.done;
   rep.runs_run = counts.simulated;
   rep.steps = counts.steps;
   rep.jobs = jobs;
   rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opt.shards == 1) {
-    write_results(spec, opt, rep);
+    write_results(spec, opt, store, rep);
   } else {
     pj["complete"] = true;
     pj["runs"] = rep.runs;

@@ -78,6 +78,9 @@ std::pair<int, int> parse_shard(const std::string& text);
 
 /// What a sweep or merge did.
 struct SweepReport {
+  std::string name;              ///< the sweep's name
+  std::filesystem::path out;     ///< the folder written
+  int shard = 0, shards = 1;     ///< the part run (merge: 0 of 1)
   std::uint64_t runs = 0;        ///< rows of runs.csv (or of this shard)
   std::uint64_t runs_run = 0;    ///< runs simulated in this invocation (the rest read back)
   std::int64_t steps = 0;        ///< plant steps of the runs simulated here

@@ -9,6 +9,7 @@
 
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
+#include "measured.hpp"
 #include "wallpush/fit/gmm.hpp"
 
 namespace wallpush::fit {
@@ -123,7 +124,8 @@ TEST(FitCli, TheDefaultDiscretisationIsZohAndFitJsonRecordsIt) {
   EXPECT_EQ(je["discretisation"], "euler");
   const double roll = jd["parameters"]["inertia_roll"]["value"].get<double>() /
                           je["parameters"]["inertia_roll"]["value"].get<double>() - 1;
-  std::printf("20 s Euler log: roll inertia zoh / euler - 1 = %+.3f %%\n", 100 * roll);
+  wallpush::test::record_measured("roll inertia zoh / euler", "20 s Euler log: roll inertia zoh / euler - 1 = %+.3f %%",
+                                  100 * roll);
   EXPECT_LT(roll, -0.005);
   EXPECT_GT(roll, -0.025);
 }

@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
 
+#include "measured.hpp"
 #include "wallpush/lqr.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -237,11 +237,12 @@ TEST(Lqr, RandomSystems) {
     worst = std::max(worst, r.residual);
     ++tested;
   }
-  std::printf("[   info   ] random systems: %d solved, %d skipped, %d open-loop unstable; "
-              "absolute residual < 1e-9 required for %d: worst %.3g; worst reported residual %.3g; "
-              "worst backward error %.3g\n",
-              tested, skipped, unstable_plants, held_to_1e9, worst_well_scaled, worst,
-              worst_backward);
+  wallpush::test::record_measured("random systems",
+                                  "random systems: %d solved, %d skipped, %d open-loop unstable; "
+                                  "absolute residual < 1e-9 required for %d: worst %.3g; worst reported residual %.3g; "
+                                  "worst backward error %.3g",
+                                  tested, skipped, unstable_plants, held_to_1e9, worst_well_scaled, worst,
+                                  worst_backward);
   EXPECT_GE(tested, 190);
   EXPECT_GE(held_to_1e9, 150);
   EXPECT_GE(unstable_plants, 50);

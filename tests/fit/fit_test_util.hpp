@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "measured.hpp"
 #include "wallpush/error.hpp"
 
 namespace wallpush::logs {}     // the fit's and the logs' tests use both
@@ -132,8 +133,10 @@ void expect_recovered(const char* label, const InertiaFitResult& r, const Scenar
                       double tolerance) {
   for (int i : which) {
     const double rel = at(r, i).value / truth(s, i) - 1;
-    std::printf("%s %-22s truth %.5f fit %.5f (%+.2f %%, %.2f std)\n", label, std::string(param_name(i)).c_str(),
-                truth(s, i), at(r, i).value, 100 * rel, (at(r, i).value - truth(s, i)) / at(r, i).std);
+    wallpush::test::record_measured(std::string(label) + " " + std::string(param_name(i)),
+                                    "%s %s truth %.5f fit %.5f (%+.2f %%, %.2f std)", label,
+                                    std::string(param_name(i)).c_str(), truth(s, i), at(r, i).value, 100 * rel,
+                                    (at(r, i).value - truth(s, i)) / at(r, i).std);
     EXPECT_LT(std::abs(rel), tolerance) << param_name(i);
     EXPECT_TRUE(at(r, i).identifiable) << at(r, i).note;
   }

@@ -27,10 +27,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "fit_test_util.hpp"
+#include "measured.hpp"
 #include "stick_slip_log.hpp"
 #include "wallpush/fit/friction_fit.hpp"
 #include "wallpush/fit/inertia_fit.hpp"
@@ -94,11 +94,12 @@ TEST(CalibrationPlan, TheStatedPowerIsTheBinomialTail) {
 ///    weight S^-1 from 120 blocks of 32 moments is noisy and moves the estimate, which the usual
 ///    covariance ignores; the jackknife variance is biased upwards (Efron and Stein 1981), so
 ///    these intervals are conservative.
-/// Each experiment prints its coverage and errors; fit/README.md lists them.
-/// Prints and checks one parameter's coverage (95 %).
+/// Each experiment records its coverage and errors (record_measured: the test's JUnit XML,
+/// docs/testing.md); docs/validation.md and fit/README.md list them.
+/// Records and checks one parameter's coverage (95 %).
 void expect_calibrated(const std::string& what, int hits) {
-  std::printf("calibration %-40s %3d / %d intervals contain the truth (%.1f %%)\n", what.c_str(), hits, kSeeds,
-              100.0 * hits / kSeeds);
+  wallpush::test::record_measured("coverage " + what, "calibration %s %3d / %d intervals contain the truth (%.1f %%)",
+                                  what.c_str(), hits, kSeeds, 100.0 * hits / kSeeds);
   EXPECT_GE(hits, kHits) << what;
 }
 
@@ -117,10 +118,11 @@ struct ErrorTally {
     sum += e, sum2 += e * e, std_sum += std / truth, ++n;
   }
   /// "mean error -0.73 % = -0.15 sd; sd 4.77 % = 1.04 x the mean reported std 4.59 %".
-  void print() const {
+  void record(const std::string& key) const {
     const double mean = sum / n, sd = std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))), rstd = std_sum / n;
-    std::printf("  mean error %+.2f %% = %+.2f sd; sd %.2f %% = %.2f x the mean reported std %.2f %%\n", 100 * mean,
-                mean / sd, 100 * sd, sd / rstd, 100 * rstd);
+    wallpush::test::record_measured(key,
+                                    "mean error %+.2f %% = %+.2f sd; sd %.2f %% = %.2f x the mean reported std %.2f %%",
+                                    100 * mean, mean / sd, 100 * sd, sd / rstd, 100 * rstd);
   }
 };
 
@@ -145,7 +147,7 @@ void report_model_calibration(const std::string& scenario, const std::string& pl
   for (std::size_t k = 0; k < 4; ++k) {
     const std::string what = plant + " " + std::string(param_name(kInertiaParams[k]));
     expect_calibrated(what, hits[k]);
-    errors[k].print();
+    errors[k].record("errors " + what);
   }
 }
 
@@ -166,10 +168,12 @@ struct FrictionTally {
     hits_s += f.mu_static.lo <= mu_s && mu_s <= f.mu_static.hi;
     hits_k += f.mu_kinetic.lo <= mu_k && mu_k <= f.mu_kinetic.hi;
   }
-  /// Prints the figures and checks the worst errors against the tolerances and the coverage.
+  /// Records the figures and checks the worst errors against the tolerances and the coverage.
   void check(const std::string& what, double tolerance_s, double tolerance_k) const {
-    std::printf("%s friction over %d seeds: mu_static worst error %.4f (mean %+.4f), mu_kinetic %.4f (mean %+.4f)\n",
-                what.c_str(), kSeeds, worst_s, mean_s, worst_k, mean_k);
+    wallpush::test::record_measured(
+        "friction " + what,
+        "%s friction over %d seeds: mu_static worst error %.4f (mean %+.4f), mu_kinetic %.4f (mean %+.4f)",
+        what.c_str(), kSeeds, worst_s, mean_s, worst_k, mean_k);
     EXPECT_LE(worst_s, tolerance_s) << what;
     EXPECT_LE(worst_k, tolerance_k) << what;
     expect_calibrated(what + " mu_static", hits_s);
@@ -241,17 +245,21 @@ TEST(Calibration, MultibodyPlantExactModelAndTheReportsModelsBias) {
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string what = "multibody " + std::string(param_name(kBody[k]));
     expect_calibrated(what, hits[k]);
-    mb_errors[k].print();
+    mb_errors[k].record("errors " + what);
   }
-  std::printf("J test at 1 %%: exact model rejected on %d / %d of its own logs (smallest p %.2g), report's model on %d / %d "
-              "(largest p %.2g)\n", mb_rejected, kSeeds, smallest_mb_p, report_rejected, kSeeds, largest_report_p);
+  wallpush::test::record_measured(
+      "J test",
+      "J test at 1 %%: exact model rejected on %d / %d of its own logs (smallest p %.2g), report's model on %d / %d "
+      "(largest p %.2g)",
+      mb_rejected, kSeeds, smallest_mb_p, report_rejected, kSeeds, largest_report_p);
   EXPECT_LE(mb_rejected, 8);
   EXPECT_GE(report_rejected, 338);
   for (std::size_t k = 0; k < 4; ++k)
-    std::printf("report's model on the exact plant, mean over %d seeds: %-22s %+.1f %%\n", kSeeds,
-                std::string(param_name(kInertiaParams[k])).c_str(), 100 * bias[k]);
+    wallpush::test::record_measured("report's model bias " + std::string(param_name(kInertiaParams[k])),
+                                    "report's model on the exact plant, mean over %d seeds: %s %+.1f %%", kSeeds,
+                                    std::string(param_name(kInertiaParams[k])).c_str(), 100 * bias[k]);
   // The report's model absorbs what it misses into its inertias: roll, contact yaw and contact
-  // pitch come out far above the truth (the means printed above; fit/README.md lists them).
+  // pitch come out far above the truth (the means recorded above; fit/README.md lists them).
   EXPECT_GT(bias[0], 0.10);  // inertia_roll
   EXPECT_GT(bias[2], 0.50);  // inertia_contact_yaw
   EXPECT_GT(bias[3], 0.30);  // inertia_contact_pitch
@@ -280,9 +288,12 @@ TEST(Calibration, Spring3dFrictionInTheWallPlane) {
     for (const auto& e : f.events) lo_dir = std::min(lo_dir, e.direction), hi_dir = std::max(hi_dir, e.direction);
     tally.add(f);
   }
-  std::printf("spring3d first-slip directions from %.2f to %.2f rad\n", lo_dir, hi_dir);
-  std::printf("spring3d friction over %d seeds: mu_static worst error %.4f (mean %+.4f), mu_kinetic %.4f (mean %+.4f)\n",
-              kSeeds, tally.worst_s, tally.mean_s, tally.worst_k, tally.mean_k);
+  wallpush::test::record_measured("spring3d first-slip directions",
+                                  "spring3d first-slip directions from %.2f to %.2f rad", lo_dir, hi_dir);
+  wallpush::test::record_measured(
+      "friction spring3d",
+      "spring3d friction over %d seeds: mu_static worst error %.4f (mean %+.4f), mu_kinetic %.4f (mean %+.4f)", kSeeds,
+      tally.worst_s, tally.mean_s, tally.worst_k, tally.mean_k);
   EXPECT_LE(tally.worst_k, 0.02);
   expect_calibrated("spring3d mu_kinetic", tally.hits_k);
   EXPECT_LE(tally.worst_s, 0.02);

@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <string>
 
+#include "measured.hpp"
 #include "stick_slip_log.hpp"
 #include "wallpush/fit/friction_fit.hpp"
 
@@ -110,7 +110,7 @@ TEST(FrictionFit, ThePlaneBreakAwayIsReadAtTheOnset) {
   ASSERT_EQ(r.events.size(), 12u);
   double worst = 0;
   for (const auto& e : r.events) worst = std::max(worst, std::abs(e.ratio - 0.7));
-  std::printf("plane break-away ratios: worst error %.4f\n", worst);
+  wallpush::test::record_measured("plane break-away ratios", "plane break-away ratios: worst error %.4f", worst);
   EXPECT_LT(worst, 0.006);
   EXPECT_NEAR(r.mu_static.value, 0.7, 0.003);
   EXPECT_NE(r.mu_static.note.find("12 of 12"), std::string::npos) << r.mu_static.note;

@@ -6,10 +6,10 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "fit_test_util.hpp"
+#include "measured.hpp"
 #include "wallpush/fit/fit_report.hpp"
 #include "wallpush/fit/inertia_fit.hpp"
 
@@ -52,8 +52,10 @@ std::array<double, 4> noise_free_errors(const std::string& integrator, const Ine
   EXPECT_EQ(r.discretisation, o.discretisation);  // what fit.json records
   std::array<double, 4> e{};
   for (std::size_t k = 0; k < 4; ++k) e[k] = at(r, kInertiaParams[k]).value / truth(s, kInertiaParams[k]) - 1;
-  std::printf("noise-free %-5s log, %-5s filter: roll %+.4f %%, pitch %+.4f %%, contact yaw %+.4f %%, contact pitch %+.4f %%\n",
-              integrator.c_str(), discretisation_name(o.discretisation), 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
+  wallpush::test::record_measured(
+      "noise-free " + integrator + " log, " + discretisation_name(o.discretisation) + " filter",
+      "noise-free %s log, %s filter: roll %+.4f %%, pitch %+.4f %%, contact yaw %+.4f %%, contact pitch %+.4f %%",
+      integrator.c_str(), discretisation_name(o.discretisation), 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
   return e;
 }
 
@@ -90,9 +92,10 @@ TEST(InertiaFit, PlainEquationErrorIsBiasedInClosedLoopTheInstrumentedFitIsNot) 
   const std::array<double, 4> ee = fit_equation_error(log, s.vehicle, test::euler_log_options());
   for (std::size_t k = 0; k < 4; ++k) {
     const int p = kInertiaParams[k];
-    std::printf("bias %-22s equation error %+.1f %%, instrumented %+.1f %% (%.2f std)\n", std::string(param_name(p)).c_str(),
-                100 * (ee[k] / truth(s, p) - 1), 100 * (at(r, p).value / truth(s, p) - 1),
-                (at(r, p).value - truth(s, p)) / at(r, p).std);
+    wallpush::test::record_measured(
+        "bias " + std::string(param_name(p)), "bias %s equation error %+.1f %%, instrumented %+.1f %% (%.2f std)",
+        std::string(param_name(p)).c_str(), 100 * (ee[k] / truth(s, p) - 1), 100 * (at(r, p).value / truth(s, p) - 1),
+        (at(r, p).value - truth(s, p)) / at(r, p).std);
     EXPECT_LT(std::abs(at(r, p).value - truth(s, p)), 3 * at(r, p).std) << param_name(p);
   }
   // Equation error: contact pitch and roll are pulled far off, upwards (seeds 1 to 6 measured:
@@ -155,8 +158,9 @@ TEST(InertiaFit, ForceOutliersMoveTheEstimatesLessThanTheirStd) {
   const InertiaFitOptions euler = test::euler_log_options();
   const InertiaFitResult ra = fit_inertias(a, s.vehicle, p, euler), rb = fit_inertias(b, s.vehicle, p, euler);
   for (int i : {kInertiaRoll, kInertiaPitch, kInertiaContactYaw, kInertiaContactPitch, kThrustScale}) {
-    std::printf("outliers %-22s clean %.5f spiky %.5f std %.5f\n", std::string(param_name(i)).c_str(), at(ra, i).value,
-                at(rb, i).value, at(ra, i).std);
+    wallpush::test::record_measured("outliers " + std::string(param_name(i)),
+                                    "outliers %s clean %.5f spiky %.5f std %.5f", std::string(param_name(i)).c_str(),
+                                    at(ra, i).value, at(rb, i).value, at(ra, i).std);
     EXPECT_LT(std::abs(at(ra, i).value - at(rb, i).value), at(ra, i).std) << param_name(i);
   }
   EXPECT_NEAR(at(ra, kThrustScale).value, 1.0, 0.01);
@@ -177,8 +181,9 @@ TEST(InertiaFit, ThreeStreamsWithKnownClockOffsetsFitTheSameValues) {
   const InertiaFitResult a = fit_inertias(one, s.vehicle, away(s), test::euler_log_options());
   const InertiaFitResult b = fit_inertias(three, s.vehicle, away(s), test::euler_log_options());
   for (int i : kInertiaParams) {
-    std::printf("streams %-22s one file %.5f three streams %.5f (std %.5f)\n", std::string(param_name(i)).c_str(),
-                at(a, i).value, at(b, i).value, at(b, i).std);
+    wallpush::test::record_measured("streams " + std::string(param_name(i)),
+                                    "streams %s one file %.5f three streams %.5f (std %.5f)",
+                                    std::string(param_name(i)).c_str(), at(a, i).value, at(b, i).value, at(b, i).std);
     EXPECT_LT(std::abs(at(a, i).value - at(b, i).value), at(a, i).std + at(b, i).std) << param_name(i);
   }
 }

@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "cli_util.hpp"
 #include "fit_test_util.hpp"
+#include "measured.hpp"
 #include "wallpush/fit/fit_report.hpp"
 #include "wallpush/fit/multibody_fit.hpp"
 #include "wallpush/multibody/multibody_coordinates.hpp"
@@ -122,9 +122,10 @@ TEST(MultibodyFit, RecoversInertiasWithin5PercentFromRealisticNoise) {
   EXPECT_EQ(r.model, FitModel::multibody);
   for (int i : kBodyInertias) {
     const double truth = body_truth(s, i), rel = at(r, i).value / truth - 1;
-    std::printf("multibody recovery %-14s truth %.5f fit %.5f (%+.2f %%, %.2f std, std %.2f %%)\n",
-                std::string(param_name(i)).c_str(), truth, at(r, i).value, 100 * rel, (at(r, i).value - truth) / at(r, i).std,
-                100 * at(r, i).std / truth);
+    wallpush::test::record_measured("multibody recovery " + std::string(param_name(i)),
+                                    "multibody recovery %s truth %.5f fit %.5f (%+.2f %%, %.2f std, std %.2f %%)",
+                                    std::string(param_name(i)).c_str(), truth, at(r, i).value, 100 * rel,
+                                    (at(r, i).value - truth) / at(r, i).std, 100 * at(r, i).std / truth);
     EXPECT_LT(std::abs(rel), 0.05) << param_name(i);
     EXPECT_TRUE(at(r, i).identifiable) << at(r, i).note;
   }
@@ -168,8 +169,10 @@ TEST(MultibodyFit, ReportsModelOnTheExactPlantIsFlaggedInFitJson) {
   const Identification id = identify(log, s.vehicle, report_away(s), test::euler_log_options());
   for (int p : test::kInertiaParams) {
     const auto& e = id.params[static_cast<std::size_t>(p)];
-    std::printf("report's model on the exact plant (10 dBW) %-22s %+.1f %% (%.1f std)\n", std::string(param_name(p)).c_str(),
-                100 * (e.value / test::truth(s, p) - 1), (e.value - test::truth(s, p)) / e.std);
+    wallpush::test::record_measured("report's model on the exact plant (10 dBW) " + std::string(param_name(p)),
+                                    "report's model on the exact plant (10 dBW) %s %+.1f %% (%.1f std)",
+                                    std::string(param_name(p)).c_str(), 100 * (e.value / test::truth(s, p) - 1),
+                                    (e.value - test::truth(s, p)) / e.std);
   }
   EXPECT_GT(at(id.inertia, kInertiaContactYaw).value - test::truth(s, kInertiaContactYaw),
             5 * at(id.inertia, kInertiaContactYaw).std);
@@ -209,8 +212,11 @@ TEST(MultibodyFit, RigidPlantLogsAcceptTheReportsModelAndRejectTheExactOne) {
     smallest_report_p = std::min(smallest_report_p, r.p_value);
     largest_mb_p = std::max(largest_mb_p, m.p_value);
   }
-  std::printf("rigid plant logs, J test at 1 %%: report's model rejected %d / 10 (smallest p %.2g), exact model %d / 10 "
-              "(largest p %.2g)\n", report_rejected, smallest_report_p, mb_rejected, largest_mb_p);
+  wallpush::test::record_measured(
+      "J test on the rigid plant's logs",
+      "rigid plant logs, J test at 1 %%: report's model rejected %d / 10 (smallest p %.2g), exact model %d / 10 "
+      "(largest p %.2g)",
+      report_rejected, smallest_report_p, mb_rejected, largest_mb_p);
   EXPECT_LE(report_rejected, 1);
   EXPECT_EQ(mb_rejected, 10);
 }

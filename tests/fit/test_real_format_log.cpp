@@ -10,12 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "fit_test_util.hpp"
+#include "measured.hpp"
 #include "real_files.hpp"
 #include "wallpush/logs/frames.hpp"
 #include "wallpush/fit/inertia_fit.hpp"
@@ -95,7 +95,8 @@ TEST(RealFormatLog, EstimatedSensorClockOffsetIsTheSimulatedOne) {
     const auto pos = w.find("cross-correlation: ");
     if (pos == std::string::npos) continue;
     found = true;
-    std::printf("estimated sensor clock offset %s (simulated %g s)\n", w.substr(pos + 19).c_str(), shared_log().model.sensor.clock_offset);
+    wallpush::test::record_measured("sensor clock offset", "estimated sensor clock offset %s (simulated %g s)",
+                                    w.substr(pos + 19).c_str(), shared_log().model.sensor.clock_offset);
     EXPECT_NEAR(std::stod(w.substr(pos + 19)), shared_log().model.sensor.clock_offset, 5e-4) << w;
   }
   EXPECT_TRUE(found);
@@ -126,8 +127,9 @@ TEST(RealFormatLog, DropoutsSplitTheLogAtTheMappingsMaxGapAndJitterDoesNot) {
     if (d < 0.3) longest_stall = std::max(longest_stall, d);
   EXPECT_LT(longest_stall, m.max_gap);
   const double shortest_dropout = *std::min_element(dropouts.begin(), dropouts.end());
-  std::printf("fc: %zu dropouts (shortest %.3f s), %zu steps over 3 periods (longest %.4f s), max_gap %.4f s\n", dropouts.size(),
-              shortest_dropout, stalls.size() - dropouts.size(), longest_stall, m.max_gap);
+  wallpush::test::record_measured(
+      "fc dropouts", "fc: %zu dropouts (shortest %.3f s), %zu steps over 3 periods (longest %.4f s), max_gap %.4f s",
+      dropouts.size(), shortest_dropout, stalls.size() - dropouts.size(), longest_stall, m.max_gap);
   // The log: one segment more than the dropouts, every piece joined across the stalls, and no
   // segment bridges a dropout (its samples never span one).
   EXPECT_EQ(l.log.segments.size(), dropouts.size() + 1);
@@ -247,7 +249,7 @@ TEST(RealFormatLog, WrittenAttitudeAndPositionGiveBackTheSimulatedAngles) {
   const auto& cp = log.at("contact_pitch");
   double lo = 1e9, hi = -1e9;
   for (double v : cp) lo = std::min(lo, v), hi = std::max(hi, v);
-  std::printf("mapped contact pitch %.4f to %.4f rad\n", lo, hi);
+  wallpush::test::record_measured("mapped contact pitch", "mapped contact pitch %.4f to %.4f rad", lo, hi);
   EXPECT_GT(hi - lo, 0.02);  // the altitude steps move it
 }
 

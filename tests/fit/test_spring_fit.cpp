@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "fit_test_util.hpp"
+#include "measured.hpp"
 #include "wallpush/fit/friction_fit.hpp"
 #include "wallpush/fit/inertia_fit.hpp"
 
@@ -50,8 +50,9 @@ TEST(SpringFit, FrictionWithinTheReadmesFigures) {
   const FitParameters start = default_parameters(s.vehicle);
   EXPECT_GT(start[kMuKinetic].initial / kMuKineticTruth - 1, 0.3);
   const FrictionFitResult f = fit_friction(log, start);
-  std::printf("spring friction seed 1: mu_static %.4f (truth %.1f), mu_kinetic %.4f (truth %.1f)\n", f.mu_static.value,
-              kMuStaticTruth, f.mu_kinetic.value, kMuKineticTruth);
+  wallpush::test::record_measured("friction seed 1",
+                                  "spring friction seed 1: mu_static %.4f (truth %.1f), mu_kinetic %.4f (truth %.1f)",
+                                  f.mu_static.value, kMuStaticTruth, f.mu_kinetic.value, kMuKineticTruth);
   EXPECT_GE(f.slip_events, 10u);  // five releases, stick-slip in each
   EXPECT_TRUE(f.mu_static.identifiable) << f.mu_static.note;
   EXPECT_TRUE(f.mu_kinetic.identifiable) << f.mu_kinetic.note;

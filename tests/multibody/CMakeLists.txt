@@ -9,5 +9,5 @@ add_executable(test_multibody ${WALLPUSH_MULTIBODY_TESTS} ${PROJECT_SOURCE_DIR}/
 target_link_libraries(test_multibody PRIVATE wallpush::modules wallpush::multibody wallpush::core ${WALLPUSH_MUJOCO_LIBRARY}
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_multibody PRIVATE WALLPUSH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
-target_include_directories(test_multibody PRIVATE ${WALLPUSH_MUJOCO_INCLUDE})
+target_include_directories(test_multibody PRIVATE ${WALLPUSH_MUJOCO_INCLUDE} ${WALLPUSH_TEST_SUPPORT})
 wallpush_discover_tests(test_multibody LABELS multibody)

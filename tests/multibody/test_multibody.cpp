@@ -9,10 +9,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
+#include <string>
 
+#include "measured.hpp"
 #include "mujoco_mechanism.hpp"
+#include "validation_rows.hpp"
 #include "wallpush/contact_controller.hpp"
 #include "wallpush/design.hpp"
 #include "wallpush/disturbance.hpp"
@@ -85,9 +87,14 @@ Worst compare(const VehicleParams& v, const MultibodyState& x0, double duration,
     worst.euler = std::max({worst.euler, std::abs(y.roll - e[0]), std::abs(y.pitch - e[1]), std::abs(y.yaw - e[2])});
     if (!x.allFinite()) break;
   }
-  std::printf("largest differences to MuJoCo: angle %.2e rad, rate %.2e rad/s, wall force %.2e N, Euler %.2e rad\n",
-              worst.angle, worst.rate, worst.force, worst.euler);
   return worst;
+}
+
+/// Records a run's largest differences to MuJoCo as the test's property `key`.
+void record_worst(const std::string& key, const Worst& w) {
+  test::record_measured(
+      key, "largest differences to MuJoCo: angle %.2e rad, rate %.2e rad/s, wall force %.2e N, Euler %.2e rad", w.angle,
+      w.rate, w.force, w.euler);
 }
 
 const std::array<double, 4> kNoW{0, 0, 0, 0};
@@ -136,7 +143,7 @@ TEST(MultibodyModel, ClosedFormSolveIsTheLdltOfTheAssembledMassMatrix) {
     for (double r : ref) scale = std::max(scale, std::abs(r));
     for (int i = 0; i < 4; ++i) worst = std::max(worst, std::abs(q[i] - ref[i]) / scale);
   }
-  std::printf("closed form against L D L^T: largest relative difference %.2e\n", worst);
+  test::record_measured("largest relative difference", "%.2e", worst);
   EXPECT_LT(worst, 1e-10);
 }
 
@@ -154,40 +161,8 @@ TEST(MultibodyPlant, InitialStateMeasuresTheRigidStatesAngles) {
   EXPECT_NEAR(y.pitch_rate, -0.2, 1e-9);
 }
 
-/// A scenario run (report-step-response with the 0.08 rad contact-yaw step at 0.4 s, RK4, rows
-/// at 1 kHz, and `sets`): its contact yaw and lateral force, one value per ms, and its summary.
-struct StepRun {
-  std::vector<double> yaw, lateral;
-  RunSummary summary;
-};
-StepRun step_run(const std::vector<std::string>& sets, double duration = 4.0) {
-  struct Rows : SampleSink {
-    std::size_t yaw = 0, lateral = 0;
-    StepRun* out = nullptr;
-    void columns(const std::vector<std::string>& names) override {
-      yaw = std::find(names.begin(), names.end(), "contact_yaw") - names.begin();
-      lateral = std::find(names.begin(), names.end(), "force_lateral") - names.begin();
-    }
-    void row(std::span<const double> v) override {
-      out->yaw.push_back(v[yaw]);
-      out->lateral.push_back(v[lateral]);
-    }
-  } rows;
-  StepRun r;
-  rows.out = &r;
-  std::vector<std::string> all{"integrator=rk4", "duration=" + std::to_string(duration), "output.rate=1000",
-                               "setpoints.contact_yaw=[[0, 0], [0.4, 0], [0.4, 0.08]]"};
-  all.insert(all.end(), sets.begin(), sets.end());
-  const Scenario s = load_scenario(std::string(WALLPUSH_SCENARIOS) + "/report-step-response.yaml", all);
-  r.summary = run_on_plant(s, &rows);
-  return r;
-}
-
-double peak(const std::vector<double>& v, bool absolute = false) {
-  double m = 0;
-  for (double x : v) m = std::max(m, absolute ? std::abs(x) : x);
-  return m;
-}
+using test::peak;
+using test::step_run;
 
 TEST(MultibodyPlant, AgreesWithTheReportsModelWhenHardlyPitched) {
   // The 0.08 rad contact-yaw step under the contact controller at 0.01 N: the vehicle is almost
@@ -215,22 +190,15 @@ TEST(MultibodyPlant, AgreesWithTheReportsModelWhenHardlyPitched) {
 
 TEST(MultibodyPlant, WhatTheReportsModelMisses) {
   // The 0.08 rad contact-yaw step under the report's gains (designed on
-  // eq. 17), no motor limits, 6 s, from 2 to 31 N on both plants. Prints the table of
-  // docs/results.md (ctest -R WhatTheReportsModelMisses -V). The exact plant overshoots more and
+  // eq. 17), no motor limits, 6 s, from 2 to 31 N on both plants: the rows of docs/results.md's
+  // table (validation_rows.hpp; bench/validation_tables prints it). The exact plant overshoots more and
   // pushes harder sideways, increasingly with the force up to 24 N (19 % at 15 N, as in an
   // independent MuJoCo model; above 20 % from 20 N), settles later, and from 28 N does not
   // settle within 2 % by 6 s; both stay stable to 31 N.
-  std::printf("| force (N) | contact-yaw peak, rigid / multibody (rad) | lateral force peak, rigid / multibody (N) | "
-              "settling (2 %%), rigid / multibody (s) |\n|---|---|---|---|\n");
   double last_ratio = 0;
-  for (double F : {2.0, 6.0, 10.0, 15.0, 20.0, 24.0, 28.0, 31.0}) {
-    const auto f = "setpoints.force=" + std::to_string(F);
-    const StepRun r = step_run({f, "plant=rigid"}, 6.0), m = step_run({f, "plant=multibody"}, 6.0);
-    const auto settle = [](const RunSummary& s) {
-      return s.settling_time_contact_yaw ? std::to_string(*s.settling_time_contact_yaw).substr(0, 4) : std::string("> 5.6");
-    };
-    std::printf("| %.0f | %.4f / %.4f | %.3f / %.3f | %s / %s |\n", F, peak(r.yaw), peak(m.yaw), peak(r.lateral, true),
-                peak(m.lateral, true), settle(r.summary).c_str(), settle(m.summary).c_str());
+  for (double F : test::kYawStepForces) {
+    const test::YawStepRow row = test::yaw_step_row(F);
+    const test::StepRun &r = row.rigid, &m = row.multibody;
     EXPECT_TRUE(r.summary.stable && m.summary.stable) << F;
     const double ratio = peak(m.lateral, true) / peak(r.lateral, true);
     if (F >= 6) {
@@ -268,6 +236,7 @@ TEST(MultibodyVsMujoco, OpenLoopRandomTorques) {
                             return u;
                           },
                           [](long) { return kNoW; });
+  record_worst("largest differences", w);
   EXPECT_LT(w.angle, 1e-6);
   EXPECT_LT(w.rate, 1e-5);
   EXPECT_LT(w.force, 1e-4);
@@ -309,6 +278,7 @@ TEST(MultibodyVsMujoco, ClosedLoopContactYawStepsAt2And6And15N) {
   const Schedule step({{0, 0}, {0.4, 0}, {0.4, 0.08}});
   for (double F : {2.0, 6.0, 15.0}) {
     const Worst w = closed_loop(F, step, RigidState::Zero(), -1000);
+    record_worst("largest differences at " + std::to_string(int(F)) + " N", w);
     EXPECT_LT(w.angle, 1e-6) << F << " N";
     EXPECT_LT(w.force, 1e-4) << F << " N";
     EXPECT_LT(w.euler, 1e-6) << F << " N";
@@ -319,6 +289,7 @@ TEST(MultibodyVsMujoco, ClosedLoopContactPitchRelease) {
   RigidState start = RigidState::Zero();
   start[kContactPitch] = 0.1;
   const Worst w = closed_loop(6.0, Schedule(0.0), start, -1000);
+  record_worst("largest differences", w);
   EXPECT_LT(w.angle, 1e-6);
   EXPECT_LT(w.force, 1e-4);
 }
@@ -326,6 +297,7 @@ TEST(MultibodyVsMujoco, ClosedLoopContactPitchRelease) {
 TEST(MultibodyVsMujoco, ClosedLoopUnderTheReportsDisturbance) {
   // 20 dBW on every coordinate, the same draws to both (MuJoCo: qfrc_applied = M(q) w).
   const Worst w = closed_loop(7.27, Schedule(0.0), RigidState::Zero(), 20);
+  record_worst("largest differences", w);
   EXPECT_LT(w.angle, 1e-6);
   EXPECT_LT(w.force, 1e-4);
 }

@@ -9,13 +9,10 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
-#include <cstdio>
-#include <span>
 #include <string>
 #include <vector>
 
-#include <ceres/jet.h>
-
+#include "validation_rows.hpp"
 #include "wallpush/contact_controller.hpp"
 #include "wallpush/design.hpp"
 #include "wallpush/rigid_model.hpp"
@@ -96,110 +93,38 @@ TEST(MultibodyLinear, EqualsEq17UprightAndDepartsFromItPitched) {
   EXPECT_EQ(A.col(0).norm(), 0.0);  // Psi stays a pure integrator (the model is invariant in Psi)
 }
 
-/// Peak contact yaw, peak |lateral force| and 2 % settling of the 0.08 rad step at `force` on
-/// the multibody plant, with the gains designed on `model`.
-std::array<double, 3> step_on_exact_plant(double force, const std::string& model) {
-  struct Rows : SampleSink {
-    std::size_t yaw = 0, lat = 0;
-    double peak_yaw = 0, peak_lat = 0;
-    void columns(const std::vector<std::string>& n) override {
-      yaw = std::find(n.begin(), n.end(), "contact_yaw") - n.begin();
-      lat = std::find(n.begin(), n.end(), "force_lateral") - n.begin();
-    }
-    void row(std::span<const double> v) override {
-      peak_yaw = std::max(peak_yaw, v[yaw]);
-      peak_lat = std::max(peak_lat, std::abs(v[lat]));
-    }
-  } rows;
-  const Scenario s = load_scenario(std::string(WALLPUSH_SCENARIOS) + "/report-step-response.yaml",
-                                   {"plant=multibody", "integrator=rk4", "duration=6", "output.rate=1000",
-                                    "setpoints.contact_yaw=[[0, 0], [0.4, 0], [0.4, 0.08]]",
-                                    "setpoints.force=" + std::to_string(force), "controller.lqr.model=" + model});
-  const RunSummary r = run_on_plant(s, &rows);
-  EXPECT_TRUE(r.stable);
-  return {rows.peak_yaw, rows.peak_lat, r.settling_time_contact_yaw.value_or(99)};
-}
-
 TEST(MultibodyLinear, TheExactDesignOvershootsLessOnTheExactPlant) {
-  // Same Q, R and design pitch; only the model differs. Measured here at 15 N: peak 0.0953 ->
-  // 0.0892 rad, lateral force 1.434 -> 1.345 N, settling 3.64 -> 2.29 s.
-  for (double F : {6.0, 15.0, 24.0}) {
-    const auto report = step_on_exact_plant(F, "report"), exact = step_on_exact_plant(F, "multibody");
-    EXPECT_LT(exact[0], report[0] - 0.004) << F;
-    EXPECT_LT(exact[1], 0.97 * report[1]) << F;
-    EXPECT_LT(exact[2], report[2]) << F;
+  // Same Q, R and design pitch; only the model differs (the last table of docs/results.md's
+  // "What the report's model misses", printed by bench/validation_tables).
+  for (double F : test::kDesignForces) {
+    const test::DesignStep report = test::step_on_exact_plant(F, "report"),
+                           exact = test::step_on_exact_plant(F, "multibody");
+    EXPECT_TRUE(report.stable) << F;
+    EXPECT_TRUE(exact.stable) << F;
+    EXPECT_LT(exact.figures[0], report.figures[0] - 0.004) << F;
+    EXPECT_LT(exact.figures[1], 0.97 * report.figures[1]) << F;
+    EXPECT_LT(exact.figures[2], report.figures[2]) << F;
   }
 }
 
 TEST(MultibodyLinear, TheReportsGainsOnTheExactLinearisation) {
   // The contact-yaw loop closed with the report's gains (designed on eq. 17
   // at 0.487 rad), continuous time, linearised at each force's own pitch (eq. 11), on eq. 17 and on
-  // the exact model. Prints the table of docs/results.md (ctest -R TheReportsGainsOnTheExact -V).
+  // the exact model: the rows of docs/results.md's contact-yaw pole table (validation_rows.hpp;
+  // bench/validation_tables prints it).
   const VehicleParams v;
   const ContactYawDesign d = design_contact_yaw(v, DesignInputs{});
   ASSERT_TRUE(d.ok());
-  std::printf("| force (N) | slowest closed-loop pole, eq. 17 (1/s) | exact (1/s) | damping of the slowest pair, eq. 17 / exact |\n"
-              "|---|---|---|---|\n");
   double prev = -1e9;
-  for (double F : {2.0, 6.0, 10.0, 15.0, 20.0, 24.0, 28.0, 31.0}) {
-    const double th = pitch_for_force(v, F);
-    const auto slowest = [&](bool exact) {
-      Eigen::Matrix4d A;
-      Eigen::Matrix<double, 4, 2> B;
-      if (exact) exact_contact_yaw_model(v, th, &A, &B);
-      else contact_yaw_model(v, th, &A, &B);
-      const Eigen::Matrix4d Acl = A - B * d.K;
-      const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(Acl).eigenvalues();
-      std::complex<double> s = ev[0];
-      for (int i = 1; i < 4; ++i)
-        if (ev[i].real() > s.real()) s = ev[i];
-      return s;
-    };
-    const auto r = slowest(false), e = slowest(true);
-    const auto zeta = [](std::complex<double> s) { return -s.real() / std::abs(s); };
-    std::printf("| %.0f | %.3f %+.3fi | %.3f %+.3fi | %.2f / %.2f |\n", F, r.real(), std::abs(r.imag()), e.real(),
-                std::abs(e.imag()), zeta(r), zeta(e));
+  for (double F : test::kYawStepForces) {
+    const test::YawPoleRow row = test::yaw_pole_row(v, d, F);
+    const auto r = row.eq17, e = row.exact;
     EXPECT_LT(r.real(), 0) << F;
     EXPECT_LT(e.real(), 0) << F;  // the report's gains still stabilise the exact contact-yaw loop
     if (F >= 10 && F <= 28) { EXPECT_GT(e.real(), r.real()) << F; }  // but with less margin than eq. 17 promises
     if (F >= 6) { EXPECT_GT(e.real(), prev) << F; }                    // shrinking as the force grows
     prev = e.real();
   }
-}
-
-/// The report's model closed by the same law at the same point (the rigid counterpart of L4):
-/// A_cl = d/dx f_rigid(x, law(x)) at Psi = Theta = phi = 0, theta = theta_bar, rates zero.
-Eigen::Matrix<double, 8, 8> rigid_closed_loop(const VehicleParams& v, const ContactLaw& law, double theta_bar) {
-  using J8 = ceres::Jet<double, 8>;
-  const RigidCoefficients<double> c = rigid_coefficients(v);
-  const RigidCoefficients<J8> cj{J8(c.mass), J8(c.contact_distance), J8(c.gravity), J8(c.inertia_roll),
-                                 J8(c.inertia_pitch), J8(c.inertia_contact_yaw), J8(c.inertia_contact_pitch)};
-  std::array<J8, 8> x;
-  for (int i = 0; i < 8; ++i) x[i] = J8(i == kPitch ? theta_bar : 0.0, i);
-  J8 p[3], pv[3];
-  rigid_com_state<J8>(x, cj.contact_distance, p, pv);
-  const CommandOf<J8> u = contact_law<J8>(law, x[kContactYaw], x[kContactYawRate], x[kRoll], x[kRollRate], x[kPitch],
-                                          x[kPitchRate], p[2], pv[2], J8(theta_bar), J8(0), J8(0));
-  const J8 w[4] = {J8(0), J8(0), J8(0), J8(0)};
-  Eigen::Matrix<double, 8, 8> A;
-  rigid_derivative<J8>(x, u.thrust, u.torque_roll, u.torque_pitch, u.torque_yaw, w, cj, [&A](int i, const J8& d) {
-    for (int j = 0; j < 8; ++j) A(i, j) = d.v[j];
-  });
-  return A;
-}
-
-/// The eigenvalues of the block of A on the coordinates `idx`, and the one of largest real part.
-Eigen::Vector4cd block_eigenvalues(const Eigen::Matrix<double, 8, 8>& A, const int (&idx)[4]) {
-  Eigen::Matrix4d B;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) B(r, c) = A(idx[r], idx[c]);
-  return Eigen::EigenSolver<Eigen::Matrix4d>(B).eigenvalues();
-}
-std::complex<double> slowest(const Eigen::Vector4cd& ev) {
-  std::complex<double> s = ev[0];
-  for (int i = 1; i < 4; ++i)
-    if (ev[i].real() > s.real()) s = ev[i];
-  return s;
 }
 
 TEST(MultibodyLinear, ClosedLoopContactPitchLosesStiffnessAndGoesUnstableNear27N) {
@@ -212,41 +137,22 @@ TEST(MultibodyLinear, ClosedLoopContactPitchLosesStiffnessAndGoesUnstableNear27N
   // of the push about the contact point, absent from eq. 18) and crosses it between 26 and 28 N;
   // (c) simulations of the exact plant (noise-free, 50 Hz zero-order hold) released from
   // Theta = 0.05 rad decay at that pole's rate, and beyond the crossing do not come back to
-  // Theta = 0 but settle with the centre of mass above the contact point. Prints the table of
-  // docs/results.md (ctest -R ClosedLoopContactPitch -V).
+  // Theta = 0 but settle with the centre of mass above the contact point. The rows of
+  // docs/results.md's contact-pitch table (validation_rows.hpp; bench/validation_tables prints it).
   const VehicleParams v;
   const ContactYawDesign d = design_contact_yaw(v, DesignInputs{});
   ASSERT_TRUE(d.ok());
-  ContactGains g;
-  g.K = d.K;
-  g.N = d.N;
-  const ContactLaw law = contact_law_of(v, g);
-  const int lat[4] = {kPsi, kPsiRate, kRho, kRhoRate}, lon[4] = {kTheta, kThetaRate, kServo, kServoRate};
-  const int rlon[4] = {kContactPitch, kContactPitchRate, kPitch, kPitchRate};
-  const auto exact_pole = [&](double F) { return slowest(block_eigenvalues(multibody_closed_loop(v, law, pitch_for_force(v, F)), lon)); };
-  std::printf("| force (N) | slowest contact-pitch pole, report's model (1/s) | exact (1/s) | simulated on the exact plant |\n"
-              "|---|---|---|---|\n");
+  const ContactLaw law = test::contact_law_of_design(v, d);
   double prev = -1e9;
-  for (double F : {2.0, 6.0, 10.0, 15.0, 20.0, 24.0, 26.0, 28.0, 31.0}) {
-    const double th = pitch_for_force(v, F);
-    const Eigen::Matrix<double, 8, 8> A = multibody_closed_loop(v, law, th), Ar = rigid_closed_loop(v, law, th);
-    double cross = 0;
-    for (int a : lat)
-      for (int b : lon) cross = std::max({cross, std::abs(A(a, b)), std::abs(A(b, a))});
-    EXPECT_LT(cross, 1e-9) << F;
+  for (double F : test::kContactPitchForces) {
+    const test::ContactPitchRow row = test::contact_pitch_row(v, d, law, F);
+    EXPECT_LT(row.cross, 1e-9) << F;
     // (a) the lateral block against the design's route.
-    Eigen::Matrix4d Ay;
-    Eigen::Matrix<double, 4, 2> By;
-    exact_contact_yaw_model(v, th, &Ay, &By);
-    Eigen::Vector4cd e1 = block_eigenvalues(A, lat), e2 = Eigen::EigenSolver<Eigen::Matrix4d>(Ay - By * d.K).eigenvalues();
-    const auto key = [](const std::complex<double>& a, const std::complex<double>& b) {
-      return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-    };
-    std::sort(e1.begin(), e1.end(), key);
-    std::sort(e2.begin(), e2.end(), key);
-    for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(e1[i] - e2[i]), 1e-8 * (1 + std::abs(e2[i]))) << F << " " << i;
+    for (int i = 0; i < 4; ++i)
+      EXPECT_LT(std::abs(row.lateral[i] - row.lateral_design[i]), 1e-8 * (1 + std::abs(row.lateral_design[i])))
+          << F << " " << i;
     // (b) the contact-pitch modes.
-    const std::complex<double> pr = slowest(block_eigenvalues(Ar, rlon)), pe = slowest(block_eigenvalues(A, lon));
+    const std::complex<double> pr = row.report, pe = row.exact;
     EXPECT_NEAR(pr.real(), -6.0, 0.6) << F;           // eq. 18 with the altitude PD: 6 rad/s
     if (F >= 6) {      // the exact plant's creeps towards zero
       EXPECT_GT(pe.real(), prev) << F;
@@ -262,47 +168,25 @@ TEST(MultibodyLinear, ClosedLoopContactPitchLosesStiffnessAndGoesUnstableNear27N
     }
     prev = pe.real();
     // (c) simulation: noise-free exact plant at F, released from Theta = 0.05 rad.
-    Scenario s;
-    s.plant = "multibody";
-    s.duration = 10.0;
-    s.output.rate = 100;  // Hz: rows at 8 and 10 s
-    s.setpoints.force = Schedule(F);
-    s.initial[kContactPitch] = 0.05;
-    s.initial[kPitch] = th;
-    s.initial_pitch_given = true;
-    resolve_gains(s);  // the report's design, as g
-    struct Probe : SampleSink {
-      double t8 = 0, t10 = 0;
-      void columns(const std::vector<std::string>&) override {}
-      void row(std::span<const double> v) override {
-        if (std::abs(v[0] - 8.0) < 1e-9) t8 = v[3];
-        if (std::abs(v[0] - 10.0) < 1e-9) t10 = v[3];
+    ASSERT_TRUE(row.stable) << F;
+    switch (test::release_of(row)) {
+      case test::Release::vanished:
+        break;
+      case test::Release::decays: {
+        const double rate = test::release_rate(row);
+        if (pe.real() < -0.3) {
+          EXPECT_NEAR(rate, pe.real(), 0.05 * std::abs(pe.real())) << F;
+        } else
+          EXPECT_LT(rate, 0) << F;  // near the crossing the amplitude's own terms speed it up
+        break;
       }
-    } probe;
-    const RunSummary r = run_on_plant(s, &probe);
-    ASSERT_TRUE(r.stable) << F;
-    char sim[96];
-    if (pe.real() < 0 && 0.05 * std::exp(8 * pe.real()) < 1e-10) {
-      std::snprintf(sim, sizeof sim, "below 1e-10 rad by 8 s");
-    } else if (pe.real() < 0) {
-      // The decay rate of |Theta| between 8 and 10 s, once the faster modes are gone.
-      const double rate = std::log(std::abs(probe.t10) / std::abs(probe.t8)) / 2.0;
-      std::snprintf(sim, sizeof sim, "decays at %.3f 1/s", rate);
-      if (pe.real() < -0.3) {
-        EXPECT_NEAR(rate, pe.real(), 0.05 * std::abs(pe.real())) << F;
-      }
-      else EXPECT_LT(rate, 0) << F;  // near the crossing the amplitude's own terms speed it up
-    } else {
-      std::snprintf(sim, sizeof sim, "Theta %.4f rad at 10 s (%.4f at 8 s)", probe.t10, probe.t8);
-      EXPECT_GT(probe.t10, 0.01) << F;  // the centre of mass stays above the contact point
+      case test::Release::tilted:
+        EXPECT_GT(row.theta10, 0.01) << F;  // the centre of mass stays above the contact point
+        break;
     }
-    std::printf("| %.0f | %.3f %+.3fi | %.3f %+.3fi | %s |\n", F, pr.real(), std::abs(pr.imag()), pe.real(),
-                std::abs(pe.imag()), sim);
   }
   // The crossing, by bisection on the force.
-  double lo = 24, hi = 31;
-  for (int it = 0; it < 40; ++it) (exact_pole(0.5 * (lo + hi)).real() < 0 ? lo : hi) = 0.5 * (lo + hi);
-  std::printf("upright contact-pitch equilibrium unstable above %.3f N (exact plant, report's gains)\n", lo);
+  const double lo = test::contact_pitch_crossing(v, law);
   EXPECT_GT(lo, 26.0);
   EXPECT_LT(lo, 28.0);
 }

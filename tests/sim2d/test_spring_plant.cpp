@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "helpers.hpp"
+#include "measured.hpp"
 #include "wallpush/sim2d/spring_plant.hpp"
 #include "wallpush/registry.hpp"
 #include "wallpush/sliding/wall_slide.hpp"
@@ -108,8 +109,9 @@ TEST(SpringPlant, SlipStartsAtMuStaticAndSlidesAtMuKinetic) {
     }
   }
   ASSERT_GT(onset_ratio, 0) << "never slipped";
-  std::printf("slip onset at load ratio %.4f (mu_s %.2f), sliding ratio %.4f (mu_k %.2f)\n", onset_ratio, mu_s,
-              ratio_sum / std::max(ratio_n, 1), mu_k);
+  wallpush::test::record_measured("slip onset",
+                                  "slip onset at load ratio %.4f (mu_s %.2f), sliding ratio %.4f (mu_k %.2f)",
+                                  onset_ratio, mu_s, ratio_sum / std::max(ratio_n, 1), mu_k);
   EXPECT_NEAR(onset_ratio, mu_s, 0.03 * mu_s);
   ASSERT_GT(ratio_n, 100);
   EXPECT_NEAR(ratio_sum / ratio_n, mu_k, 0.03 * mu_k);
@@ -136,8 +138,9 @@ TEST(SpringPlant, IterationsHoldASuddenLoadBelowMuStatic) {
   // the default iteration counts (an unconverged Gauss-Seidel friction impulse lets the tip go).
   for (int it : {4, 8, 30}) {
     const auto [slip, creep] = sudden_load(it, 0.95);
-    std::printf("velocity iterations %d: sudden 0.95 mu_s N load: first slip at step %d, creep %.3g m\n", it, slip,
-                creep);
+    wallpush::test::record_measured(
+        "velocity iterations " + std::to_string(it),
+        "velocity iterations %d: sudden 0.95 mu_s N load: first slip at step %d, creep %.3g m", it, slip, creep);
   }
   const auto [slip, creep] = sudden_load(Spring2dConfig{}.velocity_iterations, 0.95);
   EXPECT_EQ(slip, -1);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sim2d/helpers.hpp"
+#include "measured.hpp"
 #include "spring3d/slip_rows.hpp"
 #include "wallpush/multibody/multibody_plant.hpp"
 #include "wallpush/registry.hpp"
@@ -176,12 +177,14 @@ TEST(Spring3dModel, ThePlanarConstraintIsWorklessAndHoldsThePlane) {
     q[multibody::kThetaRate] = 0, q[kTipZRate] = 0;
     q[kTipX] = -0.05, q[kTipXRate] = 0.2 * (seed == 2 ? -1 : 1), q[kTipYRate] = 0.3;
     const double e_lifted = energy_balance_error(ContactMode::lifted, q, u, 60.0, &moved, true, &held);
-    std::printf("planar lifted seed %d: %.3g\n", int(seed), e_lifted);
+    wallpush::test::record_measured("lifted seed " + std::to_string(seed), "planar lifted seed %d: %.3g", int(seed),
+                                    e_lifted);
     EXPECT_LT(e_lifted, 2e-6) << "lifted, seed " << seed;
     EXPECT_GT(moved, 1e-3);
     q[kTipX] = 0, q[kTipXRate] = 0;
     const double e_sliding = energy_balance_error(ContactMode::sliding, q, u, 60.0, &moved, true, &held);
-    std::printf("planar sliding seed %d: %.3g\n", int(seed), e_sliding);
+    wallpush::test::record_measured("sliding seed " + std::to_string(seed), "planar sliding seed %d: %.3g", int(seed),
+                                    e_sliding);
     EXPECT_LT(e_sliding, 2e-6) << "sliding, seed " << seed;
     EXPECT_GT(moved, 1e-3);
     q[kTipYRate] = 0;
@@ -250,7 +253,9 @@ TEST(Spring3dPlant, ConvergesToTheMultibodyPlantAsTheArmStiffens) {
       double worst = 0;
       for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
       const double rel = worst / 0.2;  // of the 0.2 rad step
-      std::printf("force %s N, k %s N/m: max |Psi_spring3d - Psi_multibody| = %.3g of the step\n", force, k, rel);
+      wallpush::test::record_measured(std::string("force ") + force + " N, k " + k + " N/m",
+                                      "force %s N, k %s N/m: max |Psi_spring3d - Psi_multibody| = %.3g of the step",
+                                      force, k, rel);
       EXPECT_LT(rel, 0.005) << force << " N, k " << k;
       EXPECT_LT(rel, previous) << "no closer at k = " << k;
       previous = rel;
@@ -335,9 +340,11 @@ TEST(Spring3dPlant, SlipStartsAtMuStaticAndSlidesAtMuKineticInEveryDirection) {
     ASSERT_TRUE(o.slipped) << k.name;
     double dir = o.load_direction;
     if (dir < k.direction_lo) dir += 2 * pi;
-    std::printf("%-9s onset at ratio %.4f with mu_s %.4f, load %.3f rad, slip %.3f rad, sliding |ratio/mu_k - 1| <= %.2g, "
-                "moved %.3g m (%.3g along)\n",
-                k.name, o.ratio, o.mu_s, o.load_direction, o.slip_direction, o.sliding_ratio_error, o.moved, o.moved_along);
+    wallpush::test::record_measured(
+        std::string("onset ") + k.name,
+        "%s onset at ratio %.4f with mu_s %.4f, load %.3f rad, slip %.3f rad, sliding |ratio/mu_k - 1| <= %.2g, "
+        "moved %.3g m (%.3g along)",
+        k.name, o.ratio, o.mu_s, o.load_direction, o.slip_direction, o.sliding_ratio_error, o.moved, o.moved_along);
     EXPECT_GT(dir, k.direction_lo) << k.name;
     EXPECT_LT(dir, k.direction_hi) << k.name;
     EXPECT_NEAR(o.ratio / o.mu_s, 1.0, 0.01) << k.name;
@@ -357,7 +364,9 @@ TEST(Spring3dPlant, VerticalSlipStartsAtTheStaticBound) {
   const VehicleParams v;
   const double m = v.mass + v.end_effector_mass;
   const double bound = std::abs(o.thrust * std::cos(o.pitch) * std::cos(o.roll) - m * kGravity) / (o.thrust * std::sin(o.pitch));
-  std::printf("down: onset at mu_s %.4f; static bound |T cos(theta) - m g| / (T sin(theta)) = %.4f\n", o.mu_s, bound);
+  wallpush::test::record_measured("onset down",
+                                  "down: onset at mu_s %.4f; static bound |T cos(theta) - m g| / (T sin(theta)) = %.4f",
+                                  o.mu_s, bound);
   EXPECT_NEAR(bound / o.mu_s, 1.0, 0.03);
 }
 
@@ -374,8 +383,10 @@ TEST(Spring3dPlant, AFallingForceSlipsTheTipDownAtTheStaticBound) {
   const VehicleParams v;
   const double m = v.mass + v.end_effector_mass;
   const double bound = std::abs(o.thrust * std::cos(o.pitch) * std::cos(o.roll) - m * kGravity) / (o.thrust * std::sin(o.pitch));
-  std::printf("force ramp: onset at ratio %.4f (mu_s %.2f), static bound %.4f, slip direction %.3f rad\n", o.ratio, o.mu_s, bound,
-              o.slip_direction);
+  wallpush::test::record_measured(
+      "onset on the force ramp",
+      "force ramp: onset at ratio %.4f (mu_s %.2f), static bound %.4f, slip direction %.3f rad", o.ratio, o.mu_s, bound,
+      o.slip_direction);
   EXPECT_NEAR(o.mu_s, 0.27, 1e-12);
   EXPECT_NEAR(o.ratio / o.mu_s, 1.0, 0.01);
   EXPECT_NEAR(bound / o.mu_s, 1.0, 0.03);
@@ -413,8 +424,10 @@ Traversal traverse(const std::string& file, double engaged_at, std::vector<std::
     if (k.name == "lift_off_events") out.lift_offs = v;
     if (k.name == "time_lifted") out.time_lifted = v;
   }
-  std::printf("%s: tip at (%.5f, %.5f) m, moved %.3g m after %.1f s, last slid at %.3f s, %g lift-offs for %.3f s\n",
-              file.c_str(), out.y, out.z, out.moved_after, engaged_at, out.last_slid, out.lift_offs, out.time_lifted);
+  wallpush::test::record_measured(
+      sets.empty() ? std::string("traversal") : "traversal, " + sets[0],
+      "%s: tip at (%.5f, %.5f) m, moved %.3g m after %.1f s, last slid at %.3f s, %g lift-offs for %.3f s",
+      file.c_str(), out.y, out.z, out.moved_after, engaged_at, out.last_slid, out.lift_offs, out.time_lifted);
   return out;
 }
 
@@ -521,7 +534,8 @@ TEST(Spring3dPlant, AStuckTipAtNinetyPercentOfTheConeDoesNotMoveForAMinute) {
     drift = std::max(drift, std::hypot(y[i] - y[from], z[i] - z[from]));
     use = std::max(use, ratio[i] / mu[i]);
   }
-  std::printf("held at up to %.4f of mu_s N for %.0f s: tip drift %.3g m\n", use, c.rows.back()[0] - 6, drift);
+  wallpush::test::record_measured("hold", "held at up to %.4f of mu_s N for %.0f s: tip drift %.3g m", use,
+                                  c.rows.back()[0] - 6, drift);
   EXPECT_GT(use, 0.895);
   EXPECT_LT(use, 0.905);
   EXPECT_LT(drift, 1e-6);
@@ -555,8 +569,9 @@ TEST(Spring3dPlant, TheTipLiftsOffFliesAndLandsAndTheRunGoesOn) {
     }
     if (landed > 0 && lifted_again < 0 && x.mode == ContactMode::lifted) lifted_again = k * 1e-3;
   }
-  std::printf("landed at %.3f s, lifted again at %.3f s, %d landings, deepest x_e %.3g m\n", landed, lifted_again, contacts,
-              deepest);
+  wallpush::test::record_measured("landing",
+                                  "landed at %.3f s, lifted again at %.3f s, %d landings, deepest x_e %.3g m", landed,
+                                  lifted_again, contacts, deepest);
   EXPECT_NEAR(landed, 0.01, 1.5e-3);
   EXPECT_GT(lifted_again, landed);
   EXPECT_LE(deepest, 0.0);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "measured.hpp"
 #include "sim2d/helpers.hpp"
 #include "spring3d/slip_rows.hpp"
 #include "wallpush/registry.hpp"
@@ -76,11 +77,19 @@ LateralSlip lateral_slip(const std::string& plant, std::vector<std::string> sets
   return o;
 }
 
-void print(const char* name, const LateralSlip& o) {
-  std::printf("%-28s onset %.4f s at mu_s %.5f (ratio %.5f, lateral %.5f, N %.4f N); sliding ratio/mu_k %.5f; "
-              "slid %.5g m at %.5g m/s (vertical %.3g m)\n",
-              name, o.onset_t, o.onset_mu_s, o.onset_ratio, o.lateral, o.normal, o.sliding_ratio, o.distance, o.velocity,
-              o.vertical);
+/// Records a slip's figures as the test's property `name` (with the window, when given).
+void record(const char* name, const LateralSlip& o, double window = 0) {
+  char key[96];
+  if (window > 0)
+    std::snprintf(key, sizeof key, "%s, %.1f s", name, window);
+  else
+    std::snprintf(key, sizeof key, "%s", name);
+  wallpush::test::record_measured(
+      key,
+      "%s onset %.4f s at mu_s %.5f (ratio %.5f, lateral %.5f, N %.4f N); sliding ratio/mu_k %.5f; "
+      "slid %.5g m at %.5g m/s (vertical %.3g m)",
+      name, o.onset_t, o.onset_mu_s, o.onset_ratio, o.lateral, o.normal, o.sliding_ratio, o.distance, o.velocity,
+      o.vertical);
 }
 
 double rel(double a, double b) { return std::abs(a / b - 1); }
@@ -102,8 +111,8 @@ TEST(Spring3dPlanar, AgreesWithSim2dOnTheLateralSlip) {
   for (const double window : {0.1, 0.2}) {
     const LateralSlip box = lateral_slip("spring2d", {kIsotropic}, window);
     const LateralSlip con = lateral_slip("spring3d", {kIsotropic, "planar.enabled=true"}, window);
-    print("sim2d", box);
-    print("spring3d planar", con);
+    record("sim2d", box, window);
+    record("spring3d planar", con, window);
     ASSERT_TRUE(box.slipped);
     ASSERT_TRUE(con.slipped);
     EXPECT_LT(rel(con.onset_ratio, con.onset_mu_s), 0.01);
@@ -118,7 +127,7 @@ TEST(Spring3dPlanar, AgreesWithSim2dOnTheLateralSlip) {
     EXPECT_LT(rel(con.velocity, box.velocity), 0.05) << window << " s";
     const LateralSlip swapped = lateral_slip(
         "spring3d", {kIsotropic, "planar.enabled=true", "friction.kinetic=[[0, 0.8], [40, 0]]"}, window);
-    print("spring3d planar, mu_k = mu_s", swapped);
+    record("spring3d planar, mu_k = mu_s", swapped, window);
     EXPECT_GT(rel(swapped.distance, box.distance), 0.5) << "the comparison cannot see mu_k swapped for mu_s";
   }
 }
@@ -132,8 +141,8 @@ TEST(Spring3dPlanar, TheYawInertiaIsWhatRemainsOnTheReportVehicle) {
   // 1 %, sliding at mu_k within 1 %.
   const LateralSlip box = lateral_slip("spring2d", {}, 0.2);
   const LateralSlip con = lateral_slip("spring3d", {"planar.enabled=true"}, 0.2);
-  print("sim2d, report vehicle", box);
-  print("spring3d planar, report", con);
+  record("sim2d, report vehicle", box);
+  record("spring3d planar, report", con);
   ASSERT_TRUE(box.slipped && con.slipped);
   EXPECT_LT(rel(con.onset_mu_s, box.onset_mu_s), 0.01);
   EXPECT_NEAR(con.sliding_ratio, 1.0, 0.01);
@@ -151,8 +160,8 @@ TEST(Spring3dPlanar, UnconstrainedTheConeAlsoCarriesTheTipsWeight) {
   // 0.02 /s), and slides down as well as sideways (measured 1.7 cm in 0.2 s).
   const LateralSlip box = lateral_slip("spring2d", {kIsotropic}, 0.2);
   const LateralSlip free = lateral_slip("spring3d", {kIsotropic}, 0.2);
-  print("sim2d", box);
-  print("spring3d unconstrained", free);
+  record("sim2d", box);
+  record("spring3d unconstrained", free);
   ASSERT_TRUE(box.slipped && free.slipped);
   const VehicleParams v;
   const double weight = v.end_effector_mass * kGravity / free.normal;

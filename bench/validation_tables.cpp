@@ -4,7 +4,7 @@
 // releases and the force where the upright equilibrium turns unstable, and the exact design on
 // the exact plant. The rows come from tests/multibody/validation_rows.hpp, the same computation
 // the multibody suite asserts on (MultibodyPlant.WhatTheReportsModelMisses and the
-// MultibodyLinear tests), so a table printed here is the one the tests checked.
+// MultibodyLinear tests), so the rows printed here are the ones the tests check.
 // Not a benchmark and not a ctest test: `BUILD_DIR/bench/validation_tables` (bench/README.md).
 #include <cstdio>
 #include <cstdlib>

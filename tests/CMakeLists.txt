@@ -64,6 +64,7 @@ endfunction()
 set(WALLPUSH_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 add_subdirectory(core)
+add_subdirectory(sliding)
 add_subdirectory(sim2d)
 add_subdirectory(multibody)
 add_subdirectory(spring3d)

@@ -379,23 +379,13 @@ void SpringPlant::extra_values(const State& x, std::span<double> out) const {
   out[7] = cfg_.friction_kinetic(x.t);
 }
 
+// Box2D's stuck tip creeps by float rounding: the distance is taken while it slips.
 void SpringPlant::Metrics::observe(const SpringPlant&, const State& x, double, double h) {
-  if (!x.stick) {
-    if (!slipping) {
-      slipping = true;
-      slip_events += 1;
-      slip_start_y = x.ee_y;
-    }
-    time_slipping += h;
-    max_slip_distance = std::max(max_slip_distance, std::abs(x.ee_y - slip_start_y));
-  } else if (slipping) {
-    slipping = false;
-    max_slip_distance = std::max(max_slip_distance, std::abs(x.ee_y - slip_start_y));
-  }
+  slip.observe(x.stick, x.ee_y, 0.0, h, sliding::SlipDistanceRule::while_slipping);
 }
 
 void SpringPlant::Metrics::write(std::vector<PlantMetric>& out) const {
-  const double values[] = {slip_events, max_slip_distance, time_slipping};
+  const auto values = slip.values();
   for (std::size_t i = 0; i < kOutputs.size(); ++i) out.push_back({kOutputs[i], values[i]});
 }
 

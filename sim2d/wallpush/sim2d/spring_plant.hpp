@@ -51,6 +51,7 @@
 #include "wallpush/plant_outputs.hpp"
 #include "wallpush/rigid_plant.hpp"
 #include "wallpush/scenario.hpp"
+#include "wallpush/sliding/slip_tally.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
 
@@ -160,15 +161,11 @@ class SpringPlant {
 
   /// Slip statistics for summary.json.
   struct Metrics {
-    /// summary.json's slip metrics, in write()'s order.
-    static constexpr std::array<OutputSpec, 3> kOutputs{{{"slip_events", "1", OutputRole::slip_events},
-                                                         {"max_slip_distance", "m", OutputRole::max_slip_distance},
-                                                         {"time_slipping", "s", OutputRole::time_slipping}}};
+    /// summary.json's slip metrics (slip_tally.hpp), in write()'s order.
+    static constexpr std::array<OutputSpec, 3> kOutputs = sliding::kSlipOutputs;
     void observe(const SpringPlant& p, const State& x, double t, double h);
     void write(std::vector<PlantMetric>& out) const;
-    double slip_events = 0, max_slip_distance = 0, time_slipping = 0;
-    bool slipping = false;
-    double slip_start_y = 0;
+    sliding::SlipTally slip;
   };
 
  private:

@@ -265,22 +265,15 @@ void Spring3dPlant::extra_values(const State& x, std::span<double> out) const {
   out[13] = x.q[kServo];
 }
 
+// The exact model's stuck tip does not move: the distance is taken at every step after the
+// first slip (a lifted tip's travel included).
 void Spring3dPlant::Metrics::observe(const Spring3dPlant&, const State& x, double t, double h) {
-  const double ty = x.q[kTipY], tz = x.q[kTipZ];
-  if (x.mode == ContactMode::sliding) {
-    if (!slipping) {
-      slipping = true;
-      slip_events += 1;
-      slip_start_y = ty;
-      slip_start_z = tz;
-      if (std::isnan(first_slip_at)) {
-        first_slip_at = t;
-        first_slip_direction = std::atan2(x.dir_z, x.dir_y);
-      }
-    }
-    time_slipping += h;
-  } else slipping = false;
-  if (slip_events > 0) max_slip_distance = std::max(max_slip_distance, std::hypot(ty - slip_start_y, tz - slip_start_z));
+  const bool started = slip.observe(x.mode != ContactMode::sliding, x.q[kTipY], x.q[kTipZ], h,
+                                    sliding::SlipDistanceRule::since_first_slip);
+  if (started && std::isnan(first_slip_at)) {
+    first_slip_at = t;
+    first_slip_direction = std::atan2(x.dir_z, x.dir_y);
+  }
   if (x.mode == ContactMode::lifted) {
     if (!lifted) lift_off_events += 1;
     lifted = true;
@@ -289,8 +282,8 @@ void Spring3dPlant::Metrics::observe(const Spring3dPlant&, const State& x, doubl
 }
 
 void Spring3dPlant::Metrics::write(std::vector<PlantMetric>& out) const {
-  const double values[] = {slip_events,    max_slip_distance, time_slipping,       lift_off_events,
-                           time_lifted,    first_slip_at,     first_slip_direction};
+  const auto s = slip.values();
+  const double values[] = {s[0], s[1], s[2], lift_off_events, time_lifted, first_slip_at, first_slip_direction};
   for (std::size_t i = 0; i < kOutputs.size(); ++i) out.push_back({kOutputs[i], values[i]});
 }
 

@@ -20,6 +20,7 @@
 #include "wallpush/registry.hpp"
 #include "wallpush/rigid_plant.hpp"
 #include "wallpush/schedule.hpp"
+#include "wallpush/sliding/slip_tally.hpp"
 #include "wallpush/spring3d/spring3d_model.hpp"
 #include "wallpush/types.hpp"
 #include "wallpush/vehicle.hpp"
@@ -120,21 +121,18 @@ class Spring3dPlant {
   struct Metrics {
     /// summary.json's slip and lift-off metrics, in write()'s order.
     static constexpr std::array<OutputSpec, 7> kOutputs{
-        {{"slip_events", "1", OutputRole::slip_events},
-         {"max_slip_distance", "m", OutputRole::max_slip_distance},
-         {"time_slipping", "s", OutputRole::time_slipping},
+        {sliding::kSlipOutputs[0], sliding::kSlipOutputs[1], sliding::kSlipOutputs[2],
          {"lift_off_events", "1"},
          {"time_lifted", "s"},
          {"first_slip_at", "s"},
          {"first_slip_direction", "rad", OutputRole::first_slip_direction}}};
     void observe(const Spring3dPlant& p, const State& x, double t, double h);
     void write(std::vector<PlantMetric>& out) const;
-    double slip_events = 0, max_slip_distance = 0, time_slipping = 0;
+    sliding::SlipTally slip;
     double lift_off_events = 0, time_lifted = 0;
     double first_slip_at = std::numeric_limits<double>::quiet_NaN();         ///< s; null in JSON when it never slips
     double first_slip_direction = std::numeric_limits<double>::quiet_NaN();  ///< rad, 0 = +y, pi/2 = up
-    bool slipping = false, lifted = false;
-    double slip_start_y = 0, slip_start_z = 0;
+    bool lifted = false;
   };
 
  private:

@@ -152,12 +152,12 @@ struct TipApparentMass {
   const Vec3<T>& J1;        ///< Jv_2 in the body frame, m
   T m, m_e;                 ///< vehicle and tip mass, kg
   T H00, H01, H11;          ///< entries of M^-1
+  T m2 = m * m;             ///< kg^2
 
   /// M_b v, N for v in m/s^2.
   Vec3<T> body(const Vec3<T>& v) const {
     using multibody::dot;
     const T uv = dot(u, v), j0 = dot(J0, v), j1 = dot(J1, v);
-    const T m2 = m * m;
     const T c0 = m2 * (H00 * j0 + H01 * j1), c1 = m2 * (H01 * j0 + H11 * j1);
     Vec3<T> r;
     #pragma GCC unroll 3

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "wallpush/multibody/multibody_coordinates.hpp"
+#include "wallpush/multibody/multibody_kinematics.hpp"
 #include "wallpush/multibody/multibody_linear.hpp"
 #include "wallpush/multibody/multibody_model.hpp"
 #include "wallpush/multibody/multibody_plant.hpp"
+#include "wallpush/multibody/small_algebra.hpp"

@@ -154,62 +154,87 @@ TEST(Lqr, StablePlantZeroQGivesZeroGain) {
 // absolute residual normalised by max(1, ||Q||), which double precision cannot bring below 1e-9
 // for badly scaled draws (||X|| ~ 1e4..1e7: the rounding floor eps * scale is above it); it is
 // held to 1e-9 where that floor is below 1e-10.
-TEST(Lqr, RandomSystems) {
-  std::mt19937 rng(20240611u);
-  std::normal_distribution<double> N01(0.0, 1.0);
-  std::uniform_int_distribution<int> pick_n(1, 8), pick_m(1, 3);
-  std::uniform_int_distribution<int> pick_kind(0, 11);
-  auto randn = [&](Eigen::Index r, Eigen::Index c) {
+/// One random LQR problem of the trial (its kind in `what`, e.g. "jordan").
+struct RandomProblem {
+  MatrixXd A, B, Q, R;
+  std::string what;
+  int n = 0, m = 0;
+};
+
+/// The random problems of RandomSystems, one seeded stream (its distributions kept across
+/// draws, as their state is part of the stream).
+struct ProblemSource {
+  std::mt19937 rng{20240611u};
+  std::normal_distribution<double> N01{0.0, 1.0};
+  std::uniform_int_distribution<int> pick_n{1, 8}, pick_m{1, 3};
+  std::uniform_int_distribution<int> pick_kind{0, 11};
+
+  MatrixXd randn(Eigen::Index r, Eigen::Index c) {
     MatrixXd M(r, c);
     for (Eigen::Index i = 0; i < r; ++i)
       for (Eigen::Index j = 0; j < c; ++j) M(i, j) = N01(rng);
     return M;
-  };
+  }
+  RandomProblem draw(int trial);
+};
+
+/// Trial `trial`'s problem: a Gaussian system or one of the structured kinds (a Jordan block,
+/// double integrators, a derogatory lam I, three stiff scalings), Q = C^T C + 1e-3 I and
+/// R = M M^T + 0.1 I.
+RandomProblem ProblemSource::draw(int trial) {
+  int n = pick_n(rng);
+  const int m = pick_m(rng);
+  const int kind = pick_kind(rng);
+  std::string what = "gaussian";
+  if (kind == 1) n = 2 * std::uniform_int_distribution<int>(1, m)(rng);  // k <= m blocks
+  if (kind == 2) n = std::uniform_int_distribution<int>(1, m)(rng);      // n <= m
+  MatrixXd A = randn(n, n);
+  MatrixXd B = randn(n, m);
+  if (kind == 0) {  // one Jordan block, eigenvalue in {-1, 0, 0.5}
+    const double lam = std::array<double, 3>{-1.0, 0.0, 0.5}[trial % 3];
+    A = lam * MatrixXd::Identity(n, n);
+    for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 1.0;
+    what = "jordan";
+  } else if (kind == 1) {  // k independent double integrators [[0,1],[0,0]]
+    A.setZero();
+    for (int i = 0; i + 1 < n; i += 2) A(i, i + 1) = 1.0;
+    what = "double-integrators";
+  } else if (kind == 2) {  // derogatory: lam I, needs n <= m
+    A = 0.3 * MatrixXd::Identity(n, n);
+    what = "scalar-identity";
+  } else if (kind == 3) {  // stiff, singular-perturbation form: fast rows of [A B] * 1e3
+    for (int i = 0; i < n; i += 2) {
+      A.row(i) *= 1e3;
+      B.row(i) *= 1e3;
+    }
+    what = "stiff-fast-rows";
+  } else if (kind == 4) {  // fast plant and actuators: A, B * 1e3
+    A *= 1e3;
+    B *= 1e3;
+    what = "stiff-fast-plant";
+  } else if (kind == 5) {  // badly scaled: fast rows of A only, weak actuation
+    for (int i = 0; i < n; i += 2) A.row(i) *= 1e3;
+    what = "stiff-rows-of-A";
+  }
+  const int p = std::uniform_int_distribution<int>(1, n)(rng);
+  const MatrixXd C = randn(p, n);
+  const MatrixXd Q = C.transpose() * C + 1e-3 * MatrixXd::Identity(n, n);
+  const MatrixXd M = randn(m, m);
+  const MatrixXd R = M * M.transpose() + 0.1 * MatrixXd::Identity(m, m);
+  return {A, B, Q, R, what, n, m};
+}
+
+TEST(Lqr, RandomSystems) {
+  ProblemSource source;
   constexpr double eps = std::numeric_limits<double>::epsilon();
 
   int tested = 0, skipped = 0, unstable_plants = 0, held_to_1e9 = 0;
   double worst = 0.0, worst_well_scaled = 0.0, worst_backward = 0.0;
   for (int trial = 0; trial < 200; ++trial) {
-    int n = pick_n(rng);
-    const int m = pick_m(rng);
-    const int kind = pick_kind(rng);
-    std::string what = "gaussian";
-    if (kind == 1) n = 2 * std::uniform_int_distribution<int>(1, m)(rng);  // k <= m blocks
-    if (kind == 2) n = std::uniform_int_distribution<int>(1, m)(rng);      // n <= m
-    MatrixXd A = randn(n, n);
-    MatrixXd B = randn(n, m);
-    if (kind == 0) {  // one Jordan block, eigenvalue in {-1, 0, 0.5}
-      const double lam = std::array<double, 3>{-1.0, 0.0, 0.5}[trial % 3];
-      A = lam * MatrixXd::Identity(n, n);
-      for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 1.0;
-      what = "jordan";
-    } else if (kind == 1) {  // k independent double integrators [[0,1],[0,0]]
-      A.setZero();
-      for (int i = 0; i + 1 < n; i += 2) A(i, i + 1) = 1.0;
-      what = "double-integrators";
-    } else if (kind == 2) {  // derogatory: lam I, needs n <= m
-      A = 0.3 * MatrixXd::Identity(n, n);
-      what = "scalar-identity";
-    } else if (kind == 3) {  // stiff, singular-perturbation form: fast rows of [A B] * 1e3
-      for (int i = 0; i < n; i += 2) {
-        A.row(i) *= 1e3;
-        B.row(i) *= 1e3;
-      }
-      what = "stiff-fast-rows";
-    } else if (kind == 4) {  // fast plant and actuators: A, B * 1e3
-      A *= 1e3;
-      B *= 1e3;
-      what = "stiff-fast-plant";
-    } else if (kind == 5) {  // badly scaled: fast rows of A only, weak actuation
-      for (int i = 0; i < n; i += 2) A.row(i) *= 1e3;
-      what = "stiff-rows-of-A";
-    }
-    const int p = std::uniform_int_distribution<int>(1, n)(rng);
-    const MatrixXd C = randn(p, n);
-    const MatrixXd Q = C.transpose() * C + 1e-3 * MatrixXd::Identity(n, n);
-    const MatrixXd M = randn(m, m);
-    const MatrixXd R = M * M.transpose() + 0.1 * MatrixXd::Identity(m, m);
-
+    const RandomProblem pr = source.draw(trial);
+    const MatrixXd &A = pr.A, &B = pr.B, &Q = pr.Q, &R = pr.R;
+    const std::string& what = pr.what;
+    const int n = pr.n, m = pr.m;
     if (!stabilisability_problem(A, B).empty()) {
       ++skipped;
       continue;

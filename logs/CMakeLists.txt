@@ -1,7 +1,7 @@
 # logs/: lab logs as instruments and labs write them (wallpush::logs): the canonical log, the
-# instrument readers (Motive, ATI, ulog2csv, ULog), the mapping YAML that turns streams into the
-# canonical columns, frames, resampling, clock offsets and `log inspect`. Depends on the core;
-# libcsv for CSV.
+# instrument readers (Motive, ATI, ulog2csv, ULog), ROS 2 message definitions and their CDR
+# decoder, the mapping YAML that turns streams into the canonical columns, frames, resampling,
+# clock offsets and `log inspect`. Depends on the core; libcsv for CSV.
 find_package(LibCSV REQUIRED)  # cmake/FindLibCSV.cmake
 
 wallpush_add_module(logs
@@ -18,5 +18,7 @@ wallpush_add_module(logs
     wallpush/logs/clock_offset.cpp
     wallpush/logs/streams.cpp
     wallpush/logs/inspect.cpp
+    wallpush/logs/ros/msg_definitions.cpp
+    wallpush/logs/ros/cdr.cpp
   PUBLIC wallpush::core
   PRIVATE LibCSV::csv)

@@ -148,6 +148,26 @@ def ulog_binary(samples, appended=False, cut=0):
     return data[:len(data) - cut]
 
 
+def cdr(little, items):
+    """A CDR message (cdr.hpp, C1-C4) of (format, value) items: struct formats aligned to their
+    size, 's' a string (uint32 length with its NUL, then the bytes)."""
+    import struct
+    order = "<" if little else ">"
+    out = bytearray([0, 1 if little else 0, 0, 0])
+    for fmt, v in items:
+        if fmt == "s":
+            raw = v.encode() + b"\0"
+            while (len(out) - 4) % 4:
+                out.append(0)
+            out += struct.pack(order + "I", len(raw)) + raw
+            continue
+        n = struct.calcsize(fmt)
+        while (len(out) - 4) % n:
+            out.append(0)
+        out += struct.pack(order + fmt, v)
+    return bytes(out)
+
+
 def main():
     # The seeds are rewritten (a seed whose source is gone goes too); the corpora's other files,
     # what the campaigns found and -merge=1 kept, stay. The fixtures are all written here.
@@ -273,6 +293,18 @@ def main():
     seed_bytes("ulog", "log.ulg", ulog_binary(24))
     seed_bytes("ulog", "appended.ulg", ulog_binary(12, appended=True))
     seed_bytes("ulog", "cut.ulg", ulog_binary(8, cut=5))
+    # ros_cdr: a NUL then a built-in type's index and its message, or a schema, NUL, message.
+    wrench = [("i", 1726836632), ("I", 5), ("s", "bota")] + [("d", v) for v in (4.5, -0.25, 1e-3, 0, -7, 3.125)]
+    seed_bytes("ros_cdr", "wrench-le.bin", b"\0\0" + cdr(True, wrench))
+    seed_bytes("ros_cdr", "wrench-be.bin", b"\0\0" + cdr(False, wrench))
+    joints = [("i", 1), ("I", 2), ("s", ""), ("I", 2), ("s", "a"), ("s", "b"), ("I", 1), ("d", 0.5), ("I", 0),
+              ("I", 1), ("d", -1.0)]
+    seed_bytes("ros_cdr", "joints.bin", b"\0\2" + cdr(True, joints))
+    schema = ("builtin_interfaces/Time stamp\nuint8 level\nstring name\nfloat32[3] v\nint64[<=2] big\n"
+              "================================================================================\n"
+              "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n")
+    log = [("i", 3), ("I", 4), ("B", 20), ("s", "rosout"), ("f", 1.0), ("f", 2.0), ("f", 3.0), ("I", 1), ("q", -9)]
+    seed_bytes("ros_cdr", "schema.bin", schema.encode() + b"\0" + cdr(True, log))
 
     fx = os.path.join(FUZZ, "fixtures")
     log = os.path.join(SCEN, "identification-log")

@@ -1,8 +1,9 @@
 # logs/: lab logs as instruments and labs write them (wallpush::logs): the canonical log, the
 # instrument readers (Motive, ATI, ulog2csv, ULog), ROS 2 message definitions and their CDR
 # decoder, the mapping YAML that turns streams into the canonical columns, frames, resampling,
-# clock offsets and `log inspect`. Depends on the core; libcsv for CSV.
+# clock offsets and `log inspect`. Depends on the core; libcsv for CSV, libsqlite3 for rosbag2.
 find_package(LibCSV REQUIRED)  # cmake/FindLibCSV.cmake
+find_package(SQLite3 REQUIRED)  # CMake's FindSQLite3: rosbag2 sqlite3 storage
 
 wallpush_add_module(logs
   SOURCES wallpush/logs/csv_reader.cpp
@@ -20,5 +21,6 @@ wallpush_add_module(logs
     wallpush/logs/inspect.cpp
     wallpush/logs/ros/msg_definitions.cpp
     wallpush/logs/ros/cdr.cpp
+    wallpush/logs/ros/sqlite_bag.cpp
   PUBLIC wallpush::core
-  PRIVATE LibCSV::csv)
+  PRIVATE LibCSV::csv SQLite::SQLite3)

@@ -168,6 +168,30 @@ def cdr(little, items):
     return bytes(out)
 
 
+def sqlite_bag(messages):
+    """A rosbag2 sqlite3 database (bag format 5's tables) with one WrenchStamped topic; the
+    bytes of the file as sqlite3 writes them (one page size, no journal left behind)."""
+    import sqlite3
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "bag.db3")
+        c = sqlite3.connect(path)
+        c.execute("PRAGMA page_size = 1024")
+        c.execute("CREATE TABLE schema(schema_version INTEGER PRIMARY KEY,ros_distro TEXT NOT NULL)")
+        c.execute("CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+                  "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL)")
+        c.execute("CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
+                  "timestamp INTEGER NOT NULL, data BLOB NOT NULL)")
+        c.execute("INSERT INTO schema VALUES (3, 'humble')")
+        c.execute("INSERT INTO topics VALUES (1, '/ft', 'geometry_msgs/msg/WrenchStamped', 'cdr', '')")
+        for i, m in enumerate(messages):
+            c.execute("INSERT INTO messages VALUES (?, 1, ?, ?)", (i + 1, 1000 + i, m))
+        c.commit()
+        c.close()
+        with open(path, "rb") as f:
+            return f.read()
+
+
 def main():
     # The seeds are rewritten (a seed whose source is gone goes too); the corpora's other files,
     # what the campaigns found and -merge=1 kept, stay. The fixtures are all written here.
@@ -305,6 +329,7 @@ def main():
               "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n")
     log = [("i", 3), ("I", 4), ("B", 20), ("s", "rosout"), ("f", 1.0), ("f", 2.0), ("f", 3.0), ("I", 1), ("q", -9)]
     seed_bytes("ros_cdr", "schema.bin", schema.encode() + b"\0" + cdr(True, log))
+    seed_bytes("sqlite_bag", "wrench.db3", sqlite_bag([cdr(True, wrench), cdr(False, wrench)]))
 
     fx = os.path.join(FUZZ, "fixtures")
     log = os.path.join(SCEN, "identification-log")

@@ -1,5 +1,6 @@
 # tests/logs/: the lab-log readers (test_logs): canonical CSV, ATI, Motive, ulog2csv, ULog written
-# byte by byte, mappings, resampling, clock offsets, `log inspect`, and the real instrument
+# byte by byte, ROS 2 message definitions and CDR, rosbag2 sqlite3 bags, mappings, resampling,
+# clock offsets, `log inspect`, and the real instrument
 # exports of the real files folder beside the checkout (WALLPUSH_REALFILES, read in place, never
 # copied; each of those tests skips with a message when the folder is absent).
 file(GLOB WALLPUSH_LOGS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

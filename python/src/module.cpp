@@ -124,6 +124,20 @@ void bind_values(py::module_& m) {
   add_fields(command, command_fields);
 }
 
+// The C++ object behind `self`, or a TypeError when the Python subclass's __init__ uses it
+// (e.g. sets `self.period`) before calling the base class's __init__, which creates it.
+template <class T>
+T& initialised(py::handle self, const char* what) {
+  if (!py::isinstance<T>(self)) throw py::type_error(std::string(what) + ": self is not a wallpush controller");
+  auto* inst = reinterpret_cast<py::detail::instance*>(self.ptr());
+  const py::detail::value_and_holder vh = inst->get_value_and_holder(nullptr, false);
+  if (!vh || !vh.holder_constructed())
+    throw py::type_error(std::string(what) +
+                         ": the wallpush object is not initialised yet: call super().__init__() first in your "
+                         "__init__ (before setting self.period or calling its methods)");
+  return *self.cast<T*>();
+}
+
 // Controller: the base a Python controller derives from.
 void bind_controller_base(py::module_& m) {
   py::class_<Controller, PyController>(
@@ -135,23 +149,29 @@ void bind_controller_base(py::module_& m) {
       .def(py::init<>())
       .def_property(
           "period",
-          [](const Controller& c) -> py::object {
+          [](py::handle self) -> py::object {
+            const Controller& c = initialised<Controller>(self, "period");
             if (const auto* p = dynamic_cast<const PyController*>(&c))
               return std::isnan(p->period_value) ? py::object(py::none()) : py::object(py::float_(p->period_value));
             return py::float_(c.period());
           },
-          [](Controller& c, double v) {
-            auto* p = dynamic_cast<PyController*>(&c);
+          [](py::handle self, double v) {
+            auto* p = dynamic_cast<PyController*>(&initialised<Controller>(self, "period"));
             if (!p) throw py::attribute_error("a built-in controller's period is set by its scenario");
             if (!(std::isfinite(v) && v > 0)) throw py::value_error("period must be a positive number of seconds");
             p->period_value = v;
           },
           "Update period, s.")
-      .def_property_readonly("name", &Controller::name, "Short name (the class name for a Python controller).")
-      .def("reset", &Controller::reset, "Restores the initial internal state (the loop calls it before a run).")
+      .def_property_readonly(
+          "name", [](py::handle self) { return initialised<Controller>(self, "name").name(); },
+          "Short name (the class name for a Python controller).")
+      .def(
+          "reset", [](py::handle self) { initialised<Controller>(self, "reset").reset(); },
+          "Restores the initial internal state (the loop calls it before a run).")
       .def(
           "update",
-          [](Controller& c, double t, const Measurement& y, const Setpoints& sp) {
+          [](py::handle self, double t, const Measurement& y, const Setpoints& sp) {
+            Controller& c = initialised<Controller>(self, "update");
             if (auto* p = dynamic_cast<PyController*>(&c)) return p->update_from_python(t, y, sp);
             return c.update(t, y, sp);
           },
@@ -175,8 +195,8 @@ void bind_builtin_controllers(py::module_& m) {
            "name, a vehicle file or a dict) and rate (Hz) replace the scenario's.")
       .def_property_readonly(
           "gains",
-          [](const ContactController& c) {
-            const ContactGains& g = c.gains();
+          [](py::handle self) {
+            const ContactGains& g = initialised<ContactController>(self, "gains").gains();
             py::dict d;
             d["K"] = matrix_array(g.K);
             d["N"] = matrix_array(g.N);
@@ -189,10 +209,14 @@ void bind_builtin_controllers(py::module_& m) {
           "K (2x4: N m/rad, N m s/rad), N (2x2, N m/rad), pitch_kp (N m/rad), pitch_kd (N m s/rad), "
           "altitude_kp (N/m), altitude_kd (N s/m).")
       .def_property_readonly(
-          "model_weight", [](const ContactController& c) { return c.model().mass * kGravity; },
+          "model_weight",
+          [](py::handle self) { return initialised<ContactController>(self, "model_weight").model().mass * kGravity; },
           "m g of the controller's vehicle model, N.")
       .def(
-          "pitch_setpoint", [](const ContactController& c, double force) { return pitch_for_force(c.model(), force); },
+          "pitch_setpoint",
+          [](py::handle self, double force) {
+            return pitch_for_force(initialised<ContactController>(self, "pitch_setpoint").model(), force);
+          },
           py::arg("force"), "Eq. 11: the pitch setpoint (rad) for a wall force (N).");
 
   m.def(

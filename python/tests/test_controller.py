@@ -208,6 +208,44 @@ def test_bad_controllers_are_refused():
         wallpush.run(SCENARIOS / "report-step-response.yaml", controller=OddPeriod(), sets=["duration=0.1"])
 
 
+# Run in a child interpreter: a crash there is a failed test here, not a dead test run.
+_BEFORE_INIT = """
+import wallpush
+class {name}(wallpush.{base}):
+    def __init__(self):
+        {line}
+        {init}
+    def update(self, t, y, sp):
+        return wallpush.Command()
+try:
+    {name}()
+except TypeError as e:
+    print("TypeError:", e)
+"""
+
+
+@pytest.mark.parametrize(
+    "base, line, init",
+    [
+        ("Controller", "self.period = 0.02", "super().__init__()"),
+        ("Controller", "self.period = 0.02", "pass"),
+        ("Controller", "self.reset()", "super().__init__()"),
+        ("Controller", "print(self.name)", "pass"),
+        ("Controller", "wallpush.Controller.update(self, 0.0, wallpush.Measurement(), wallpush.Setpoints())", "pass"),
+        ("ContactController", "print(self.gains)", "super().__init__()"),
+        ("ContactController", "print(self.pitch_setpoint(10.0))", "pass"),
+    ],
+)
+def test_using_the_object_before_the_base_init_is_a_type_error_not_a_crash(base, line, init):
+    import subprocess
+    import sys
+
+    code = _BEFORE_INIT.format(name="Mine", base=base, line=line, init=init)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "TypeError:" in r.stdout and "super().__init__() first" in r.stdout, r.stdout + r.stderr
+
+
 def test_measurement_and_setpoints_fields():
     seen = {}
 

@@ -30,7 +30,7 @@ endif()
 option(WALLPUSH_PYTHON "Build the Python package (python/, needs pybind11-dev, python3-dev)" ${wallpush_python_default})
 
 include(GNUInstallDirs)
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindLibCSV.cmake
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindLibCSV.cmake, FindLZ4.cmake
 include(wallpushInstall)
 include(wallpushKernel)  # wallpush_kernel_source: the lock-step kernels' flags
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -79,4 +79,4 @@ configure_package_config_file(cmake/wallpushConfig.cmake.in ${CMAKE_CURRENT_BINA
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wallpushConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/wallpushConfigVersion.cmake
-  cmake/FindLibCSV.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)
+  cmake/FindLibCSV.cmake cmake/FindLZ4.cmake cmake/wallpushFindLibrary.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wallpush)

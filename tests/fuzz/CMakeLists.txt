@@ -1,6 +1,6 @@
 # tests/fuzz/: fuzz targets for every input reader (scenario, vehicle, sweep, the lab-log sensor
 # model, the fit's parameter file, fit mapping, the four lab-log formats, ROS 2 message
-# definitions and CDR, rosbag2 sqlite3), one .cpp each
+# definitions and CDR, rosbag2 sqlite3, MCAP), one .cpp each
 # (README.md). Normal build: each target is also a plain program (replay_main.cpp) and ctest
 # replays its corpus/ and regressions/ inputs (label fuzz).
 # WALLPUSH_LIBFUZZER=ON (the `fuzz` preset, clang): libFuzzer programs; ctest runs each over its
@@ -11,7 +11,7 @@ set(WALLPUSH_FUZZ_SECONDS 0 CACHE STRING
   "Seconds of live fuzzing per target in the libFuzzer ctest run, after the replay (0: replay only)")
 
 set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(name IN ITEMS scenario vehicle sweep sensor_model params mapping canonical_log ati motive ulog2csv ulog ros_cdr sqlite_bag)
+foreach(name IN ITEMS scenario vehicle sweep sensor_model params mapping canonical_log ati motive ulog2csv ulog ros_cdr sqlite_bag mcap)
   set(t fuzz_${name})
   if(WALLPUSH_LIBFUZZER)
     add_executable(${t} ${t}.cpp ${PROJECT_SOURCE_DIR}/tests/register_modules.cpp)

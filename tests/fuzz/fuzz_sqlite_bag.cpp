@@ -4,15 +4,8 @@
 // decoded. A refused database is an InputError naming it; counts add up to the messages.
 #include <string>
 
-#include "fuzz_input.hpp"
-#include "wallpush/logs/ros/cdr.hpp"
+#include "fuzz_ros.hpp"
 #include "wallpush/logs/ros/sqlite_bag.hpp"
-
-namespace {
-struct Ignore : wallpush::logs::ros::CdrVisitor {
-  void number(std::string_view, double) override {}
-};
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wallpush;
@@ -28,13 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::uint64_t seen = 0;
       bag.for_each(t.name, [&](std::int64_t, std::span<const std::uint8_t> bytes) {
         ++seen;
-        if (!def) return;
-        Ignore v;
-        try {
-          decode_cdr(bytes, *def, builtin_definitions(), v);
-        } catch (const CdrError& e) {
-          if (e.offset() > bytes.size()) fuzz::broken("a CdrError past the message");
-        }
+        fuzz::decode_checked(bytes, def, builtin_definitions());
       });
       if (seen != t.messages) fuzz::broken("a topic's messages differ from its count");
     }

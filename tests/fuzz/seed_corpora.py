@@ -192,6 +192,35 @@ def sqlite_bag(messages):
             return f.read()
 
 
+def mcap(messages, chunked, summary):
+    """An MCAP file (mcap.hpp, P1-P3) of WrenchStamped messages on one channel, in one
+    uncompressed chunk (with its CRC-32) or as bare records, with or without a summary."""
+    import struct
+    import zlib
+
+    def rec(op, content):
+        return struct.pack("<BQ", op, len(content)) + content
+
+    def s(t):
+        return struct.pack("<I", len(t)) + t.encode()
+
+    magic = b"\x89MCAP0\r\n"
+    body = rec(0x03, struct.pack("<H", 1) + s("geometry_msgs/msg/WrenchStamped") + s("ros2msg") + s(""))
+    body += rec(0x04, struct.pack("<HH", 1, 1) + s("/ft") + s("cdr") + struct.pack("<I", 0))
+    for i, m in enumerate(messages):
+        body += rec(0x05, struct.pack("<HIQQ", 1, i, 1000 + i, 1000 + i) + m)
+    data = body
+    if chunked:
+        data = rec(0x06, struct.pack("<QQQI", 1000, 1000 + len(messages), len(body), zlib.crc32(body)) + s("")
+                   + struct.pack("<Q", len(body)) + body)
+    out = magic + rec(0x01, s("ros2") + s("seed")) + data
+    if summary:
+        out += rec(0x0F, struct.pack("<I", 0))
+        out += rec(0x0B, struct.pack("<QHIIIIQQI", len(messages), 1, 1, 0, 0, 1 if chunked else 0, 1000,
+                                     1000 + len(messages), 0))
+    return out + rec(0x02, struct.pack("<QQI", 0, 0, 0)) + magic
+
+
 def main():
     # The seeds are rewritten (a seed whose source is gone goes too); the corpora's other files,
     # what the campaigns found and -merge=1 kept, stay. The fixtures are all written here.
@@ -330,6 +359,8 @@ def main():
     log = [("i", 3), ("I", 4), ("B", 20), ("s", "rosout"), ("f", 1.0), ("f", 2.0), ("f", 3.0), ("I", 1), ("q", -9)]
     seed_bytes("ros_cdr", "schema.bin", schema.encode() + b"\0" + cdr(True, log))
     seed_bytes("sqlite_bag", "wrench.db3", sqlite_bag([cdr(True, wrench), cdr(False, wrench)]))
+    seed_bytes("mcap", "chunked.mcap", mcap([cdr(True, wrench), cdr(True, wrench)], chunked=True, summary=True))
+    seed_bytes("mcap", "plain.mcap", mcap([cdr(False, wrench)], chunked=False, summary=False))
 
     fx = os.path.join(FUZZ, "fixtures")
     log = os.path.join(SCEN, "identification-log")

@@ -14,8 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::accepts([&] {
     const McapFile f(file);
     Definitions defs = builtin_definitions();
-    for (const auto& [id, s] : f.info().schemas)
+    for (const auto& entry : f.info().schemas) {
+      const McapSchema& s = entry.second;  // a named reference: lambdas may not capture a structured binding
       if (s.encoding == "ros2msg" && !s.data.empty()) fuzz::accepts([&] { defs.add_ros2msg(s.data, s.name, "schema"); });
+    }
     for (const McapChannel& c : f.info().channels) {
       const auto it = f.info().schemas.find(c.schema_id);
       const MessageDef* def = it == f.info().schemas.end() ? nullptr : defs.find(it->second.name);

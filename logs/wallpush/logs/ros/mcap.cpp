@@ -22,7 +22,7 @@ constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 
 enum : std::uint8_t {
   kHeader = 0x01, kFooter = 0x02, kSchema = 0x03, kChannel = 0x04, kMessage = 0x05, kChunk = 0x06,
-  kStatistics = 0x0B, kDataEnd = 0x0F
+  kStatistics = 0x0B
 };
 
 /// Where a record lies, for errors: its file offset, or its chunk's and its offset inside the
@@ -162,11 +162,8 @@ class Scanner {
       case kStatistics:
         statistics(f);
         return;
-      case kDataEnd:
-        in_summary_ = true;
-        return;
       default:
-        return;  // indexes, attachments, metadata, summary offsets, unknown opcodes: skipped
+        return;  // DataEnd, indexes, attachments, metadata, summary offsets, unknown opcodes: skipped
     }
   }
 
@@ -259,7 +256,6 @@ class Scanner {
   const std::string& file_;
   McapInfo& info_;
   const MessageFn& on_message_;
-  bool in_summary_ = false;
 };
 
 std::vector<std::uint8_t> read_all(const std::string& path) {

@@ -243,7 +243,8 @@ const MessageDef* Definitions::find(std::string_view type) const {
 
 std::vector<std::string> Definitions::missing(std::string_view type) const {
   std::set<std::string> seen, absent;
-  std::vector<std::string> todo{full_type_name(type).empty() ? std::string(type) : full_type_name(type)};
+  const std::string full = full_type_name(type);
+  std::vector<std::string> todo{full.empty() ? std::string(type) : full};
   while (!todo.empty()) {
     std::string t = std::move(todo.back());
     todo.pop_back();
